@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(HydroCast VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Hydraulic cylinder displacement prediction for test rigs")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HC_WITH_QT "Build the Qt parts (core/io, ui, app GUI)" ON)
+option(HC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HC_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(HC_WITH_MPI "Build the MPI node-search driver" ON)
+option(HC_BENCH "Build the benchmarks" ON)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+include(cmake/HydroCast.cmake)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(Threads REQUIRED)
+
+enable_testing()
+add_subdirectory(core)
+if(HC_WITH_QT AND NOT HC_FUZZ)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts SerialPort SerialBus Test Concurrent PrintSupport Svg)
+  set(CMAKE_AUTOMOC ON)
+  foreach(d ui)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
+      add_subdirectory(${d})
+    endif()
+  endforeach()
+endif()
+add_subdirectory(app)
+add_subdirectory(tests)

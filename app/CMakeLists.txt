@@ -1,0 +1,10 @@
+# app/: entry points. hydrocast-cli and hydrocast-rig build without Qt Widgets.
+if(HC_FUZZ)
+  return()
+endif()
+file(GLOB HC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+if(HC_CLI_SOURCES)
+  add_executable(hydrocast-cli ${HC_CLI_SOURCES})
+  target_link_libraries(hydrocast-cli PRIVATE hc_rig hc_data Threads::Threads)
+  hc_target_defaults(hydrocast-cli)
+endif()

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# HydroCast test run. Installs what is missing, configures and builds into
+# build/ (release, g++) and build/asan (ASan + UBSan, core only), then runs
+# the default labels: core, io, ui, e2e, and the core tests under sanitizers.
+#   scripts/test.sh          default run (CI)
+#   scripts/test.sh --all    also soak, bench and fuzz (clang build in build/fuzz)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+ALL=0
+for a in "$@"; do
+  case "$a" in
+    --all) ALL=1 ;;
+    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
+    *) echo "test.sh: unknown option $a" >&2; exit 2 ;;
+  esac
+done
+
+scripts/install-deps.sh
+JOBS=$(nproc)
+LAUNCHER=()
+if command -v ccache >/dev/null 2>&1; then LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache); fi
+start=$(date +%s)
+
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "${LAUNCHER[@]}" >/dev/null
+cmake --build build -j "$JOBS"
+cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHC_SANITIZE=ON -DHC_WITH_QT=OFF \
+  -DHC_WITH_MPI=OFF -DHC_BENCH=OFF "${LAUNCHER[@]}" >/dev/null
+cmake --build build/asan -j "$JOBS"
+echo "test.sh: build took $(( $(date +%s) - start )) s"
+
+export QT_QPA_PLATFORM=offscreen
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+status=0
+ctest --test-dir build -L '^(core|io|ui|e2e)$' -LE '^(soak|bench|fuzz)$' --output-on-failure -j "$JOBS" || status=1
+ctest --test-dir build/asan -L '^core$' -LE '^(soak|bench|fuzz)$' --output-on-failure -j "$JOBS" || status=1
+
+if [ "$ALL" -eq 1 ]; then
+  ctest --test-dir build -L '^(soak|bench)$' --output-on-failure || status=1
+  cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHC_FUZZ=ON -DHC_WITH_QT=OFF \
+    -DHC_WITH_MPI=OFF -DHC_BENCH=OFF -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 >/dev/null
+  cmake --build build/fuzz -j "$JOBS"
+  ctest --test-dir build/fuzz -L '^fuzz$' --output-on-failure || status=1
+fi
+echo "test.sh: total $(( $(date +%s) - start )) s"
+exit $status
