@@ -3,6 +3,11 @@
 # hc_target_defaults(<target>): warnings as errors, sanitizers when asked.
 function(hc_target_defaults tgt)
   target_compile_options(${tgt} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    # g++ 12 reports -Wrestrict falsely on std::string concatenation at -O3
+    # (GCC bug 105329); the warning stays on for every other compiler.
+    target_compile_options(${tgt} PRIVATE -Wno-restrict)
+  endif()
   if(HC_SANITIZE)
     target_compile_options(${tgt} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
     target_link_options(${tgt} PRIVATE -fsanitize=address,undefined)

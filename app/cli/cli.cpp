@@ -37,7 +37,11 @@ bool Options::parse(const std::vector<std::string>& args) {
       name = name.substr(0, eq);
     }
     auto it = specs_.find(name);
-    if (it == specs_.end()) throw UsageError("unknown option --" + name + " (see --help)");
+    if (it == specs_.end()) {
+      std::string msg = "unknown option --";
+      msg.append(name).append(" (see --help)");
+      throw UsageError(msg);
+    }
     if (it->second.is_flag) {
       if (inline_value) throw UsageError("option --" + name + " takes no value");
       values_[name] = "1";

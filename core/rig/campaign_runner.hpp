@@ -1,0 +1,62 @@
+// Runs the experimental protocol on the simulated rig: for every condition of
+// the test matrix it acts as the operator would (set relief valve 25, bring
+// the load cylinder up, set the flow, extend cylinder 12, retract), detects
+// the stroke on the measured signals (start of motion to stop), validates it
+// (complete, flow stable, temperature stable, few missing values) and labels
+// it with its condition. Temperature steps run in parallel: each block starts
+// by heating the oil from the step below, with its own seed, so that the
+// result does not depend on the number of threads.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "rig/protocol.hpp"
+#include "rig/rig_config.hpp"
+#include "rig/simulated_rig.hpp"
+
+namespace hydrocast::rig {
+
+struct RunOptions {
+  uint64_t seed = 1;
+  int max_strokes = -1;   ///< run only the first N conditions of the matrix (-1: all)
+  int threads = 0;        ///< 0: all cores
+  /// progress(done strokes, total strokes); return false to cancel.
+  std::function<bool(int, int)> progress;
+};
+
+struct RunStats {
+  int strokes = 0, complete = 0, rejected = 0, aborted = 0;
+  long long samples = 0;
+  double simulated_s = 0.0;  ///< rig time, heating included
+  double wall_s = 0.0;
+  long long solver_steps = 0;
+  bool cancelled = false;
+};
+
+/// One recorded stroke and the events logged around it.
+struct RecordedStroke {
+  Stroke stroke;
+  std::vector<Event> events;
+};
+
+/// Validates a recorded stroke against the protocol's thresholds; returns an
+/// empty string when usable, else the reason.
+std::string validate_stroke(const Stroke& s, const Protocol& p);
+
+/// Operator's throttle 9 opening for a flow at a load (from the rig's gauges:
+/// steady force balance and the supply pressure), m^2.
+double throttle_area_for(const RigConfig& rig, double load_pa, double flow);
+
+/// Runs one stroke of a condition on a rig at rest; appends to events.
+RecordedStroke run_stroke(SimulatedRig& rig, const Condition& c, const Protocol& p);
+
+/// Runs the protocol; sink receives the strokes in matrix order (on the calling thread).
+RunStats run_campaign(const RigConfig& rig, const Protocol& p, const RunOptions& opt,
+                      const std::function<void(RecordedStroke&&)>& sink);
+
+/// ISO 8601 time of day for a simulated device time (campaigns start 2026-01-05T08:00:00Z).
+std::string simulated_wall_time(double device_time);
+
+}  // namespace hydrocast::rig
