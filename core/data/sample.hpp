@@ -84,6 +84,7 @@ struct Stroke {
   StrokeStatus status = StrokeStatus::recording;
   std::string reason;        ///< why rejected or aborted; empty otherwise
   std::vector<Sample> samples;
+  double t_start = kNaN;     ///< device time at which the stroke began [s]
 };
 
 /// A time-stamped entry of a campaign's event log.

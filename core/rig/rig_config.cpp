@@ -1,6 +1,8 @@
 #include "rig/rig_config.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -50,7 +52,6 @@ struct Schema {
 };
 
 constexpr double mm = 1e-3, L = 1e-3, MPa = 1e6, Lmin = 1e-3 / 60.0, ms = 1e-3, mm2 = 1e-6;
-constexpr double inf = 1e300;
 
 Schema schema_for(RigConfig& r) {
   Schema s;
@@ -299,7 +300,12 @@ std::string rig_to_json(const RigConfig& rig) {
     }
     return *node;
   };
-  for (const auto& f : s.numbers) section(f.section)[f.key] = *f.value / f.to_si;
+  // 12 significant digits: what a person edits, free of unit-conversion noise
+  for (const auto& f : s.numbers) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.12g", *f.value / f.to_si);
+    section(f.section)[f.key] = std::strtod(buf, nullptr);
+  }
   for (const auto& f : s.integers) section(f.section)[f.key] = *f.value;
   for (const auto& f : s.texts) section(f.section)[f.key] = *f.value;
   return root.dump(2) + "\n";

@@ -1,0 +1,55 @@
+// The loss of every HydroCast trainer and its derivatives, written once.
+//
+// Loss: mean squared error over normalised targets,
+//   E = 1/(N*K) * sum_n sum_k (y_kn - t_kn)^2,
+// N samples, K outputs (the mean runs over samples and outputs).
+// Gradient: dE/dp for every parameter in the order of Mlp::parameters().
+// Levenberg-Marquardt: residuals r = y - t, Jacobian J = dr/dp with one row per
+// (sample, output); J^T J and J^T r are accumulated over blocks of rows so
+// that J is never held whole.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "nn/mlp.hpp"
+#include "nn/random.hpp"
+
+namespace hydrocast::nn {
+
+/// Buffers reused across passes over a batch; sized on first use, kept while
+/// the batch size stays the same. One workspace per thread.
+struct Workspace {
+  std::vector<Eigen::MatrixXd> act;    ///< act[l]: output of layer l (after dropout for hidden layers)
+  std::vector<Eigen::MatrixXd> delta;  ///< delta[l]: dE/d(pre-activation) of layer l
+  std::vector<double> keep;            ///< keep probability 1 - p of each layer used in the last pass
+  Eigen::MatrixXd jt;                  ///< block of J^T (parameters x rows)
+  Eigen::VectorXd residual;            ///< residuals of the rows of jt
+};
+
+/// Forward pass in training mode: dropout is applied in the hidden layers
+/// when `dropout_rng` is non-null (masks drawn in column-major order, layer by
+/// layer); with a null generator this is inference. Returns ws.act.back().
+const Eigen::MatrixXd& forward_pass(const Mlp& net, const Eigen::Ref<const Eigen::MatrixXd>& x, Workspace& ws,
+                                    Rng* dropout_rng = nullptr);
+
+/// E at the current parameters (inference mode, no dropout).
+double mse(const Mlp& net, const Eigen::Ref<const Eigen::MatrixXd>& x,
+           const Eigen::Ref<const Eigen::MatrixXd>& t, Workspace& ws);
+
+/// E and dE/dp (written to grad, resized to parameter_count()). With a
+/// non-null dropout_rng the pass is a training pass with dropout, and E and
+/// the gradient are those of the thinned network.
+double mse_gradient(const Mlp& net, const Eigen::Ref<const Eigen::MatrixXd>& x,
+                    const Eigen::Ref<const Eigen::MatrixXd>& t, Workspace& ws, Eigen::VectorXd& grad,
+                    Rng* dropout_rng = nullptr);
+
+/// Gauss-Newton quantities for Levenberg-Marquardt over all N*K residual
+/// rows: jtj = J^T J (full symmetric P x P), jte = J^T r (P), returns the sum
+/// of squared residuals. Rows are processed `block_rows` at a time
+/// (max(1, block_rows / K) samples per block). No dropout.
+double normal_equations(const Mlp& net, const Eigen::Ref<const Eigen::MatrixXd>& x,
+                        const Eigen::Ref<const Eigen::MatrixXd>& t, Eigen::Index block_rows,
+                        Eigen::MatrixXd& jtj, Eigen::VectorXd& jte, Workspace& ws);
+
+}  // namespace hydrocast::nn
