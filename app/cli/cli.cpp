@@ -55,7 +55,8 @@ bool Options::parse(const std::vector<std::string>& args) {
     }
   }
   for (const auto& [name, spec] : specs_) {
-    if (spec.required && !values_.count(name)) throw UsageError("missing required option --" + name + " " + spec.meta);
+    if (spec.required && !values_.count(name))
+      throw UsageError("missing required option --" + name + " " + spec.meta);
     if (!values_.count(name) && spec.def) values_[name] = *spec.def;
   }
   return true;
@@ -129,7 +130,8 @@ static double now_s() {
   return duration<double>(steady_clock::now().time_since_epoch()).count();
 }
 
-Progress::Progress(std::string label) : label_(std::move(label)), tty_(isatty(STDERR_FILENO)), start_(now_s()) {}
+Progress::Progress(std::string label)
+    : label_(std::move(label)), tty_(isatty(STDERR_FILENO)), start_(now_s()) {}
 
 void Progress::update(double fraction, const std::string& detail) {
   if (!tty_) return;

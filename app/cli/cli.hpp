@@ -19,7 +19,8 @@ struct UsageError : std::runtime_error {
 /// Declared options of one command; parse() fills values and rejects unknown ones.
 class Options {
  public:
-  Options(std::string command, std::string summary) : command_(std::move(command)), summary_(std::move(summary)) {}
+  Options(std::string command, std::string summary)
+      : command_(std::move(command)), summary_(std::move(summary)) {}
   /// An option that takes a value (--name VALUE or --name=VALUE).
   Options& value(const std::string& name, const std::string& meta, const std::string& help,
                  std::optional<std::string> def = std::nullopt, bool required = false);

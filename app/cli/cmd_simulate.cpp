@@ -24,7 +24,8 @@ int cmd_simulate(const std::vector<std::string>& args) {
       .flag("json", "print one JSON object with the figures");
   if (!o.parse(args)) return 0;
   const rig::RigConfig rigc = o.has("rig") ? rig::load_rig_file(o.str("rig")) : rig::default_rig();
-  const rig::Protocol proto = o.has("protocol") ? rig::load_protocol_file(o.str("protocol")) : rig::paper_protocol();
+  const rig::Protocol proto =
+      o.has("protocol") ? rig::load_protocol_file(o.str("protocol")) : rig::paper_protocol();
   const std::filesystem::path out = o.str("campaign");
   if (std::filesystem::exists(out)) throw UsageError("campaign file '" + out.string() + "' exists already");
   std::filesystem::path part = out;
@@ -37,7 +38,8 @@ int cmd_simulate(const std::vector<std::string>& args) {
   ro.threads = static_cast<int>(o.integer("threads"));
   Progress bar("simulate");
   ro.progress = [&](int done, int total) {
-    bar.update(static_cast<double>(done) / std::max(total, 1), std::to_string(done) + "/" + std::to_string(total));
+    bar.update(static_cast<double>(done) / std::max(total, 1),
+               std::to_string(done) + "/" + std::to_string(total));
     return true;
   };
   double store_s = 0.0;
@@ -84,10 +86,11 @@ int cmd_simulate(const std::vector<std::string>& args) {
                         {"campaign", out.string()}};
     std::cout << j.dump() << std::endl;
   } else {
-    std::printf("%d strokes (%d complete, %d rejected), %lld samples, %.0f s of rig time in %.1f s wall "
-                "(%.0f simulated s per wall s) -> %s\n",
-                st.strokes, st.complete, st.rejected, st.samples, st.simulated_s, st.wall_s,
-                st.simulated_s / std::max(st.wall_s, 1e-9), out.string().c_str());
+    std::printf(
+        "%d strokes (%d complete, %d rejected), %lld samples, %.0f s of rig time in %.1f s wall "
+        "(%.0f simulated s per wall s) -> %s\n",
+        st.strokes, st.complete, st.rejected, st.samples, st.simulated_s, st.wall_s,
+        st.simulated_s / std::max(st.wall_s, 1e-9), out.string().c_str());
   }
   return 0;
 }

@@ -10,8 +10,10 @@ namespace hydrocast::cli {
 namespace {
 
 int cmd_template(const std::vector<std::string>& args) {
-  Options o("template", "Writes the built-in paper rig (or its worn-seal variant) or the paper's protocol as JSON.");
-  o.value("kind", "rig|worn-seal|protocol", "what to write", "rig").value("out", "FILE", "file to write", std::nullopt, true);
+  Options o("template",
+            "Writes the built-in paper rig (or its worn-seal variant) or the paper's protocol as JSON.");
+  o.value("kind", "rig|worn-seal|protocol", "what to write", "rig")
+      .value("out", "FILE", "file to write", std::nullopt, true);
   if (!o.parse(args)) return 0;
   const std::string kind = o.str("kind");
   std::string text;

@@ -9,7 +9,8 @@
 using namespace hydrocast::cli;
 
 static void print_commands() {
-  std::cout << "usage: hydrocast-cli COMMAND [options]   (hydrocast-cli COMMAND --help for each)\n\ncommands:\n";
+  std::cout
+      << "usage: hydrocast-cli COMMAND [options]   (hydrocast-cli COMMAND --help for each)\n\ncommands:\n";
   for (const auto& [name, e] : registry()) {
     std::string left = "  " + name;
     left.resize(18, ' ');

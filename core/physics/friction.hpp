@@ -5,11 +5,11 @@
 namespace hydrocast::physics {
 
 struct StribeckParams {
-  double coulomb = 300.0;          ///< Fc [N]
-  double static_ratio = 1.2;       ///< Fs / Fc
-  double stribeck_velocity = 0.01; ///< vs [m/s]
-  double viscous = 3e3;            ///< b [N*s/m]
-  double smoothing_velocity = 2e-5;///< v_eps of the tanh through zero [m/s]
+  double coulomb = 300.0;            ///< Fc [N]
+  double static_ratio = 1.2;         ///< Fs / Fc
+  double stribeck_velocity = 0.01;   ///< vs [m/s]
+  double viscous = 3e3;              ///< b [N*s/m]
+  double smoothing_velocity = 2e-5;  ///< v_eps of the tanh through zero [m/s]
 };
 
 /// F = (Fc + (Fs - Fc) * exp(-(v/vs)^2)) * tanh(v/v_eps) + b*v, opposing motion when subtracted.

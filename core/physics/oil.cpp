@@ -14,7 +14,8 @@ double bulk_modulus_entrained_air(double p_gauge, double el, double air_fraction
   if (air_fraction <= 0.0) return el;
   const double pabs = p_gauge + kAtmosphere;
   const double ratio = kAtmosphere / pabs;
-  const double air_term = ((1.0 - air_fraction) / air_fraction * std::pow(ratio, -1.0 / kappa) + 1.0) * kappa * pabs;
+  const double air_term =
+      ((1.0 - air_fraction) / air_fraction * std::pow(ratio, -1.0 / kappa) + 1.0) * kappa * pabs;
   return 1.0 / (1.0 / el + 1.0 / air_term);
 }
 

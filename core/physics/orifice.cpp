@@ -5,7 +5,8 @@
 namespace hydrocast::physics {
 
 double orifice_flow(double cq, double area, double dp, double rho, double dp_transition) {
-  return cq * area * std::sqrt(2.0 / rho) * dp / std::sqrt(std::sqrt(dp * dp + dp_transition * dp_transition));
+  return cq * area * std::sqrt(2.0 / rho) * dp /
+         std::sqrt(std::sqrt(dp * dp + dp_transition * dp_transition));
 }
 
 double series_area(double a1, double a2) {

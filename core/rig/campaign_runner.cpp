@@ -48,7 +48,8 @@ std::string simulated_wall_time(double device_time) {
   const long long day = s / 86400;
   s %= 86400;
   char b[64];
-  std::snprintf(b, sizeof b, "2026-01-%02lldT%02lld:%02lld:%02lld.%03dZ", 5 + day, s / 3600, (s / 60) % 60, s % 60, ms);
+  std::snprintf(b, sizeof b, "2026-01-%02lldT%02lld:%02lld:%02lld.%03dZ", 5 + day, s / 3600, (s / 60) % 60,
+                s % 60, ms);
   return b;
 }
 
@@ -56,10 +57,12 @@ double throttle_area_for(const RigConfig& rig, double load_pa, double flow) {
   const double s0 = rig.piston_area(), sa = rig.annulus_area(), sl = rig.load_area();
   const double v = flow / s0;
   const double pr = rig.return_line.back_pressure + 0.08e6 * (flow / (6 * kLmin));
-  const double p_load = load_pa * (1.0 + rig.relief25.override_frac * std::min(1.0, sl * v / rig.relief25.rated_flow));
+  const double p_load =
+      load_pa * (1.0 + rig.relief25.override_frac * std::min(1.0, sl * v / rig.relief25.rated_flow));
   const double pa = (p_load * sl + pr * sa + rig.friction.coulomb + rig.friction.viscous * v) / s0;
   const double q_relief = std::max(rig.pump.flow - flow, 0.0);
-  const double ps = rig.relief23.set_pressure * (1.0 + rig.relief23.override_frac * q_relief / rig.relief23.rated_flow);
+  const double ps =
+      rig.relief23.set_pressure * (1.0 + rig.relief23.override_frac * q_relief / rig.relief23.rated_flow);
   const double dp = std::max(ps - pa, 0.2e6);
   const double a_eff = physics::orifice_area_for_flow(rig.flow_control.cq, flow, dp, rig.oil.density);
   const double a7 = rig.valve7.max_area;
@@ -89,7 +92,8 @@ std::string validate_stroke(const Stroke& s, const Protocol& p) {
     }
   }
   const double res = 0.5e-3;
-  if (xmin > p.record_from + res || xmax < p.record_to - res) return "incomplete stroke (did not cover the window)";
+  if (xmin > p.record_from + res || xmax < p.record_to - res)
+    return "incomplete stroke (did not cover the window)";
   if (tmax - tmin > v.max_temp_range) return "temperature not stable (" + fmt("%.2f", tmax - tmin) + " degC)";
   // flow over the middle 80 %
   const size_t a = smp.size() / 10, b = smp.size() - smp.size() / 10;
@@ -104,7 +108,8 @@ std::string validate_stroke(const Stroke& s, const Protocol& p) {
   }
   if (n < 2) return "no flow readings";
   const double mean = sum / n, sd = std::sqrt(std::max(sum2 / n - mean * mean, 0.0));
-  if (mean <= 0.0 || sd / mean > v.max_flow_cv) return "flow not stable (CV " + fmt("%.3f", sd / std::max(mean, 1e-12)) + ")";
+  if (mean <= 0.0 || sd / mean > v.max_flow_cv)
+    return "flow not stable (CV " + fmt("%.3f", sd / std::max(mean, 1e-12)) + ")";
   if (std::abs(mean - s.condition.flow_m3s) > v.max_flow_error * s.condition.flow_m3s)
     return "flow off set point (" + fmt("%.2f", mean / kLmin) + " L/min)";
   return {};
@@ -125,7 +130,8 @@ RecordedStroke run_stroke(SimulatedRig& rig, const Condition& c, const Protocol&
   u.heater_on = true;
   u.heater_set = c.temp_c;
   rig.command(u);
-  ev.push_back(make_event(rig.time(), "setpoint", "relief valve 25 set to " + fmt("%.1f MPa", c.load_pa / kMPa), amb));
+  ev.push_back(
+      make_event(rig.time(), "setpoint", "relief valve 25 set to " + fmt("%.1f MPa", c.load_pa / kMPa), amb));
   const double t_ret = rig.time();
   double still_since = -1;
   while (rig.time() - t_ret < 20.0) {
@@ -149,15 +155,16 @@ RecordedStroke run_stroke(SimulatedRig& rig, const Condition& c, const Protocol&
   }
   rig.command(u);
   ev.push_back(make_event(rig.time(), "setpoint",
-                          std::string(c.valve8_only ? "speed-control valve 8" : "throttle valve 9") + " set to " +
-                              fmt("%.1f L/min", c.flow_m3s / kLmin),
+                          std::string(c.valve8_only ? "speed-control valve 8" : "throttle valve 9") +
+                              " set to " + fmt("%.1f L/min", c.flow_m3s / kLmin),
                           amb));
   const double t_rest = rig.time();
   double last_temp = c.temp_c;
   while (rig.time() - t_rest < p.rest_time) last_temp = rig.next_sample(dt).measured.temp;
   // the operator waits for the oil temperature to come back to its set point
   const double t_wait = rig.time();
-  while (std::isfinite(last_temp) && std::abs(last_temp - c.temp_c) > p.temp_tolerance && rig.time() - t_wait < 300.0)
+  while (std::isfinite(last_temp) && std::abs(last_temp - c.temp_c) > p.temp_tolerance &&
+         rig.time() - t_wait < 300.0)
     last_temp = rig.next_sample(dt).measured.temp;
 
   // step 5: extend cylinder 12, record
@@ -203,14 +210,15 @@ RecordedStroke run_stroke(SimulatedRig& rig, const Condition& c, const Protocol&
     if (x <= p.record_to) last = i;
   }
   if (first < rec.size() && last >= first) {
-    out.stroke.samples.assign(rec.begin() + static_cast<long>(first), rec.begin() + static_cast<long>(last) + 1);
+    out.stroke.samples.assign(rec.begin() + static_cast<long>(first),
+                              rec.begin() + static_cast<long>(last) + 1);
   }
   const std::string why = !moving ? std::string("no motion detected") : validate_stroke(out.stroke, p);
   out.stroke.status = why.empty() ? StrokeStatus::complete : StrokeStatus::rejected;
   out.stroke.reason = why;
   ev.push_back(make_event(rig.time(), "info",
-                          "stroke " + std::to_string(c.index) + " " + std::string(to_string(out.stroke.status)) +
-                              (why.empty() ? "" : ": " + why),
+                          "stroke " + std::to_string(c.index) + " " +
+                              std::string(to_string(out.stroke.status)) + (why.empty() ? "" : ": " + why),
                           amb));
   return out;
 }
@@ -268,7 +276,8 @@ RunStats run_campaign(const RigConfig& rig, const Protocol& p, const RunOptions&
                       const std::function<void(RecordedStroke&&)>& sink) {
   const auto wall0 = std::chrono::steady_clock::now();
   std::vector<Condition> m = p.matrix();
-  if (opt.max_strokes >= 0 && static_cast<size_t>(opt.max_strokes) < m.size()) m.resize(static_cast<size_t>(opt.max_strokes));
+  if (opt.max_strokes >= 0 && static_cast<size_t>(opt.max_strokes) < m.size())
+    m.resize(static_cast<size_t>(opt.max_strokes));
   // blocks of consecutive conditions with the same temperature
   std::vector<Block> blocks;
   for (const auto& c : m) {
@@ -278,7 +287,8 @@ RunStats run_campaign(const RigConfig& rig, const Protocol& p, const RunOptions&
     }
     blocks.back().conds.push_back(c);
   }
-  int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int threads =
+      opt.threads > 0 ? opt.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads = std::min<int>(threads, static_cast<int>(blocks.size()));
   std::mutex mu;
   std::condition_variable cv;
@@ -291,7 +301,8 @@ RunStats run_campaign(const RigConfig& rig, const Protocol& p, const RunOptions&
         const size_t i = next.fetch_add(1);
         if (i >= blocks.size() || cancel.load()) break;
         const double start_temp = i == 0 ? blocks[i].temp - 1.0 : blocks[i - 1].temp;
-        const uint64_t seed = opt.seed * 0x9E3779B97F4A7C15ull + static_cast<uint64_t>(i) * 0xD1B54A32D192ED03ull;
+        const uint64_t seed =
+            opt.seed * 0x9E3779B97F4A7C15ull + static_cast<uint64_t>(i) * 0xD1B54A32D192ED03ull;
         run_block(rig, p, seed, blocks[i], start_temp, cancel);
         std::lock_guard<std::mutex> lk(mu);
         blocks[i].done = true;
@@ -306,7 +317,9 @@ RunStats run_campaign(const RigConfig& rig, const Protocol& p, const RunOptions&
   for (auto& b : blocks) {
     {
       std::unique_lock<std::mutex> lk(mu);
-      cv.wait(lk, [&] { return b.done || (cancel.load() && next.load() > static_cast<size_t>(&b - blocks.data())) ; });
+      cv.wait(lk, [&] {
+        return b.done || (cancel.load() && next.load() > static_cast<size_t>(&b - blocks.data()));
+      });
       if (!b.done) break;
     }
     for (auto& r : b.result) {

@@ -20,8 +20,8 @@ namespace hydrocast::rig {
 
 struct RunOptions {
   uint64_t seed = 1;
-  int max_strokes = -1;   ///< run only the first N conditions of the matrix (-1: all)
-  int threads = 0;        ///< 0: all cores
+  int max_strokes = -1;  ///< run only the first N conditions of the matrix (-1: all)
+  int threads = 0;       ///< 0: all cores
   /// progress(done strokes, total strokes); return false to cancel.
   std::function<bool(int, int)> progress;
 };

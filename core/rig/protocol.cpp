@@ -33,7 +33,8 @@ const json& get_obj(const json& o, const std::string& key) {
   return *it;
 }
 
-std::vector<double> get_list(const json& o, const std::string& sec, const std::string& key, double lo, double hi) {
+std::vector<double> get_list(const json& o, const std::string& sec, const std::string& key, double lo,
+                             double hi) {
   const std::string p = sec + "." + key;
   auto it = o.find(key);
   if (it == o.end()) throw ProtocolError(p, "missing");
@@ -74,17 +75,20 @@ Protocol paper_protocol() {
   p.name = "Cai et al. 2025, section 3.1: load pressure, flow and temperature steps";
   const char* steps[] = {
       "Check components and connectors, open valves 8 and 9, cylinder 12 retracted.",
-      "Release both relief valves, start pump 3, set relief valves 23 and 25 to 12 MPa, extend and retract both "
+      "Release both relief valves, start pump 3, set relief valves 23 and 25 to 12 MPa, extend and retract "
+      "both "
       "cylinders several times to fill them.",
       "Power the sensors, connect the DAQ, set relief valve 23 to 12 MPa, check every sensor answers.",
       "Set relief valve 25 to the load pressure; extend load cylinder 16 until it meets rod 12.",
-      "Extend cylinder 12 through valve 7 with the inlet flow set (throttle 9); record pressure, flow, temperature "
+      "Extend cylinder 12 through valve 7 with the inlet flow set (throttle 9); record pressure, flow, "
+      "temperature "
       "and displacement.",
       "When cylinder 12 stops, retract it quickly through the check valve of speed-control valve 8.",
       "Raise relief valve 25 by one step, repeat steps 4-6, keep the flow with the speed-control valve.",
       "Repeat, raising the load pressure each time, fine-tuning the flow.",
       "Same temperature and flow, rising load pressure in 0.5 MPa steps up to 10 MPa.",
-      "Lower the flow by 1 L/min (throttle 9) and repeat; below 3 L/min close 9 and use valve 8 alone. Then heat "
+      "Lower the flow by 1 L/min (throttle 9) and repeat; below 3 L/min close 9 and use valve 8 alone. Then "
+      "heat "
       "the oil by 1 degC and repeat everything, up to 53 degC."};
   for (int i = 0; i < 10; ++i) p.steps.push_back({i + 1, steps[i]});
   for (int i = 0; i < 18; ++i) p.loads.push_back((1.5 + 0.5 * i) * kMPa);
@@ -98,13 +102,14 @@ Protocol parse_protocol_json(std::string_view text) {
   json root;
   try {
     root = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for numbers like 1e400
     throw ProtocolError("", std::string("not valid JSON: ") + e.what());
   }
   if (!root.is_object()) throw ProtocolError("", "the protocol file must be a JSON object");
   if (!root.contains("format") || root["format"] != "hydrocast-protocol")
     throw ProtocolError("format", "must be \"hydrocast-protocol\"");
-  if (!root.contains("version") || root["version"] != 1) throw ProtocolError("version", "unsupported (expected 1)");
+  if (!root.contains("version") || root["version"] != 1)
+    throw ProtocolError("version", "unsupported (expected 1)");
   Protocol p;
   p.id = root.value("id", "");
   if (p.id.empty()) throw ProtocolError("id", "missing or empty");
@@ -122,7 +127,8 @@ Protocol parse_protocol_json(std::string_view text) {
   for (double v : get_list(m, "matrix", "load_MPa", 0.01, 100.0)) p.loads.push_back(v * kMPa);
   for (double v : get_list(m, "matrix", "temperature_C", -20.0, 120.0)) p.temperatures.push_back(v);
   auto fl = m.find("flows");
-  if (fl == m.end() || !fl->is_array() || fl->empty()) throw ProtocolError("matrix.flows", "expected a non-empty array");
+  if (fl == m.end() || !fl->is_array() || fl->empty())
+    throw ProtocolError("matrix.flows", "expected a non-empty array");
   for (size_t i = 0; i < fl->size(); ++i) {
     const auto& f = (*fl)[i];
     const std::string pi = "matrix.flows[" + std::to_string(i) + "]";
@@ -130,7 +136,8 @@ Protocol parse_protocol_json(std::string_view text) {
     FlowSetting s;
     s.flow = get_num(f, pi, "flow_Lmin", 0.01, 1000.0) * kLmin;
     auto v8 = f.find("valve8_only");
-    if (v8 == f.end() || !v8->is_boolean()) throw ProtocolError(pi + ".valve8_only", "expected true or false");
+    if (v8 == f.end() || !v8->is_boolean())
+      throw ProtocolError(pi + ".valve8_only", "expected true or false");
     s.valve8_only = v8->get<bool>();
     p.flows.push_back(s);
   }
@@ -138,7 +145,8 @@ Protocol parse_protocol_json(std::string_view text) {
   p.sample_rate = get_num(r, "recording", "sample_rate_Hz", 1.0, 20000.0);
   p.record_from = get_num(r, "recording", "record_from_mm", -1000.0, 10000.0) * 1e-3;
   p.record_to = get_num(r, "recording", "record_to_mm", -1000.0, 10000.0) * 1e-3;
-  if (p.record_to <= p.record_from) throw ProtocolError("recording.record_to_mm", "must be above record_from_mm");
+  if (p.record_to <= p.record_from)
+    throw ProtocolError("recording.record_to_mm", "must be above record_from_mm");
   p.rest_time = get_num(r, "recording", "rest_s", 0.0, 600.0);
   p.temp_tolerance = get_num(r, "recording", "temperature_tolerance_C", 0.01, 10.0);
   p.stroke_timeout = get_num(r, "recording", "stroke_timeout_s", 1.0, 3600.0);
@@ -176,7 +184,8 @@ std::string protocol_to_json(const Protocol& p) {
   for (double l : p.loads) m["load_MPa"].push_back(std::round(l / kMPa * 1e6) / 1e6);
   m["flows"] = json::array();
   for (const auto& f : p.flows)
-    m["flows"].push_back({{"flow_Lmin", std::round(f.flow / kLmin * 1e6) / 1e6}, {"valve8_only", f.valve8_only}});
+    m["flows"].push_back(
+        {{"flow_Lmin", std::round(f.flow / kLmin * 1e6) / 1e6}, {"valve8_only", f.valve8_only}});
   m["temperature_C"] = p.temperatures;
   root["matrix"] = m;
   root["recording"] = {{"sample_rate_Hz", p.sample_rate},

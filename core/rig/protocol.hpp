@@ -14,7 +14,8 @@ namespace hydrocast::rig {
 
 struct ProtocolError : std::runtime_error {
   ProtocolError(std::string field_path, const std::string& reason)
-      : std::runtime_error(field_path.empty() ? reason : field_path + ": " + reason), field(std::move(field_path)) {}
+      : std::runtime_error(field_path.empty() ? reason : field_path + ": " + reason),
+        field(std::move(field_path)) {}
   std::string field;
 };
 
@@ -30,10 +31,10 @@ struct FlowSetting {
 
 /// Thresholds that decide whether a recorded stroke is usable.
 struct Validation {
-  double max_flow_cv = 0.05;        ///< std/mean of measured flow over the stroke's middle 80 %
-  double max_flow_error = 0.15;     ///< |mean measured flow - set point| / set point
-  double max_temp_range = 0.5;      ///< degC, max - min of measured temperature over the stroke
-  double max_missing = 0.02;        ///< fraction of samples with a missing channel
+  double max_flow_cv = 0.05;     ///< std/mean of measured flow over the stroke's middle 80 %
+  double max_flow_error = 0.15;  ///< |mean measured flow - set point| / set point
+  double max_temp_range = 0.5;   ///< degC, max - min of measured temperature over the stroke
+  double max_missing = 0.02;     ///< fraction of samples with a missing channel
   int min_samples = 20;
 };
 
@@ -41,15 +42,15 @@ struct Protocol {
   std::string id = "paper";
   std::string name;
   std::vector<ProtocolStep> steps;
-  std::vector<double> loads;        ///< relief valve 25 set points [Pa], inner loop
-  std::vector<FlowSetting> flows;   ///< middle loop
-  std::vector<double> temperatures; ///< degC, outer loop
-  double sample_rate = 100.0;       ///< Hz stored
-  double record_from = 0.006;       ///< m: stored part of a stroke (measured displacement)
-  double record_to = 0.240;         ///< m
-  double rest_time = 0.5;           ///< s with valves centred before each stroke
-  double temp_tolerance = 0.2;      ///< degC around the set point before strokes start
-  double stroke_timeout = 60.0;     ///< s
+  std::vector<double> loads;         ///< relief valve 25 set points [Pa], inner loop
+  std::vector<FlowSetting> flows;    ///< middle loop
+  std::vector<double> temperatures;  ///< degC, outer loop
+  double sample_rate = 100.0;        ///< Hz stored
+  double record_from = 0.006;        ///< m: stored part of a stroke (measured displacement)
+  double record_to = 0.240;          ///< m
+  double rest_time = 0.5;            ///< s with valves centred before each stroke
+  double temp_tolerance = 0.2;       ///< degC around the set point before strokes start
+  double stroke_timeout = 60.0;      ///< s
   Validation validation;
 
   /// The test matrix in run order: temperatures outer, flows, loads inner.

@@ -154,7 +154,9 @@ Schema schema_for(RigConfig& r) {
   return s;
 }
 
-std::string path_of(const std::string& sec, const std::string& key) { return sec.empty() ? key : sec + "." + key; }
+std::string path_of(const std::string& sec, const std::string& key) {
+  return sec.empty() ? key : sec + "." + key;
+}
 
 const json* find_section(const json& root, const std::string& sec) {
   const json* node = &root;
@@ -166,7 +168,8 @@ const json* find_section(const json& root, const std::string& sec) {
     if (!node->is_object()) throw RigFileError(walked, "expected an object");
     auto it = node->find(part);
     if (it == node->end()) throw RigFileError(walked, "missing section");
-    if (!it->is_object()) throw RigFileError(walked, "expected an object, got " + std::string(it->type_name()));
+    if (!it->is_object())
+      throw RigFileError(walked, "expected an object, got " + std::string(it->type_name()));
     node = &*it;
   }
   return node;
@@ -177,21 +180,21 @@ const json* find_section(const json& root, const std::string& sec) {
 void set_default_sensors(RigConfig& r) {
   // rig.md "Sensors": defaults of the paper's rig.
   auto& pn = r.sensors[0];
-  pn = SensorConfig{Channel::pn, "MPa", 0.0, 25.0, 0.0025, 0.0, 0.0002, 0.0, 0.68e-3, 16, 0.0, 0.0, 0.0, 0.0, 0.0,
-                    "PT-12-0417", "2026-09-01"};
+  pn = SensorConfig{Channel::pn, "MPa", 0.0, 25.0, 0.0025, 0.0, 0.0002,       0.0,         0.68e-3,
+                    16,          0.0,   0.0, 0.0,  0.0,    0.0, "PT-12-0417", "2026-09-01"};
   auto& pr = r.sensors[1];
   pr = pn;
   pr.channel = Channel::pr;
   pr.serial = "PT-12-0418";
   auto& qs = r.sensors[2];
-  qs = SensorConfig{Channel::qs, "L/min", 0.0, 10.0, 0.0, 0.02, 0.0, 0.004, 20e-3, 16, 0.0, 0.0, 1.0, 0.0, 0.0,
-                    "TF-0089", "2026-09-01"};
+  qs = SensorConfig{Channel::qs, "L/min", 0.0, 10.0, 0.0, 0.02, 0.0,       0.004,       20e-3,
+                    16,          0.0,     0.0, 1.0,  0.0, 0.0,  "TF-0089", "2026-09-01"};
   auto& T = r.sensors[3];
-  T = SensorConfig{Channel::temp, "degC", 0.0, 100.0, 0.003, 0.0, 0.0002, 0.0, 2.0, 16, 0.0, 0.0, 0.0, 0.0, 0.0,
-                   "PT100-33", "2026-09-01"};
+  T = SensorConfig{Channel::temp, "degC", 0.0, 100.0, 0.003, 0.0,        0.0002,      0.0, 2.0, 16,
+                   0.0,           0.0,    0.0, 0.0,   0.0,   "PT100-33", "2026-09-01"};
   auto& x = r.sensors[4];
-  x = SensorConfig{Channel::x, "mm", 0.0, 300.0, 0.0, 0.0, 0.00001, 0.0, 0.0, 0, 0.01, 0.0005, 0.0, 0.0, 0.0,
-                   "DW-300-52", "2026-09-01"};
+  x = SensorConfig{Channel::x, "mm", 0.0,    300.0, 0.0, 0.0, 0.00001,     0.0,         0.0,
+                   0,          0.01, 0.0005, 0.0,   0.0, 0.0, "DW-300-52", "2026-09-01"};
 }
 
 RigConfig default_rig() {
@@ -205,7 +208,7 @@ RigConfig parse_rig_json(std::string_view text) {
   json root;
   try {
     root = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for numbers like 1e400
     throw RigFileError("", std::string("not valid JSON: ") + e.what());
   }
   if (!root.is_object()) throw RigFileError("", "the rig file must be a JSON object");
@@ -213,10 +216,11 @@ RigConfig parse_rig_json(std::string_view text) {
   if (fmt == root.end() || !fmt->is_string() || fmt->get<std::string>() != "hydrocast-rig")
     throw RigFileError("format", "must be \"hydrocast-rig\"");
   auto ver = root.find("version");
-  if (ver == root.end() || !ver->is_number_integer()) throw RigFileError("version", "missing or not an integer");
+  if (ver == root.end() || !ver->is_number_integer())
+    throw RigFileError("version", "missing or not an integer");
   if (ver->get<int>() != kFormatVersion)
-    throw RigFileError("version", "unsupported version " + std::to_string(ver->get<int>()) + " (this HydroCast reads " +
-                                      std::to_string(kFormatVersion) + ")");
+    throw RigFileError("version", "unsupported version " + std::to_string(ver->get<int>()) +
+                                      " (this HydroCast reads " + std::to_string(kFormatVersion) + ")");
   RigConfig r;
   set_default_sensors(r);
   Schema s = schema_for(r);
@@ -243,8 +247,9 @@ RigConfig parse_rig_json(std::string_view text) {
     if (it == sec->end()) throw RigFileError(p, "missing");
     if (!it->is_number_integer()) throw RigFileError(p, "expected an integer");
     const auto v = it->get<long long>();
-    if (v < f.lo || v > f.hi) throw RigFileError(p, "value " + std::to_string(v) + " outside " + std::to_string(f.lo) +
-                                                        " .. " + std::to_string(f.hi));
+    if (v < f.lo || v > f.hi)
+      throw RigFileError(p, "value " + std::to_string(v) + " outside " + std::to_string(f.lo) + " .. " +
+                                std::to_string(f.hi));
     *f.value = static_cast<int>(v);
   }
   for (const auto& f : s.texts) {
@@ -256,7 +261,8 @@ RigConfig parse_rig_json(std::string_view text) {
     *f.value = it->get<std::string>();
   }
   // consistency
-  if (r.cylinder.rod >= r.cylinder.bore) throw RigFileError("cylinder.rod_mm", "must be smaller than bore_mm");
+  if (r.cylinder.rod >= r.cylinder.bore)
+    throw RigFileError("cylinder.rod_mm", "must be smaller than bore_mm");
   if (r.load_cylinder.rod >= r.load_cylinder.bore)
     throw RigFileError("load_cylinder.rod_mm", "must be smaller than bore_mm");
   if (r.load_cylinder.stroke < r.cylinder.stroke)
@@ -266,7 +272,8 @@ RigConfig parse_rig_json(std::string_view text) {
     const std::string p = std::string("sensors.") + kChannelKeys[i] + ".range_hi";
     if (r.sensors[i].range_hi <= r.sensors[i].range_lo) throw RigFileError(p, "must be above range_lo");
     if (r.sensors[i].bits == 0 && r.sensors[i].resolution <= 0.0)
-      throw RigFileError(std::string("sensors.") + kChannelKeys[i] + ".resolution", "give bits or a resolution > 0");
+      throw RigFileError(std::string("sensors.") + kChannelKeys[i] + ".resolution",
+                         "give bits or a resolution > 0");
   }
   return r;
 }

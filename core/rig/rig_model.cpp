@@ -18,7 +18,9 @@ constexpr double kDpTransition = 2e4;  // laminar/turbulent blend of orifices [P
 /// Smooth max(a, 0) with a rounding width w (softplus with unit slope).
 double smooth_pos(double a, double w) { return 0.5 * (a + std::sqrt(a * a + w * w)); }
 /// Smooth min(a, b).
-double smooth_min(double a, double b, double w) { return 0.5 * (a + b - std::sqrt((a - b) * (a - b) + w * w)); }
+double smooth_min(double a, double b, double w) {
+  return 0.5 * (a + b - std::sqrt((a - b) * (a - b) + w * w));
+}
 double clamp01(double a) { return std::clamp(a, 0.0, 1.0); }
 
 }  // namespace
@@ -44,13 +46,15 @@ RigModel::RigModel(RigConfig config) : cfg_(std::move(config)) {
 
 double RigModel::viscosity(double temp_c, double p) const {
   const auto& o = cfg_.oil;
-  return physics::viscosity_combined(o.viscosity_40, o.air_fraction * 100.0, o.alpha, p, o.lambda, temp_c, 40.0);
+  return physics::viscosity_combined(o.viscosity_40, o.air_fraction * 100.0, o.alpha, p, o.lambda, temp_c,
+                                     40.0);
 }
 
 double RigModel::bulk_modulus(double p) const {
   const auto& o = cfg_.oil;
   // below -0.9 bar gauge the law is not defined (vapour); clamp
-  return physics::bulk_modulus_entrained_air(std::max(p, -0.9e5), o.bulk_modulus, o.air_fraction, o.polytropic);
+  return physics::bulk_modulus_entrained_air(std::max(p, -0.9e5), o.bulk_modulus, o.air_fraction,
+                                             o.polytropic);
 }
 
 RigFlows RigModel::flows(const State& xs, const RigInputs& u) const {
@@ -73,8 +77,8 @@ RigFlows RigModel::flows(const State& xs, const RigInputs& u) const {
   // inlet line A: throttle 9 and pressure-compensated valve 8 in parallel, then valve 7 P->A
   const auto& fc = c.flow_control;
   f.q_throttle9 = u.throttle9_area > 0.0
-                      ? physics::orifice_flow(fc.cq, physics::series_area(u.throttle9_area, a_pa), ps - pa, rho,
-                                              kDpTransition)
+                      ? physics::orifice_flow(fc.cq, physics::series_area(u.throttle9_area, a_pa), ps - pa,
+                                              rho, kDpTransition)
                       : 0.0;
   if (u.valve8_flow > 0.0) {
     const double cap = physics::orifice_flow(fc.cq, physics::series_area(fc.compensator_max_area, a_pa),
@@ -83,8 +87,8 @@ RigFlows RigModel::flows(const State& xs, const RigInputs& u) const {
     f.q_valve8 = smooth_min(u.valve8_flow, smooth_pos(cap, w), w);
   }
   // retraction: cap side to the return line through valve 8's check valve and valve 7 A->T
-  const double q_at =
-      physics::orifice_flow(fc.cq, physics::series_area(fc.check_valve_area, a_at), pa - pt, rho, kDpTransition);
+  const double q_at = physics::orifice_flow(fc.cq, physics::series_area(fc.check_valve_area, a_at), pa - pt,
+                                            rho, kDpTransition);
   f.q_inlet = f.q_throttle9 + f.q_valve8 - q_at;
 
   // rod side: B->T while extending, P->B while retracting
@@ -146,13 +150,15 @@ void RigModel::derivatives(const State& xs, const RigInputs& u, State& d) const 
     p_cool = std::clamp(th.controller_gain * (temp - u.heater_set - 0.05), 0.0,
                         th.cooler_conductance * std::max(temp - th.ambient, 0.0));
   }
-  const double dT = (p_heat - p_cool + f.heat_in - th.loss_conductance * (temp - th.ambient)) / th.heat_capacity;
+  const double dT =
+      (p_heat - p_cool + f.heat_in - th.loss_conductance * (temp - th.ambient)) / th.heat_capacity;
   d[kT] = dT;
   const double alpha_v = c.oil.thermal_expansion;
 
   // chamber pressures (eq. 16 with thermal expansion of the trapped oil, eq. 5-6)
   d[kPA] = f.eb_cap / f.v_cap * (f.q_inlet - f.q_internal - s0_ * v + alpha_v * f.v_cap * dT) / kMPa;
-  d[kPB] = f.eb_rod / f.v_rod * (f.q_internal - f.q_external + sa_ * v - f.q_rod_out + alpha_v * f.v_rod * dT) / kMPa;
+  d[kPB] = f.eb_rod / f.v_rod *
+           (f.q_internal - f.q_external + sa_ * v - f.q_rod_out + alpha_v * f.v_rod * dT) / kMPa;
 
   // load cylinder 16 (cap side; its rod side vents to tank)
   const auto& v17 = c.valve17;
@@ -171,7 +177,8 @@ void RigModel::derivatives(const State& xs, const RigInputs& u, State& d) const 
   const double q_p_to_b = physics::orifice_flow(c.valve7.cq, a_pb, ps - pb, rho, kDpTransition);
   const double eb_s = bulk_modulus(ps);
   d[kPS] = eb_s / c.pump.supply_volume *
-           (q_pump - f.q_relief23 - f.q_throttle9 - f.q_valve8 - q_p_to_b - q17_in + alpha_v * c.pump.supply_volume * dT) /
+           (q_pump - f.q_relief23 - f.q_throttle9 - f.q_valve8 - q_p_to_b - q17_in +
+            alpha_v * c.pump.supply_volume * dT) /
            kMPa;
 
   // return line node: rod flow B->T and cap flow A->T in, out through check valve + filter to tank
@@ -198,7 +205,6 @@ void RigModel::derivatives(const State& xs, const RigInputs& u, State& d) const 
             c.relief23.time_constant;
   d[kZ25] = (clamp01((pl - u.relief25_set) / (c.relief25.override_frac * u.relief25_set)) - xs[kZ25]) /
             c.relief25.time_constant;
-
 }
 
 TrueSignals RigModel::true_signals(const State& x, const RigInputs& u) const {

@@ -16,20 +16,20 @@ namespace hydrocast::rig {
 
 /// Indices into the scaled state vector.
 enum StateIndex : int {
-  kX = 0,      ///< piston displacement of cylinder 12 [mm]
-  kV,          ///< piston speed [m/s]
-  kPA,         ///< cap-side pressure of cylinder 12 [MPa]
-  kPB,         ///< rod-side pressure of cylinder 12 [MPa]
-  kPL,         ///< cap-side pressure of load cylinder 16 [MPa]
-  kPS,         ///< supply pressure after pump 3 [MPa]
-  kPT,         ///< return-line pressure before the tank [MPa]
-  kY7,         ///< valve 7 spool position (-1 retract .. 0 centre .. +1 extend)
-  kW7,         ///< valve 7 spool speed [1/s] / 100
-  kY17,        ///< valve 17 spool position
-  kW17,        ///< valve 17 spool speed [1/s] / 100
-  kZ23,        ///< relief valve 23 opening (0..1)
-  kZ25,        ///< relief valve 25 opening (0..1)
-  kT,          ///< oil temperature [degC]
+  kX = 0,  ///< piston displacement of cylinder 12 [mm]
+  kV,      ///< piston speed [m/s]
+  kPA,     ///< cap-side pressure of cylinder 12 [MPa]
+  kPB,     ///< rod-side pressure of cylinder 12 [MPa]
+  kPL,     ///< cap-side pressure of load cylinder 16 [MPa]
+  kPS,     ///< supply pressure after pump 3 [MPa]
+  kPT,     ///< return-line pressure before the tank [MPa]
+  kY7,     ///< valve 7 spool position (-1 retract .. 0 centre .. +1 extend)
+  kW7,     ///< valve 7 spool speed [1/s] / 100
+  kY17,    ///< valve 17 spool position
+  kW17,    ///< valve 17 spool speed [1/s] / 100
+  kZ23,    ///< relief valve 23 opening (0..1)
+  kZ25,    ///< relief valve 25 opening (0..1)
+  kT,      ///< oil temperature [degC]
   kStateCount
 };
 
@@ -54,10 +54,10 @@ struct TrueSignals {
 
 /// Instantaneous flows and forces of a state, SI units, for tests and balances.
 struct RigFlows {
-  double q_inlet = 0;        ///< flow into the cap side through line A (what the turbine sees) [m^3/s]
-  double q_internal = 0;     ///< internal leakage cap -> rod, eq. 13 [m^3/s]
-  double q_external = 0;     ///< external leakage from the rod side, eq. 15 [m^3/s]
-  double q_rod_out = 0;      ///< rod side -> return line through valve 7 [m^3/s]
+  double q_inlet = 0;     ///< flow into the cap side through line A (what the turbine sees) [m^3/s]
+  double q_internal = 0;  ///< internal leakage cap -> rod, eq. 13 [m^3/s]
+  double q_external = 0;  ///< external leakage from the rod side, eq. 15 [m^3/s]
+  double q_rod_out = 0;   ///< rod side -> return line through valve 7 [m^3/s]
   double q_relief23 = 0, q_relief25 = 0, q_throttle9 = 0, q_valve8 = 0;
   double eb_cap = 0, eb_rod = 0;  ///< bulk modulus at the chamber pressures [Pa]
   double v_cap = 0, v_rod = 0;    ///< chamber volumes [m^3]

@@ -9,10 +9,14 @@ namespace hydrocast::rig {
 double si_to_unit(Channel c, double si) {
   switch (c) {
     case Channel::pn:
-    case Channel::pr: return si * 1e-6;         // Pa -> MPa
-    case Channel::qs: return si * 6e4;          // m^3/s -> L/min
-    case Channel::temp: return si;              // degC
-    case Channel::x: return si * 1e3;           // m -> mm
+    case Channel::pr:
+      return si * 1e-6;  // Pa -> MPa
+    case Channel::qs:
+      return si * 6e4;  // m^3/s -> L/min
+    case Channel::temp:
+      return si;  // degC
+    case Channel::x:
+      return si * 1e3;  // m -> mm
   }
   return si;
 }
@@ -20,10 +24,14 @@ double si_to_unit(Channel c, double si) {
 double unit_to_si(Channel c, double v) {
   switch (c) {
     case Channel::pn:
-    case Channel::pr: return v * 1e6;
-    case Channel::qs: return v / 6e4;
-    case Channel::temp: return v;
-    case Channel::x: return v * 1e-3;
+    case Channel::pr:
+      return v * 1e6;
+    case Channel::qs:
+      return v / 6e4;
+    case Channel::temp:
+      return v;
+    case Channel::x:
+      return v * 1e-3;
   }
   return v;
 }
@@ -51,7 +59,8 @@ double SensorBank::linearity_error(double x) const {
   const auto& c = ch_[static_cast<int>(Channel::x)];
   const double fs = c.cfg.range_hi - c.cfg.range_lo;
   const double u = (si_to_unit(Channel::x, x) - c.cfg.range_lo) / fs;
-  return unit_to_si(Channel::x, c.lin1 * std::sin(std::numbers::pi * u) + c.lin2 * std::sin(2 * std::numbers::pi * u));
+  return unit_to_si(Channel::x,
+                    c.lin1 * std::sin(std::numbers::pi * u) + c.lin2 * std::sin(2 * std::numbers::pi * u));
 }
 
 void SensorBank::settle(const TrueSignals& t) {
@@ -87,7 +96,8 @@ double SensorBank::measure(Channel_& c, double dt, double u) {
   if (c.cfg.low_flow_limit > 0.0 && std::abs(c.lag) < c.cfg.low_flow_limit) sigma *= 2.0;
   const double n = noise_.normal();
   v += sigma * n;
-  if (c.cfg.spike_prob > 0.0 && noise_.uniform() < c.cfg.spike_prob) v += (noise_.uniform() < 0.5 ? -1 : 1) * 0.1 * fs;
+  if (c.cfg.spike_prob > 0.0 && noise_.uniform() < c.cfg.spike_prob)
+    v += (noise_.uniform() < 0.5 ? -1 : 1) * 0.1 * fs;
   if (c.step > 0.0) v = std::round(v / c.step) * c.step;
   v = std::clamp(v, c.cfg.range_lo, c.cfg.range_hi);
   if (c.cfg.dropout_prob > 0.0 && noise_.uniform() < c.cfg.dropout_prob) return kNaN;

@@ -22,7 +22,8 @@ RigInputs rest_inputs(double temp_c, double load_pa) {
 }  // namespace
 
 SimulatedRig::SimulatedRig(const RigConfig& rig, uint64_t seed, double temp_c, double load_pa, double t0)
-    : sim_(rig, RigModel(rig).rest_state(temp_c, load_pa), rest_inputs(temp_c, load_pa), t0), sensors_(rig, seed) {
+    : sim_(rig, RigModel(rig).rest_state(temp_c, load_pa), rest_inputs(temp_c, load_pa), t0),
+      sensors_(rig, seed) {
   sensors_.settle(sim_.model().true_signals(sim_.state(), sim_.inputs()));
 }
 

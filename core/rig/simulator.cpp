@@ -1,7 +1,7 @@
 #include "rig/simulator.hpp"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "rig/stiff_solver.hpp"

@@ -42,7 +42,8 @@ TEST(BulkModulus, NoAirIsPureOilAndRisesWithPressure) {
 TEST(BulkModulus, MixtureLawAgreesAtHighPressureAndIsPure) {
   EXPECT_DOUBLE_EQ(bulk_modulus_mixture(1e6, 1.5e9, 0.0), 1.5e9);
   // at 20 MPa the air is nearly dissolved by compression: both laws near El
-  const double a = bulk_modulus_mixture(20e6, 1.5e9, 0.005), b = bulk_modulus_entrained_air(20e6, 1.5e9, 0.005);
+  const double a = bulk_modulus_mixture(20e6, 1.5e9, 0.005),
+               b = bulk_modulus_entrained_air(20e6, 1.5e9, 0.005);
   EXPECT_NEAR(a / b, 1.0, 0.05);
   // the air fraction at atmosphere is eps
   EXPECT_NEAR(air_fraction_at(0.0, 0.005), 0.005, 1e-12);

@@ -21,11 +21,11 @@ TEST(Protocol, MatrixIs18Loads30Temperatures5Flows) {
   const auto m = p.matrix();
   ASSERT_EQ(m.size(), 18u * 30u * 5u);
   EXPECT_NEAR(m.front().load_pa, 1.5e6, 1e-6);
-  EXPECT_NEAR(m[17].load_pa, 10e6, 1e-6);   // loads inner, 0.5 MPa steps
+  EXPECT_NEAR(m[17].load_pa, 10e6, 1e-6);  // loads inner, 0.5 MPa steps
   EXPECT_NEAR(m[18].flow_m3s, 5e-3 / 60, 1e-12);
   EXPECT_NEAR(m.front().temp_c, 24.0, 0);
   EXPECT_NEAR(m.back().temp_c, 53.0, 0);
-  EXPECT_TRUE(m[4 * 18].valve8_only);        // 2 L/min on valve 8 alone
+  EXPECT_TRUE(m[4 * 18].valve8_only);  // 2 L/min on valve 8 alone
   EXPECT_NEAR(m[4 * 18].flow_m3s, 2e-3 / 60, 1e-12);
   EXPECT_FALSE(m[3 * 18].valve8_only);
   for (size_t i = 0; i < m.size(); ++i) EXPECT_EQ(m[i].index, static_cast<int>(i));

@@ -64,7 +64,7 @@ double mu_ratio(const RigConfig& c, double temp, double p) {
 
 TEST(RigDynamics, SteadyExtensionSpeedAndForceBalance) {
   const RigConfig cfg = default_rig();
-  const double s0 = std::numbers::pi / 4 * 0.050 * 0.050;             // bore 50 mm
+  const double s0 = std::numbers::pi / 4 * 0.050 * 0.050;                    // bore 50 mm
   const double sa = std::numbers::pi / 4 * (0.050 * 0.050 - 0.028 * 0.028);  // rod 28 mm
   for (double load : {2.0e6, 5.0e6, 9.0e6}) {
     const auto tr = extend_stroke(cfg, load, 6 * kLmin, 40.0, 1e-3);
@@ -96,8 +96,9 @@ TEST(RigDynamics, SteadyExtensionSpeedAndForceBalance) {
     // its rated 15 L/min), rod-side pressure, Stribeck friction with viscous part following mu
     const double q25 = s0 * speed;  // load cylinder has the same bore
     const double p_load = load * (1.0 + 0.05 * q25 / (15 * kLmin));
-    const double fr = 300.0 + 60.0 * std::exp(-std::pow(speed / 0.010, 2)) +
-                      3e3 * speed * std::exp(cfg.oil.alpha * 0.5 * (pn + pr) - 0.025 * (temp - 40.0)) * 1.0075 / 1.0075;
+    const double fr =
+        300.0 + 60.0 * std::exp(-std::pow(speed / 0.010, 2)) +
+        3e3 * speed * std::exp(cfg.oil.alpha * 0.5 * (pn + pr) - 0.025 * (temp - 40.0)) * 1.0075 / 1.0075;
     const double pn_expect = (p_load * s0 + pr * sa + fr) / s0;
     EXPECT_NEAR(pn, pn_expect, 0.02 * pn_expect) << "load " << load << " pl " << pl;
     // the flow set by the operator's throttle opening is near its target
@@ -176,7 +177,8 @@ TEST(RigDynamics, VolumeBalanceOverAStroke) {
 TEST(RigDynamics, TighterToleranceChangesTrajectoryByLessThanTenMicrons) {
   const RigConfig cfg = default_rig();
   const auto a = extend_stroke(cfg, 6e6, 4 * kLmin, 30.0, 1e-2, cfg.solver_abs_tol, cfg.solver_rel_tol);
-  const auto b = extend_stroke(cfg, 6e6, 4 * kLmin, 30.0, 1e-2, cfg.solver_abs_tol / 10, cfg.solver_rel_tol / 10);
+  const auto b =
+      extend_stroke(cfg, 6e6, 4 * kLmin, 30.0, 1e-2, cfg.solver_abs_tol / 10, cfg.solver_rel_tol / 10);
   ASSERT_EQ(a.size(), b.size());
   double worst = 0;
   for (size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i].truth.x - b[i].truth.x));

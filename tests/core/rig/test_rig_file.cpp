@@ -20,6 +20,14 @@ std::string error_of(const json& j) {
   }
   return "";
 }
+std::string error_of_text(const std::string& t) {
+  try {
+    parse_rig_json(t);
+  } catch (const RigFileError& e) {
+    return e.what();
+  }
+  return "";
+}
 }  // namespace
 
 TEST(RigFile, ShippedPaperRigHoldsTheDefaults) {
@@ -78,4 +86,7 @@ TEST(RigFile, ErrorsNameTheField) {
     EXPECT_NE(std::string(e.what()).find("not valid JSON"), std::string::npos);
   }
   EXPECT_THROW(load_rig_file("/nonexistent/rig.json"), RigFileError);
+  // a number beyond double's range is refused as bad JSON (found by fuzzing)
+  EXPECT_NE(error_of_text("{\"format\": \"hydrocast-rig\", \"version\": 1e400}").find("not valid JSON"),
+            std::string::npos);
 }
