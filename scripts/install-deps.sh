@@ -14,7 +14,7 @@ PACKAGES=(
   libfann-dev libopenmpi-dev openmpi-bin libmodbus-dev
   # Qt 6
   qt6-base-dev qt6-base-dev-tools qt6-charts-dev qt6-serialport-dev qt6-serialbus-dev
-  qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools qt6-svg-dev libgl-dev
+  qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools qt6-svg-dev libgl-dev libqt6opengl6-dev
   # test peers and viewers
   socat mbpoll xvfb xauth poppler-utils imagemagick lintian
   fonts-dejavu-core fonts-noto-cjk

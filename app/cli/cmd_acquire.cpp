@@ -1,0 +1,145 @@
+// hydrocast-cli acquire: records from a DAQ device (or hydrocast-rig) on a
+// serial port into a campaign store, with stroke detection and link
+// statistics (docs/acquisition.md).
+#ifdef HC_HAVE_IO
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QTimer>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli.hpp"
+#include "data/campaign_store.hpp"
+#include "io/acquisition_session.hpp"
+#include "io/serial_line_transport.hpp"
+#include "rig/rig_config.hpp"
+
+namespace hydrocast::cli {
+namespace {
+
+int cmd_acquire(const std::vector<std::string>& args) {
+  Options o("acquire", "Records from a DAQ device on a serial port into a campaign file.");
+  o.value("port", "PATH", "serial port (COM3, /dev/ttyUSB0, or a hydrocast-rig link)", std::nullopt, true)
+      .value("wire", "line|modbus", "wire protocol", "line")
+      .value("baud", "N", "baud rate", "921600")
+      .value("rate", "HZ", "ask the device for this sample rate (0: keep its rate)", "0")
+      .value("seconds", "S", "stop after S seconds (0: until interrupted)", "0")
+      .value("campaign", "FILE", "campaign file: created, or appended to when it exists", std::nullopt, true)
+      .value("stroke-flow", "LMIN",
+             "drive strokes: speed-control valve 8 to LMIN L/min, then extend "
+             "cylinder 12 (0: do not drive the rig)",
+             "0")
+      .value("calibration", "FILE", "calibration (JSON, docs/acquisition.md) applied on input")
+      .flag("json", "print one JSON object with the figures");
+  if (!o.parse(args)) return 0;
+  if (o.str("wire") == "modbus")
+    throw UsageError("--wire modbus: Modbus RTU acquisition is not available in this build (docs/modbus.md)");
+  if (o.str("wire") != "line") throw UsageError("--wire must be line or modbus");
+
+  static int argc = 1;
+  static char name[] = "hydrocast-cli";
+  static char* argv[] = {name, nullptr};
+  QCoreApplication app(argc, argv);
+
+  io::SerialLineOptions so;
+  so.port = QString::fromStdString(o.str("port"));
+  so.baud = static_cast<qint32>(o.integer("baud"));
+  so.rate_hz = static_cast<uint32_t>(o.integer("rate"));
+  if (o.has("calibration")) {
+    std::ifstream f(o.str("calibration"));
+    if (!f) throw UsageError("cannot read " + o.str("calibration"));
+    so.calibration = io::Calibration::parse(std::string(std::istreambuf_iterator<char>(f), {}));
+  }
+  const std::filesystem::path path = o.str("campaign");
+  CampaignStore store =
+      std::filesystem::exists(path) ? CampaignStore::open(path) : CampaignStore::create(path);
+  if (!store.meta("source")) {
+    store.set_meta("source", "acquired");
+    store.set_sensors(so.calibration.annotate(rig::sensor_infos(rig::default_rig())));
+  }
+  store.set_meta("port", o.str("port"));
+  store.set_meta("calibration", so.calibration.to_json());
+  const int64_t before = store.sample_count();
+
+  io::SerialLineTransport link(so);
+  io::AcquisitionSession session(store, link);
+  io::LinkStats stats;
+  QString fatal;
+  QObject::connect(&link, &io::Source::statsUpdated, [&](const io::LinkStats& s) { stats = s; });
+  QObject::connect(&link, &io::Source::errorOccurred, [&](const QString& m) {
+    std::fprintf(stderr, "hydrocast-cli acquire: %s\n", m.toUtf8().constData());
+  });
+  QObject::connect(&link, &io::Source::stateChanged, [&](io::LinkState s, const QString& d) {
+    if (s == io::LinkState::failed) {
+      fatal = d;
+      QTimer::singleShot(0, &app, [&] { app.exit(1); });
+    }
+  });
+  const double flow = o.num("stroke-flow");
+  if (flow > 0) {
+    // once streaming: set the flow, and extend cylinder 12 half a second later
+    // (the stroke detector wants to see the piston at rest first)
+    QObject::connect(&link, &io::Source::stateChanged, [&link, flow](io::LinkState s, const QString&) {
+      if (s != io::LinkState::streaming) return;
+      link.send(daq::SetValve8{0, static_cast<int32_t>(std::lround(flow * 1000))});
+      QTimer::singleShot(500, &link, [&link] {
+        link.send(daq::SetDirectionalValve{0, 7, daq::ValvePosition::extend});
+      });
+    });
+  }
+  const double seconds = o.num("seconds");
+  if (seconds > 0) QTimer::singleShot(static_cast<int>(seconds * 1000), &app, [&] { app.exit(0); });
+  QElapsedTimer wall;
+  wall.start();
+  const std::clock_t cpu0 = std::clock();
+  link.start();
+  int rc = app.exec();
+  link.stop();
+  QCoreApplication::processEvents();  // the last batches and stats
+  QCoreApplication::sendPostedEvents();
+  session.finish();
+  const double wall_s = wall.nsecsElapsed() * 1e-9;
+  const double cpu_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  const int64_t stored = store.sample_count() - before;
+  if (!fatal.isEmpty()) return 1;
+  const auto& c = session.counts();
+  const auto received = static_cast<int64_t>(stats.frames);
+  if (o.on("json")) {
+    nlohmann::json j = {{"received", received},
+                        {"stored", stored},
+                        {"lost", received - stored},
+                        {"bad", stats.bad_checksum + stats.malformed},
+                        {"bad_checksum", stats.bad_checksum},
+                        {"malformed", stats.malformed},
+                        {"gaps", stats.gaps},
+                        {"missing", stats.missing},
+                        {"resyncs", stats.resyncs},
+                        {"reconnects", stats.reconnects},
+                        {"resets", stats.resets},
+                        {"strokes", c.strokes},
+                        {"complete", c.complete},
+                        {"aborted", c.aborted},
+                        {"latency_ms", stats.latency_ms},
+                        {"wall_s", wall_s},
+                        {"cpu_pct", 100.0 * cpu_s / std::max(wall_s, 1e-9)},
+                        {"campaign", path.string()}};
+    std::cout << j.dump() << std::endl;
+  } else {
+    std::printf("%lld frames received, %lld stored, %llu bad, %llu gaps, %llu reconnects -> %s\n",
+                static_cast<long long>(received), static_cast<long long>(stored),
+                static_cast<unsigned long long>(stats.bad_checksum + stats.malformed),
+                static_cast<unsigned long long>(stats.gaps),
+                static_cast<unsigned long long>(stats.reconnects), path.string().c_str());
+  }
+  return rc;
+}
+
+const Register reg("acquire", "record from a DAQ device on a serial port into a campaign file", cmd_acquire);
+
+}  // namespace
+}  // namespace hydrocast::cli
+#endif

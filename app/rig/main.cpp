@@ -1,0 +1,233 @@
+// hydrocast-rig: HydroCast's digital twin as a DAQ device on a serial link
+// (docs/acquisition.md). Creates a pseudo-terminal with a symlink at --link
+// (or opens --device), runs the rig model in real time at --rate, streams
+// protocol v1 frames, obeys commands, and injects the faults asked for.
+#include <signal.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "link.hpp"
+#include "rig_device.hpp"
+
+namespace {
+
+volatile sig_atomic_t g_stop = 0;
+void on_signal(int) { g_stop = 1; }
+
+const char* kUsage =
+    "usage: hydrocast-rig (--link PATH | --device PATH) [options]\n"
+    "  --link PATH            create a pseudo-terminal, symlink to it at PATH\n"
+    "  --device PATH          open an existing serial device or pty end instead\n"
+    "  --rate HZ              sample rate (default 1000)\n"
+    "  --wire line            wire protocol (line protocol v1; the only one this build serves)\n"
+    "  --log FILE             one line per frame written and per fault\n"
+    "  --rig FILE             rig file (JSON); default: the paper's rig\n"
+    "  --seed N               sensor noise seed (default 1)\n"
+    "  --epoch N              epoch at start (default 1)\n"
+    "  --seconds S            exit after S seconds (default: run until SIGINT/SIGTERM)\n"
+    "  --drop PCT             drop PCT %% of data frames\n"
+    "  --corrupt PCT          corrupt PCT %% of data frames (bad checksum)\n"
+    "  --garbage-every S      a burst of random bytes every S seconds\n"
+    "  --disconnect-after S   the link goes away S seconds after start\n"
+    "  --reconnect-after S    ... and comes back at the same PATH S seconds later\n"
+    "  --reset-after S        device reset (new epoch, sequence restarts) after S seconds\n"
+    "  --stall S              the device freezes for S seconds (at --stall-at, default 2)\n"
+    "  --stall-at S           when the stall begins\n"
+    "  --wrong-baud           bytes as a receiver at a mismatched baud rate sees them\n";
+
+double now_s() {
+  using clock = std::chrono::steady_clock;
+  static const clock::time_point t0 = clock::now();
+  return std::chrono::duration<double>(clock::now() - t0).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace hydrocast;
+  std::map<std::string, std::string> opt;
+  const std::vector<std::string> flags = {"--wrong-baud", "--help"};
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "-h") a = "--help";
+    if (std::find(flags.begin(), flags.end(), a) != flags.end()) {
+      opt[a] = "1";
+      continue;
+    }
+    const auto eq = a.find('=');
+    if (a.rfind("--", 0) == 0 && eq != std::string::npos) {
+      opt[a.substr(0, eq)] = a.substr(eq + 1);
+    } else if (a.rfind("--", 0) == 0 && i + 1 < argc) {
+      opt[a] = argv[++i];
+    } else {
+      std::fprintf(stderr, "hydrocast-rig: unexpected argument '%s'\n%s", a.c_str(), kUsage);
+      return 2;
+    }
+  }
+  if (opt.count("--help")) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  static const std::vector<std::string> known = {"--link",
+                                                 "--device",
+                                                 "--rate",
+                                                 "--wire",
+                                                 "--log",
+                                                 "--rig",
+                                                 "--seed",
+                                                 "--epoch",
+                                                 "--seconds",
+                                                 "--drop",
+                                                 "--corrupt",
+                                                 "--garbage-every",
+                                                 "--disconnect-after",
+                                                 "--reconnect-after",
+                                                 "--reset-after",
+                                                 "--stall",
+                                                 "--stall-at",
+                                                 "--wrong-baud"};
+  for (const auto& [k, v] : opt) {
+    if (std::find(known.begin(), known.end(), k) == known.end()) {
+      std::fprintf(stderr, "hydrocast-rig: unknown option %s\n%s", k.c_str(), kUsage);
+      return 2;
+    }
+  }
+  const auto num = [&](const char* k, double def) {
+    const auto it = opt.find(k);
+    if (it == opt.end()) return def;
+    char* end = nullptr;
+    const double v = std::strtod(it->second.c_str(), &end);
+    if (end == it->second.c_str() || *end != '\0' || v < 0) {
+      std::fprintf(stderr, "hydrocast-rig: %s needs a non-negative number, not '%s'\n", k,
+                   it->second.c_str());
+      std::exit(2);
+    }
+    return v;
+  };
+  if (opt.count("--link") == opt.count("--device")) {
+    std::fprintf(stderr, "hydrocast-rig: give exactly one of --link PATH and --device PATH\n%s", kUsage);
+    return 2;
+  }
+  const std::string wire = opt.count("--wire") ? opt["--wire"] : "line";
+  if (wire != "line") {
+    std::fprintf(stderr, "hydrocast-rig: --wire %s is not served by this build (only 'line')\n",
+                 wire.c_str());
+    return 2;
+  }
+  const auto rate = static_cast<uint32_t>(num("--rate", 1000));
+  if (rate < 1 || rate > 20000) {
+    std::fprintf(stderr, "hydrocast-rig: --rate must be 1..20000 Hz\n");
+    return 2;
+  }
+  rigdev::Faults faults;
+  faults.drop_pct = num("--drop", 0);
+  faults.corrupt_pct = num("--corrupt", 0);
+  faults.garbage_every_s = num("--garbage-every", 0);
+  faults.wrong_baud = opt.count("--wrong-baud") > 0;
+  const double seconds = num("--seconds", 0);
+  const double disconnect_at = num("--disconnect-after", 0);
+  const double reconnect_after = num("--reconnect-after", -1);
+  const double reset_at = num("--reset-after", 0);
+  const double stall_s = num("--stall", 0);
+  const double stall_at = num("--stall-at", 2.0);
+
+  std::FILE* log = nullptr;
+  if (opt.count("--log")) {
+    log = std::fopen(opt["--log"].c_str(), "w");
+    if (!log) {
+      std::fprintf(stderr, "hydrocast-rig: cannot write %s: %s\n", opt["--log"].c_str(),
+                   std::strerror(errno));
+      return 1;
+    }
+  }
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  signal(SIGPIPE, SIG_IGN);
+
+  try {
+    const rig::RigConfig cfg = opt.count("--rig") ? rig::load_rig_file(opt["--rig"]) : rig::default_rig();
+    const bool is_pty = opt.count("--link") > 0;
+    const std::string path = is_pty ? opt["--link"] : opt["--device"];
+    const auto open_link = [&] {
+      return is_pty ? rigdev::Link::create_pty(path) : rigdev::Link::open_device(path);
+    };
+    rigdev::Link link = open_link();
+    std::fprintf(stderr, "hydrocast-rig: %s -> %s, %u Hz\n", path.c_str(), link.name().c_str(), rate);
+    rigdev::RigDevice dev(cfg, static_cast<uint64_t>(num("--seed", 1)),
+                          static_cast<uint32_t>(num("--epoch", 1)), rate, faults, log);
+    const double t0 = now_s();
+    bool disconnected = false, disconnect_done = false, reset_done = false, stall_done = false;
+    double reconnect_at = -1;
+    double next_flush = 0;
+    char buf[4096];
+    while (!g_stop) {
+      const double t = now_s() - t0;
+      if (seconds > 0 && t >= seconds) break;
+      // ---- scheduled faults
+      if (disconnect_at > 0 && !disconnect_done && t >= disconnect_at) {
+        disconnect_done = true;
+        disconnected = true;
+        dev.log_event("disconnect");
+        dev.discard_pending();
+        link.close();
+        if (reconnect_after >= 0) reconnect_at = t + reconnect_after;
+      }
+      if (disconnected && reconnect_at >= 0 && t >= reconnect_at) {
+        link = open_link();
+        disconnected = false;
+        reconnect_at = -1;
+        dev.log_event("reconnect");
+        std::fprintf(stderr, "hydrocast-rig: link back at %s -> %s\n", path.c_str(), link.name().c_str());
+      }
+      if (reset_at > 0 && !reset_done && t >= reset_at) {
+        reset_done = true;
+        dev.reset("reset button");
+      }
+      if (stall_s > 0 && !stall_done && t >= stall_at) {
+        stall_done = true;
+        dev.log_event("stall");
+        const double until = now_s() + stall_s;
+        while (!g_stop && now_s() < until) ::usleep(10000);
+      }
+      // ---- link I/O and the model
+      const bool present = !disconnected && link.peer_present();
+      const std::size_t n = link.read(buf, sizeof buf, 500);
+      if (n > 0) dev.receive(buf, n, now_s() - t0);
+      dev.advance(now_s() - t0, present);
+      if (present) {
+        while (dev.pending_size() > 0) {
+          const std::size_t w = link.write(dev.pending_data(), dev.pending_size());
+          if (w == 0) break;
+          dev.consumed(w);
+        }
+      } else if (!disconnected) {
+        // nobody on the pty: what is queued cannot reach a host that is not there
+        dev.discard_pending();
+      }
+      if (log && t >= next_flush) {
+        std::fflush(log);
+        next_flush = t + 0.1;
+      }
+    }
+    std::fprintf(stderr, "hydrocast-rig: %llu frames written\n",
+                 static_cast<unsigned long long>(dev.frames_logged()));
+    link.close();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hydrocast-rig: %s\n", e.what());
+    if (log) std::fclose(log);
+    return 1;
+  }
+  if (log) std::fclose(log);
+  return 0;
+}

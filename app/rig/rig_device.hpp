@@ -1,0 +1,119 @@
+// The simulated DAQ device behind hydrocast-rig: the digital twin stepped in
+// real time, its samples encoded as protocol v1 data frames, the host's
+// commands executed (docs/daq-protocol.md), the heartbeat watchdog and the
+// safe state, and the fault injections of docs/acquisition.md. I/O-free: the
+// caller feeds received bytes and the monotonic time, and writes out().
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <deque>
+#include <optional>
+#include <random>
+#include <string>
+
+#include "baud_mismatch.hpp"
+#include "daq/frame.hpp"
+#include "daq/framer.hpp"
+#include "rig/rig_config.hpp"
+#include "rig/simulated_rig.hpp"
+
+namespace hydrocast::rigdev {
+
+struct Faults {
+  double drop_pct = 0.0;         ///< data frames not sent (their seq is skipped)
+  double corrupt_pct = 0.0;      ///< data frames sent with one byte changed (bad checksum)
+  double garbage_every_s = 0.0;  ///< a burst of random bytes between frames every S seconds
+  bool wrong_baud = false;       ///< every byte as a receiver at a mismatched baud rate sees it
+};
+
+/// One line of the device log (--log): what was written to the link and when.
+enum class Mark : uint8_t { frame, corrupt, garbled, other };
+
+class RigDevice {
+ public:
+  RigDevice(const rig::RigConfig& cfg, uint64_t seed, uint32_t epoch, uint32_t rate_hz, Faults faults,
+            std::FILE* log);
+
+  /// Runs the model up to monotonic time now_s, producing the due frames.
+  /// `can_send` false: the link is down or nobody listens; data frames are
+  /// not produced for it (their seq numbers are skipped).
+  void advance(double now_s, bool can_send);
+  /// Bytes from the host.
+  void receive(const char* data, std::size_t size, double now_s);
+  /// Restarts the device: new epoch, seq and device time from 0, streaming off,
+  /// actuators centred, watchdog off. Logs `event reset`.
+  void reset(const std::string& cause);
+  /// Logs `event KIND DEVICE_TIME`.
+  void log_event(const char* kind);
+
+  /// Bytes waiting for the link.
+  const char* pending_data() const { return out_.data() + sent_; }
+  std::size_t pending_size() const { return out_.size() - sent_; }
+  /// The link accepted n bytes of pending_data(): logs the frames completed.
+  void consumed(std::size_t n);
+  /// Drops what was not written yet (the link went away).
+  void discard_pending();
+
+  double device_time_s() const;
+  bool streaming() const { return streaming_; }
+  bool safe() const { return safe_; }
+  uint32_t epoch() const { return epoch_; }
+  uint64_t frames_logged() const { return frames_logged_; }
+
+ private:
+  void emit(const daq::Frame& f, Mark m = Mark::other, uint32_t seq = 0, uint64_t t_us = 0);
+  void emit_line(const std::string& line, Mark m, uint32_t seq, uint64_t t_us);
+  void handle(const daq::Frame& f, double now_s);
+  void ack(uint32_t id, daq::AckCode c, const std::string& msg = {});
+  void send_status();
+  void send_hello();
+  void send_event(daq::EventKind k, const std::string& detail);
+  void enter_safe(const std::string& cause);
+  void apply_inputs();
+  uint64_t t_us() const;
+
+  rig::RigConfig cfg_;
+  rig::SimulatedRig rig_;
+  std::mt19937_64 rng_;
+  Faults faults_;
+  std::FILE* log_;
+  std::optional<BaudMismatch> tx_garble_, rx_garble_;
+
+  uint32_t epoch_;
+  uint32_t rate_hz_;
+  uint32_t seq_ = 0;
+  uint64_t samples_in_epoch_ = 0;  // samples taken since the epoch began
+  double epoch_t0_ = 0.0;          // rig time at the epoch's start
+  double anchor_s_ = -1.0;         // monotonic time of sample `anchor_k_`
+  uint64_t anchor_k_ = 0;
+  double next_status_s_ = 0.0;
+  double next_garbage_s_ = 0.0;
+
+  bool streaming_ = false;
+  bool safe_ = false;
+  daq::WatchdogState wd_ = daq::WatchdogState::off;
+  double last_cmd_s_ = 0.0;
+  uint32_t rx_dropped_ = 0;
+  uint64_t overrun_ = 0;  // samples that could not be sent, not reported yet
+
+  // operator settings in wire units
+  daq::ValvePosition v7_ = daq::ValvePosition::centre, v17_ = daq::ValvePosition::centre;
+  int32_t rv25_kpa_ = 0, th9_ml_ = 0, sc8_ml_ = 0, heat_sp_cdeg_ = 2400;
+  bool heater_ = false;
+
+  daq::LineFramer framer_;
+  std::string out_;
+  std::size_t sent_ = 0;
+  struct Pending {
+    std::size_t end;
+    Mark mark;
+    uint32_t epoch, seq;
+    uint64_t t_us;
+  };
+  std::deque<Pending> marks_;
+  uint64_t frames_logged_ = 0;
+  std::string scratch_;
+};
+
+}  // namespace hydrocast::rigdev

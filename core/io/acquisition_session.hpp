@@ -1,0 +1,63 @@
+// The acquisition session: takes a Source's batches, detects strokes on the
+// measured displacement, and writes samples, strokes and events to the
+// campaign store in batches (one transaction every `commit_ms`, WAL mode),
+// keeping each sample's epoch and sequence number. A stroke cut by a lost
+// link, or still open when the session ends, is marked aborted.
+#pragma once
+
+#include <QObject>
+#include <QTimer>
+#include <optional>
+#include <vector>
+
+#include "data/campaign_store.hpp"
+#include "io/source.hpp"
+#include "io/stroke_detector.hpp"
+
+namespace hydrocast::io {
+
+struct SessionCounts {
+  uint64_t received = 0;  ///< samples taken from the source
+  uint64_t stored = 0;    ///< of those, committed to the store
+  uint64_t strokes = 0, complete = 0, aborted = 0;
+  uint64_t commits = 0;
+};
+
+class AcquisitionSession : public QObject {
+  Q_OBJECT
+ public:
+  /// The store must outlive the session and be used from this thread only.
+  AcquisitionSession(CampaignStore& store, Source& source, int commit_ms = 200, QObject* parent = nullptr);
+  ~AcquisitionSession() override;
+  /// Commits what is pending; an open stroke is finished as aborted with `reason`.
+  void finish(const std::string& reason = "acquisition stopped");
+  const SessionCounts& counts() const { return counts_; }
+  /// Writes what is pending now (also done by the timer).
+  void commit();
+
+ private:
+  void on_samples(const SampleBatch& b);
+  void on_state(LinkState s, const QString& detail);
+  void on_event(const Event& e);
+
+  CampaignStore& store_;
+  QTimer timer_;
+  StrokeDetector detector_;
+  struct Run {
+    std::optional<int64_t> stroke;
+    std::vector<Sample> samples;
+  };
+  std::vector<Run> runs_;  // written at the next commit, in order
+  std::vector<Event> events_;
+  std::optional<int64_t> open_stroke_;
+  struct Finish {
+    int64_t id;
+    StrokeStatus status;
+    std::string reason;
+  };
+  std::vector<Finish> finishes_;
+  SessionCounts counts_;
+  bool finished_ = false;
+};
+
+}  // namespace hydrocast::io

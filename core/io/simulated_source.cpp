@@ -1,0 +1,136 @@
+#include "io/simulated_source.hpp"
+
+#include <QElapsedTimer>
+#include <QTimer>
+#include <algorithm>
+#include <cmath>
+
+#include "rig/campaign_runner.hpp"
+#include "rig/simulated_rig.hpp"
+
+namespace hydrocast::io {
+
+class SimulatedWorker : public QObject {
+  Q_OBJECT
+ public:
+  explicit SimulatedWorker(SimulatedOptions opt)
+      : opt_(std::move(opt)), rig_(opt_.rig, opt_.seed, 24.0, 1.5e6) {
+    u_ = rig_.inputs();
+    u_.heater_on = false;
+    rig_.command(u_);
+  }
+
+ signals:
+  void samplesReady(const hydrocast::io::SampleBatch& batch);
+
+ public slots:
+  void begin() {
+    clock_.start();
+    timer_ = new QTimer(this);
+    timer_->setTimerType(Qt::PreciseTimer);
+    connect(timer_, &QTimer::timeout, this, &SimulatedWorker::tick);
+    timer_->start(opt_.real_time ? opt_.tick_ms : 0);
+  }
+  void end() {
+    if (timer_) timer_->stop();
+  }
+
+ public:
+  void command(const daq::Frame& f) {
+    using namespace daq;
+    const auto sign = [](ValvePosition p) {
+      return p == ValvePosition::extend ? 1 : p == ValvePosition::retract ? -1 : 0;
+    };
+    if (std::holds_alternative<StartStreaming>(f)) streaming_ = true;
+    if (std::holds_alternative<StopStreaming>(f)) streaming_ = false;
+    if (const auto* r = std::get_if<SetRate>(&f); r && r->rate_hz > 0) {
+      opt_.rate_hz = r->rate_hz;
+      anchor_k_ = k_;
+      anchor_ns_ = clock_.nsecsElapsed();
+    }
+    if (std::holds_alternative<EmergencyStop>(f)) {
+      safe_ = true;
+      u_.valve7 = u_.valve17 = 0;
+      u_.heater_on = false;
+    }
+    if (std::holds_alternative<ClearSafeState>(f)) safe_ = false;
+    if (!safe_) {
+      if (const auto* v = std::get_if<SetDirectionalValve>(&f))
+        (v->valve == 7 ? u_.valve7 : u_.valve17) = sign(v->position);
+      if (const auto* v = std::get_if<SetRelief25>(&f)) u_.relief25_set = v->kpa * 1000.0;
+      if (const auto* v = std::get_if<SetThrottle9>(&f)) {
+        const double q = v->ml_min * 1e-3 / 60000.0;
+        u_.throttle9_area = q > 0 ? rig::throttle_area_for(opt_.rig, std::max(u_.relief25_set, 1e5), q) : 0.0;
+      }
+      if (const auto* v = std::get_if<SetValve8>(&f)) u_.valve8_flow = v->ml_min * 1e-3 / 60000.0;
+      if (const auto* v = std::get_if<SetHeater>(&f)) u_.heater_on = v->on;
+      if (const auto* v = std::get_if<SetHeaterSetpoint>(&f)) u_.heater_set = v->cdeg / 100.0;
+    }
+    rig_.command(u_);
+  }
+
+ private:
+  void tick() {
+    const double dt = 1.0 / opt_.rate_hz;
+    uint64_t due = k_ + static_cast<uint64_t>(opt_.rate_hz) * static_cast<uint64_t>(opt_.tick_ms) / 1000;
+    if (opt_.real_time)
+      due = anchor_k_ + static_cast<uint64_t>(static_cast<double>(clock_.nsecsElapsed() - anchor_ns_) * 1e-9 *
+                                              opt_.rate_hz);
+    SampleBatch b;
+    while (k_ < due) {
+      Sample s = rig_.next_sample(dt);
+      ++k_;
+      if (!streaming_) continue;
+      s.epoch = opt_.epoch;
+      s.seq = seq_++;
+      b.samples.push_back(s);
+    }
+    if (!b.samples.empty()) emit samplesReady(b);
+  }
+
+  SimulatedOptions opt_;
+  rig::SimulatedRig rig_;
+  rig::RigInputs u_;
+  QTimer* timer_ = nullptr;
+  QElapsedTimer clock_;
+  uint64_t k_ = 0, anchor_k_ = 0;
+  qint64 anchor_ns_ = 0;
+  uint32_t seq_ = 0;
+  bool streaming_ = false, safe_ = false;
+};
+
+SimulatedSource::SimulatedSource(SimulatedOptions opt, QObject* parent)
+    : Source(parent), opt_(std::move(opt)) {}
+SimulatedSource::~SimulatedSource() { stop(); }
+
+void SimulatedSource::start() {
+  if (worker_) return;
+  worker_ = new SimulatedWorker(opt_);
+  worker_->moveToThread(&thread_);
+  connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
+  connect(worker_, &SimulatedWorker::samplesReady, this, &Source::samplesReady);
+  thread_.start();
+  QMetaObject::invokeMethod(worker_, "begin", Qt::QueuedConnection);
+  state_ = LinkState::streaming;
+  emit stateChanged(LinkState::streaming, "simulated rig");
+}
+
+void SimulatedSource::stop() {
+  if (!worker_) return;
+  QMetaObject::invokeMethod(worker_, "end", Qt::BlockingQueuedConnection);
+  thread_.quit();
+  thread_.wait();
+  worker_ = nullptr;
+  state_ = LinkState::closed;
+  emit stateChanged(LinkState::closed, {});
+}
+
+void SimulatedSource::send(const daq::Frame& command) {
+  if (!worker_) return;
+  QMetaObject::invokeMethod(
+      worker_, [w = worker_, command] { w->command(command); }, Qt::QueuedConnection);
+}
+
+}  // namespace hydrocast::io
+
+#include "simulated_source.moc"

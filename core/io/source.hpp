@@ -1,0 +1,79 @@
+// The one interface every sample source of HydroCast implements: the serial
+// line protocol, the in-process simulated rig, a campaign replay, and a mock
+// for tests. A source delivers samples in batches at tick rate (never a
+// signal per frame), its link state, link statistics and device events.
+// Signals of one source arrive in the order they were emitted, so a
+// receiver sees a link loss between the last samples before it and the
+// first after it.
+#pragma once
+
+#include <QMetaType>
+#include <QObject>
+#include <QString>
+#include <cstdint>
+#include <vector>
+
+#include "daq/frame.hpp"
+#include "data/sample.hpp"
+
+namespace hydrocast::io {
+
+struct SampleBatch {
+  std::vector<Sample> samples;
+};
+
+enum class LinkState {
+  closed,       ///< not started, or stopped
+  connecting,   ///< opening the port / waiting for the device to come back
+  identifying,  ///< open, waiting for the device's first valid frame
+  streaming,    ///< frames arrive
+  lost,         ///< the link went away; reconnecting
+  failed,       ///< gave up: not a HydroCast device, wrong baud rate, no such port
+};
+const char* to_string(LinkState s);
+
+/// Counters of one link since start() (docs/acquisition.md, "Link statistics").
+struct LinkStats {
+  uint64_t bytes = 0;
+  uint64_t frames = 0;        ///< valid data frames taken (duplicates and stale frames excluded)
+  uint64_t bad_checksum = 0;  ///< lines with a CRC mismatch
+  uint64_t malformed = 0;     ///< lines that did not parse, over-long lines, cut lines
+  uint64_t gaps = 0;          ///< sequence gaps seen
+  uint64_t missing = 0;       ///< frames known lost in those gaps
+  uint64_t duplicates = 0;
+  uint64_t resyncs = 0;
+  uint64_t reconnects = 0;    ///< times the link came back after a loss
+  uint64_t resets = 0;        ///< device resets (new epochs)
+  double frames_per_s = 0.0;  ///< over the last statistics period
+  double latency_ms = 0.0;    ///< mean arrival delay over the last period, relative to the smallest seen
+};
+
+/// A sample source. Commands use the protocol's command frames (their id is
+/// assigned by the source), so an operator screen can drive any source alike.
+class Source : public QObject {
+  Q_OBJECT
+ public:
+  using QObject::QObject;
+  ~Source() override = default;
+  virtual void start() = 0;
+  virtual void stop() = 0;
+  /// Sends an operator command (START, V7, RV25, ...); the id field is ignored.
+  virtual void send(const daq::Frame& command) = 0;
+  virtual LinkState state() const = 0;
+
+ signals:
+  void samplesReady(const hydrocast::io::SampleBatch& batch);
+  void stateChanged(hydrocast::io::LinkState state, const QString& detail);
+  void statsUpdated(const hydrocast::io::LinkStats& stats);
+  /// Device or link events for the campaign log (kind: link, alarm, info, ...).
+  void eventOccurred(const hydrocast::Event& event);
+  /// A user-facing error: one per disconnect, one when giving up.
+  void errorOccurred(const QString& message);
+};
+
+}  // namespace hydrocast::io
+
+Q_DECLARE_METATYPE(hydrocast::io::SampleBatch)
+Q_DECLARE_METATYPE(hydrocast::io::LinkState)
+Q_DECLARE_METATYPE(hydrocast::io::LinkStats)
+Q_DECLARE_METATYPE(hydrocast::Event)

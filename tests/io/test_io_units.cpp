@@ -1,0 +1,139 @@
+// core/io without a link: stroke detection, calibration, and the acquisition
+// session driven by a MockTransport into a real campaign store.
+#include <gtest/gtest.h>
+
+#include <QCoreApplication>
+#include <filesystem>
+
+#include "data/campaign_store.hpp"
+#include "io/acquisition_session.hpp"
+#include "io/calibration.hpp"
+#include "io/mock_transport.hpp"
+#include "io/stroke_detector.hpp"
+
+using namespace hydrocast;
+using namespace hydrocast::io;
+
+namespace {
+
+// rest 1 s, extend at 10 mm/s for 2 s, rest 1 s; 1 kHz
+std::vector<Sample> stroke_profile(uint32_t epoch, uint32_t seq0, double t0) {
+  std::vector<Sample> v;
+  for (int i = 0; i < 4000; ++i) {
+    Sample s;
+    s.t = t0 + i * 1e-3;
+    s.epoch = epoch;
+    s.seq = seq0 + static_cast<uint32_t>(i);
+    const double tt = i * 1e-3;
+    s.measured.x = tt < 1.0 ? 0.0 : tt < 3.0 ? (tt - 1.0) * 0.010 : 0.020;
+    s.measured.pn = 1e6;
+    v.push_back(s);
+  }
+  return v;
+}
+
+std::string fresh(const std::string& name) {
+  const auto p = std::filesystem::temp_directory_path() / (name + std::to_string(::getpid()) + ".hcdb");
+  std::filesystem::remove(p);
+  return p.string();
+}
+
+}  // namespace
+
+TEST(StrokeDetector, FindsStartAndStopOfAnExtension) {
+  StrokeDetector d;
+  int started = -1, finished = -1;
+  const auto v = stroke_profile(1, 0, 0.0);
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const auto step = d.feed(v[i]);
+    if (step == StrokeDetector::Step::started) started = static_cast<int>(i);
+    if (step == StrokeDetector::Step::finished) finished = static_cast<int>(i);
+  }
+  // 0.2 mm at 10 mm/s: 20 ms after the start of motion at 1.000 s
+  EXPECT_NEAR(started, 1021, 3);
+  // stop at 3.000 s, plus 0.2 s slow, plus the 50 ms speed window
+  EXPECT_NEAR(finished, 3200, 60);
+}
+
+TEST(StrokeDetector, NeedsStillnessBeforeAStroke) {
+  StrokeDetector d;
+  int starts = 0;
+  // moving from the first sample (a link came back mid-stroke)
+  for (int i = 0; i < 1000; ++i) {
+    Sample s;
+    s.t = i * 1e-3;
+    s.measured.x = 0.1 + i * 1e-5;
+    starts += d.feed(s) == StrokeDetector::Step::started;
+  }
+  EXPECT_EQ(starts, 0);
+}
+
+TEST(Calibration, ZeroSpanTareAnd4to20mA) {
+  Calibration c;
+  c.channel[0] = {1000.0, 2.0};
+  Sample s;
+  s.measured.pn = 3000.0;
+  s.measured.pr = 5.0;
+  c.apply(s);
+  EXPECT_DOUBLE_EQ(s.measured.pn, 4000.0);
+  EXPECT_DOUBLE_EQ(s.measured.pr, 5.0);
+  Reading rest;
+  rest.pn = 1500.0;
+  rest.pr = 7.0;
+  c.tare(rest);
+  Sample r;
+  r.measured = rest;
+  c.apply(r);
+  EXPECT_DOUBLE_EQ(r.measured.pn, 0.0);
+  EXPECT_DOUBLE_EQ(r.measured.pr, 0.0);
+  const auto ma = ChannelCalibration::from_4_20mA(0.0, 25e6);
+  EXPECT_NEAR((4.0 - ma.zero) * ma.span, 0.0, 1e-6);
+  EXPECT_NEAR((20.0 - ma.zero) * ma.span, 25e6, 1e-6);
+  EXPECT_NEAR((12.0 - ma.zero) * ma.span, 12.5e6, 1e-6);
+  const Calibration back = Calibration::parse(c.to_json());
+  EXPECT_EQ(back.channel[0], c.channel[0]);
+  EXPECT_DOUBLE_EQ(back.pn_tare, c.pn_tare);
+  EXPECT_THROW(Calibration::parse("{}"), std::invalid_argument);
+}
+
+TEST(AcquisitionSession, StoresEverySampleAndMarksALinkLossAborted) {
+  int argc = 1;
+  char n[] = "t";
+  char* argv[] = {n, nullptr};
+  QCoreApplication app(argc, argv);
+  const std::string path = fresh("session");
+  {
+    CampaignStore store = CampaignStore::create(path);
+    MockTransport mock;
+    AcquisitionSession session(store, mock, 100000);
+    mock.start();
+    const auto a = stroke_profile(1, 0, 0.0);
+    mock.push(a);  // one complete stroke
+    auto b = stroke_profile(1, 4000, 4.0);
+    b.resize(2000);  // cut mid-stroke
+    mock.push(b);
+    mock.set_state(LinkState::lost, "test pull");
+    auto c = stroke_profile(1, 7000, 7.0);  // after the reconnect: a full stroke again
+    mock.set_state(LinkState::streaming, "back");
+    mock.push(c);
+    session.finish();
+    EXPECT_EQ(session.counts().received, 10000u);
+    EXPECT_EQ(session.counts().stored, 10000u);
+  }
+  const CampaignStore store = CampaignStore::open(path);
+  EXPECT_EQ(store.sample_count(), 10000);
+  const auto strokes = store.strokes(true);
+  ASSERT_EQ(strokes.size(), 3u);
+  EXPECT_EQ(strokes[0].status, StrokeStatus::complete);
+  EXPECT_EQ(strokes[1].status, StrokeStatus::aborted);
+  EXPECT_NE(strokes[1].reason.find("link lost"), std::string::npos);
+  EXPECT_EQ(strokes[2].status, StrokeStatus::complete);
+  // the cut stroke holds samples only from before the loss
+  for (const auto& s : strokes[1].samples) EXPECT_LT(s.seq, 6000u);
+  std::set<uint32_t> seqs;
+  for (const auto& s : store.unassigned_samples()) seqs.insert(s.seq);
+  for (const auto& st : strokes)
+    for (const auto& s : st.samples) seqs.insert(s.seq);
+  EXPECT_EQ(seqs.size(), 10000u);
+  std::filesystem::remove(path);
+}

@@ -1,0 +1,206 @@
+// The main window offscreen: start time, the wizard walked to a stored run
+// on the simulated rig, the emergency-stop key reaching the rig, the event
+// log filter, and screenshots of the window, the live view, each wizard page
+// and the event log, with a check that every plot holds drawn series.
+#include <QApplication>
+#include <QCheckBox>
+#include <QElapsedTimer>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSplitter>
+#include <QTabWidget>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "plot/plot_panel.hpp"
+#include "presenters/experiment_run.hpp"
+#include "rig/rig_model.hpp"
+#include "sources/sim_rig_source.hpp"
+#include "test_support.hpp"
+#include "widgets/experiment_wizard.hpp"
+#include "widgets/live_view.hpp"
+#include "widgets/main_window.hpp"
+
+using namespace hydrocast;
+using namespace hydrocast::ui;
+
+namespace {
+
+void save(QWidget* w, const QString& name) {
+  const QString path = test::screenshot_dir() + "/" + name + ".png";
+  QVERIFY2(w->grab().save(path), qPrintable(path));
+}
+
+// pixels within a small distance of a colour
+int colour_pixels(const QImage& img, const QColor& c) {
+  int n = 0;
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) {
+      const QColor p = img.pixelColor(x, y);
+      if (std::abs(p.red() - c.red()) < 30 && std::abs(p.green() - c.green()) < 30 &&
+          std::abs(p.blue() - c.blue()) < 30)
+        ++n;
+    }
+  return n;
+}
+
+}  // namespace
+
+class TestMainWindow : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() {
+    test::init_test_app();
+    QSettings().clear();
+    SourceSettings s;
+    s.sim_speed = 20.0;
+    AppSettings().setSource(s);
+  }
+
+  void appearsQuickly() {
+    QElapsedTimer t;
+    t.start();
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    const qint64 ms = t.elapsed();
+    qInfo("main window shown in %lld ms", static_cast<long long>(ms));
+    QVERIFY2(ms < 1000, qPrintable(QString::number(ms)));
+  }
+
+  void wizardRunsCampaignAndScreenshots() {
+    QTemporaryDir dir;
+    MainWindow w;
+    w.resize(1400, 900);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.newCampaign(dir.filePath("campaign.hcdb")));
+    ExperimentWizard* wiz = w.openWizard(false);
+    QVERIFY(wiz);
+    QVERIFY(QTest::qWaitForWindowExposed(wiz));
+    for (int step = 1; step <= 3; ++step) {
+      QCOMPARE(wiz->currentId(), step - 1);
+      QVERIFY(!wiz->button(QWizard::NextButton)->isEnabled() || step == 0);
+      for (QCheckBox* b : wiz->checklist(step)->boxes()) b->setChecked(true);
+      QVERIFY(wiz->button(QWizard::NextButton)->isEnabled());
+      save(wiz, QString("wizard-%1-step%2").arg(step).arg(step));
+      wiz->next();
+    }
+    QCOMPARE(wiz->currentId(), int(ExperimentWizard::kMatrix));
+    save(wiz, "wizard-4-matrix-defaults");
+    wiz->matrixPage()->loadsEdit()->setText("2:1:4");
+    wiz->matrixPage()->flowsEdit()->setText("6");
+    wiz->matrixPage()->tempsEdit()->setText("24");
+    QVERIFY(wiz->matrixPage()->countLabel()->text().startsWith("3 conditions"));
+    save(wiz, "wizard-4-matrix-reduced");
+    wiz->next();
+    QCOMPARE(wiz->currentId(), int(ExperimentWizard::kRun));
+    QVERIFY(wiz->run());
+    QTRY_VERIFY_WITH_TIMEOUT(wiz->run()->phase() == ExperimentRun::Phase::extend, 60000);
+    QTest::qWait(1500);
+    save(wiz, "wizard-5-run-recording");
+    save(&w, "main-window-running");
+    save(w.liveView(), "live-view");
+    // every plot area holds its series' colours
+    const Channel in_panel[4] = {Channel::pn, Channel::qs, Channel::temp, Channel::x};
+    for (int i = 0; i < 4; ++i) {
+      PlotPanel* p = w.liveView()->panels()[static_cast<size_t>(i)];
+      const QImage img = p->grab(p->plotArea()).toImage();
+      const int n = colour_pixels(img, LiveView::channelColor(in_panel[i]));
+      QVERIFY2(n > 30, qPrintable(QString("panel %1: %2 series pixels").arg(i).arg(n)));
+    }
+    QVERIFY(colour_pixels(w.liveView()->panels()[0]->grab(w.liveView()->panels()[0]->plotArea()).toImage(),
+                          LiveView::channelColor(Channel::pr)) > 30);
+    QTRY_VERIFY_WITH_TIMEOUT(wiz->run()->finished(), 180000);
+    save(wiz, "wizard-6-run-finished");
+    // the store holds the three validated strokes
+    const auto strokes = w.campaign()->store().strokes(false);
+    QCOMPARE(static_cast<int>(strokes.size()), 3);
+    for (const Stroke& s : strokes) QCOMPARE(s.status, StrokeStatus::complete);
+    QCOMPARE(w.strokeModel().rowCount(), 3);
+    save(&w, "main-window-strokes");
+    w.tabs()->setCurrentWidget(w.eventLogPage());
+    if (auto* split = w.findChild<QSplitter*>()) split->setSizes({350, 550});
+    QTest::qWait(100);
+    save(&w, "event-log");
+    const int all = w.eventFilter().rowCount();
+    w.eventFilter().setKinds({"command"});
+    const int commands = w.eventFilter().rowCount();
+    QVERIFY(commands > 0 && commands < all);
+    int in_store = 0;
+    for (const Event& e : w.campaign()->store().events()) in_store += e.kind == "command" ? 1 : 0;
+    QCOMPARE(commands, in_store);
+    w.eventFilter().setKinds({});
+    wiz->close();
+  }
+
+  void emergencyStopKeyReachesTheRig() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    auto* sim = qobject_cast<SimRigSource*>(w.source());
+    QVERIFY(sim);
+    rig::RigInputs u = sim->lastCommand();
+    u.valve7 = 1;
+    u.valve17 = 1;
+    u.heater_on = true;
+    sim->command(u);
+    QTRY_VERIFY_WITH_TIMEOUT(sim->snapshot().state[rig::kY7] > 0.5, 5000);
+    QTest::keyClick(&w, Qt::Key_F12);
+    QTRY_VERIFY_WITH_TIMEOUT(
+        std::abs(sim->snapshot().state[rig::kY7]) < 0.02 && std::abs(sim->snapshot().state[rig::kY17]) < 0.02,
+        5000);
+    QCOMPARE(sim->snapshot().inputs.heater_on, false);
+    // and the button
+    u.heater_on = true;
+    sim->command(u);
+    QTRY_VERIFY_WITH_TIMEOUT(sim->snapshot().inputs.heater_on, 2000);
+    QTest::mouseClick(w.emergencyButton(), Qt::LeftButton);
+    QTRY_COMPARE_WITH_TIMEOUT(sim->snapshot().inputs.heater_on, false, 2000);
+  }
+
+  void resumeBannerAfterInterruption() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("c.hcdb");
+    {
+      MainWindow w;
+      w.show();
+      QVERIFY(w.newCampaign(path));
+      ExperimentWizard* wiz = w.openWizard(false);
+      for (int step = 1; step <= 3; ++step) {
+        for (QCheckBox* b : wiz->checklist(step)->boxes()) b->setChecked(true);
+        wiz->next();
+      }
+      wiz->matrixPage()->loadsEdit()->setText("2, 3");
+      wiz->matrixPage()->flowsEdit()->setText("6");
+      wiz->matrixPage()->tempsEdit()->setText("24");
+      wiz->next();
+      QTRY_VERIFY_WITH_TIMEOUT(wiz->run()->doneCount() == 1, 120000);
+      w.close();
+    }
+    MainWindow w;
+    w.show();
+    QVERIFY(w.openCampaign(path));
+    QVERIFY(w.resumeBanner()->isVisible());
+    save(&w, "main-window-resume");
+    auto* resume = w.resumeBanner()->findChild<QPushButton*>("resume-button");
+    QTest::mouseClick(resume, Qt::LeftButton);
+    QVERIFY(w.wizard() && w.wizard()->run());
+    QCOMPARE(w.wizard()->run()->current()->index, 1);
+    QTRY_VERIFY_WITH_TIMEOUT(w.wizard()->run()->finished(), 120000);
+    std::map<int, int> fin;
+    for (const Stroke& s : w.campaign()->store().strokes(false))
+      if (s.status == StrokeStatus::complete || s.status == StrokeStatus::rejected) ++fin[s.condition.index];
+    QCOMPARE(static_cast<int>(fin.size()), 2);
+    QCOMPARE(fin[0], 1);
+    QCOMPARE(fin[1], 1);
+  }
+};
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  TestMainWindow t;
+  return QTest::qExec(&t, argc, argv);
+}
+
+#include "test_main_window.moc"

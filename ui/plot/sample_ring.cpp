@@ -1,0 +1,82 @@
+#include "plot/sample_ring.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hydrocast::ui {
+
+SampleRing::SampleRing(size_t capacity) : buf_(std::max<size_t>(capacity, 1)) {}
+
+void SampleRing::clear() { start_ = count_ = 0; }
+
+void SampleRing::push(std::span<const Sample> samples) {
+  const size_t cap = buf_.size();
+  if (samples.size() >= cap) samples = samples.subspan(samples.size() - cap);
+  for (const Sample& s : samples) {
+    if (count_ < cap) {
+      buf_[(start_ + count_) % cap] = s;
+      ++count_;
+    } else {
+      buf_[start_] = s;
+      start_ = (start_ + 1) % cap;
+    }
+  }
+}
+
+size_t SampleRing::lower_bound(double t) const {
+  size_t lo = 0, hi = count_;
+  while (lo < hi) {
+    const size_t mid = (lo + hi) / 2;
+    if (at(mid).t < t)
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  return lo;
+}
+
+void SampleRing::decimate(Channel c, double t0, double t1, int buckets, double scale,
+                          std::vector<PlotPoint>& out) const {
+  out.clear();
+  if (count_ == 0 || buckets <= 0 || !(t1 > t0)) return;
+  const double w = (t1 - t0) / buckets;
+  size_t i = lower_bound(t0);
+  int b = -1;
+  PlotPoint mn, mx;
+  bool have = false;
+  auto flush = [&] {
+    if (!have) return;
+    if (mn.x == mx.x && mn.y == mx.y) {
+      out.push_back(mn);
+    } else if (mn.x <= mx.x) {
+      out.push_back(mn);
+      out.push_back(mx);
+    } else {
+      out.push_back(mx);
+      out.push_back(mn);
+    }
+    have = false;
+  };
+  for (; i < count_; ++i) {
+    const Sample& s = at(i);
+    if (s.t > t1) break;
+    const double v = s.measured[c];
+    if (!std::isfinite(v)) continue;
+    const int bi = std::min(buckets - 1, static_cast<int>((s.t - t0) / w));
+    if (bi != b) {
+      flush();
+      b = bi;
+    }
+    const PlotPoint p{s.t, v * scale};
+    if (!have) {
+      mn = mx = p;
+      have = true;
+    } else {
+      if (p.y < mn.y) mn = p;
+      if (p.y > mx.y) mx = p;
+    }
+  }
+  flush();
+}
+
+}  // namespace hydrocast::ui

@@ -1,0 +1,60 @@
+// A source of samples for the desktop app: the built-in simulated rig, a
+// serial or Modbus DAQ, a file replay. It delivers samples in batches at tick
+// rate (20-50 Hz) on the GUI thread, reports link health, and accepts the
+// operator's commands where the rig can be commanded. Per-frame work stays
+// in the source's own thread.
+#pragma once
+
+#include <QList>
+#include <QMetaType>
+#include <QObject>
+#include <QString>
+
+#include "data/sample.hpp"
+#include "rig/rig_model.hpp"
+
+namespace hydrocast::ui {
+
+using SampleBatch = QList<hydrocast::Sample>;
+
+/// Health of the link to the DAQ, as counted at the driver boundary.
+struct LinkHealth {
+  bool up = false;
+  double frames_per_s = 0.0;
+  qint64 frames = 0;   ///< samples delivered since start
+  qint64 gaps = 0;     ///< sequence-number discontinuities seen
+  qint64 lost = 0;     ///< frames missing in those gaps
+  int reconnects = 0;  ///< link restored after a loss
+  QString reason;      ///< why the link is down (empty when up)
+};
+
+class SampleSource : public QObject {
+  Q_OBJECT
+ public:
+  using QObject::QObject;
+  ~SampleSource() override = default;
+
+  /// Human-readable name ("Simulated rig", "Serial /dev/ttyUSB0 115200 Bd").
+  virtual QString name() const = 0;
+  virtual void start() = 0;
+  virtual void stop() = 0;
+  /// True when the rig takes the operator's settings through the source
+  /// (the simulated rig); otherwise the operator acts and confirms.
+  virtual bool commandable() const = 0;
+  /// Sends the operator's settings to the rig; ignored when not commandable.
+  virtual void command(const rig::RigInputs& u) = 0;
+  /// The settings last sent (or the rig's initial settings).
+  virtual rig::RigInputs lastCommand() const = 0;
+  virtual LinkHealth health() const = 0;
+
+ signals:
+  void samplesReady(const hydrocast::ui::SampleBatch& batch);
+  /// The link went down (up == false, with a reason) or came back.
+  void linkChanged(bool up, const QString& reason);
+  void healthChanged(const hydrocast::ui::LinkHealth& health);
+};
+
+}  // namespace hydrocast::ui
+
+Q_DECLARE_METATYPE(hydrocast::Sample)
+Q_DECLARE_METATYPE(hydrocast::ui::LinkHealth)

@@ -1,0 +1,105 @@
+// HydroCast's main window: campaigns (new, open, recent, resume an
+// interrupted run), the data source and its settings, the live view, the
+// stroke list, the event log, the emergency stop and the link health in the
+// status bar. Logic lives in the presenters and models; this wires them.
+#pragma once
+
+#include <QMainWindow>
+#include <QPointer>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "models/event_log_model.hpp"
+#include "models/stroke_list_model.hpp"
+#include "presenters/campaign.hpp"
+#include "presenters/safety_monitor.hpp"
+#include "settings/app_settings.hpp"
+#include "sources/sample_source.hpp"
+
+class QLabel;
+class QLineEdit;
+class QComboBox;
+class QMenu;
+class QTableView;
+class QTabWidget;
+class QFrame;
+class QPushButton;
+class QAction;
+
+namespace hydrocast::ui {
+
+class LiveView;
+class ExperimentWizard;
+class ExperimentRun;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  bool newCampaign(const QString& path);
+  bool openCampaign(const QString& path);
+  void closeCampaign();
+  /// Replaces the data source according to the settings.
+  void applySource(const SourceSettings& s);
+  ExperimentWizard* openWizard(bool resume);
+  void emergencyStop(const QString& why);
+  bool exportCampaign(const QString& dir);
+
+  Campaign* campaign() const { return campaign_.get(); }
+  SampleSource* source() const { return source_.get(); }
+  SafetyMonitor& safety() { return safety_; }
+  LiveView* liveView() const { return live_; }
+  ExperimentWizard* wizard() const;
+  QTabWidget* tabs() const { return tabs_; }
+  QWidget* eventLogPage() const { return log_page_; }
+  QWidget* resumeBanner() const;
+  QPushButton* emergencyButton() const { return estop_; }
+  StrokeListModel& strokeModel() { return strokes_; }
+  EventLogModel& eventModel() { return events_; }
+  EventFilterProxy& eventFilter() { return proxy_; }
+  QLabel* linkLabel() const { return link_label_; }
+
+ protected:
+  void closeEvent(QCloseEvent* e) override;
+
+ private:
+  void buildUi();
+  void refreshStrokes();
+  void refreshTitle();
+  void rebuildRecent();
+  void logEvent(const Event& e);
+  void onHealth(const LinkHealth& h);
+  void toggleManualRecording(bool on);
+  void onSamplesForRecording(const SampleBatch& b);
+
+  AppSettings settings_;
+  std::unique_ptr<Campaign> campaign_;
+  std::unique_ptr<SampleSource> source_;
+  SafetyMonitor safety_;
+  StrokeListModel strokes_;
+  EventLogModel events_;
+  EventFilterProxy proxy_;
+  LiveView* live_ = nullptr;
+  QTabWidget* tabs_ = nullptr;
+  QWidget* log_page_ = nullptr;
+  QTableView* stroke_view_ = nullptr;
+  QTableView* log_view_ = nullptr;
+  QComboBox* kind_filter_ = nullptr;
+  QLineEdit* text_filter_ = nullptr;
+  QFrame* banner_ = nullptr;
+  QLabel* banner_text_ = nullptr;
+  QPushButton* estop_ = nullptr;
+  QLabel* link_label_ = nullptr;
+  QLabel* safety_label_ = nullptr;
+  QLabel* campaign_label_ = nullptr;
+  QMenu* recent_menu_ = nullptr;
+  QAction* record_action_ = nullptr;
+  QPointer<ExperimentWizard> wizard_;
+  std::optional<int64_t> manual_stroke_;
+  std::vector<Sample> manual_samples_;
+};
+
+}  // namespace hydrocast::ui

@@ -1,0 +1,124 @@
+#include "widgets/source_dialog.hpp"
+
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSerialPortInfo>
+#include <QSpinBox>
+#include <QStackedWidget>
+#include <QVBoxLayout>
+
+namespace hydrocast::ui {
+
+namespace {
+const char* const kKinds[] = {"simulated", "serial", "modbus-rtu", "replay"};
+
+QComboBox* port_box(QWidget* parent, const QString& current) {
+  auto* b = new QComboBox(parent);
+  b->setEditable(true);  // pseudo-terminals are not listed: type their name
+  for (const QSerialPortInfo& p : QSerialPortInfo::availablePorts())
+    b->addItem(
+        p.portName() + (p.description().isEmpty() ? QString() : QStringLiteral(" \u2013 ") + p.description()),
+        p.systemLocation());
+  b->setCurrentText(current);
+  return b;
+}
+QComboBox* baud_box(QWidget* parent, int current) {
+  auto* b = new QComboBox(parent);
+  for (int r : {9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600}) b->addItem(QString::number(r), r);
+  b->setCurrentText(QString::number(current));
+  return b;
+}
+}  // namespace
+
+SourceDialog::SourceDialog(const SourceSettings& cur, QWidget* parent) : QDialog(parent) {
+  setWindowTitle(tr("Data source"));
+  kind_ = new QComboBox(this);
+  kind_->addItem(tr("Built-in simulated rig"));
+  kind_->addItem(tr("Serial port (DAQ line protocol)"));
+  kind_->addItem(tr("Modbus RTU"));
+  kind_->addItem(tr("File replay"));
+  pages_ = new QStackedWidget(this);
+
+  auto* sim = new QWidget(pages_);
+  auto* fs = new QFormLayout(sim);
+  speed_ = new QDoubleSpinBox(sim);
+  speed_->setRange(0.1, 100.0);
+  speed_->setSuffix(tr(" \u00d7 real time"));
+  speed_->setValue(cur.sim_speed);
+  fs->addRow(tr("Speed:"), speed_);
+  pages_->addWidget(sim);
+
+  auto* ser = new QWidget(pages_);
+  auto* fse = new QFormLayout(ser);
+  serial_port_ = port_box(ser, cur.serial_port);
+  serial_baud_ = baud_box(ser, cur.serial_baud);
+  fse->addRow(tr("Port:"), serial_port_);
+  fse->addRow(tr("Baud rate:"), serial_baud_);
+  pages_->addWidget(ser);
+
+  auto* mb = new QWidget(pages_);
+  auto* fm = new QFormLayout(mb);
+  modbus_port_ = port_box(mb, cur.modbus_port);
+  modbus_baud_ = baud_box(mb, cur.modbus_baud);
+  modbus_unit_ = new QSpinBox(mb);
+  modbus_unit_->setRange(1, 247);
+  modbus_unit_->setValue(cur.modbus_unit);
+  fm->addRow(tr("Port:"), modbus_port_);
+  fm->addRow(tr("Baud rate:"), modbus_baud_);
+  fm->addRow(tr("Unit address:"), modbus_unit_);
+  pages_->addWidget(mb);
+
+  auto* rp = new QWidget(pages_);
+  auto* fr = new QFormLayout(rp);
+  auto* row = new QHBoxLayout();
+  replay_file_ = new QLineEdit(cur.replay_file, rp);
+  auto* browse = new QPushButton(tr("Browse\u2026"), rp);
+  connect(browse, &QPushButton::clicked, this, [this] {
+    const QString f = QFileDialog::getOpenFileName(this, tr("Campaign file to replay"), replay_file_->text(),
+                                                   tr("HydroCast campaigns (*.hcdb)"));
+    if (!f.isEmpty()) replay_file_->setText(f);
+  });
+  row->addWidget(replay_file_, 1);
+  row->addWidget(browse);
+  fr->addRow(tr("Campaign file:"), row);
+  pages_->addWidget(rp);
+
+  connect(kind_, &QComboBox::currentIndexChanged, pages_, &QStackedWidget::setCurrentIndex);
+  for (int i = 0; i < 4; ++i)
+    if (cur.kind == QLatin1String(kKinds[i])) kind_->setCurrentIndex(i);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
+  connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+  auto* lay = new QVBoxLayout(this);
+  auto* top = new QFormLayout();
+  top->addRow(tr("Source:"), kind_);
+  lay->addLayout(top);
+  lay->addWidget(pages_);
+  lay->addWidget(buttons);
+}
+
+SourceSettings SourceDialog::settings() const {
+  SourceSettings s;
+  s.kind = QString::fromLatin1(kKinds[std::clamp(kind_->currentIndex(), 0, 3)]);
+  s.sim_speed = speed_->value();
+  auto port = [](QComboBox* b) {
+    const QVariant d = b->currentData();
+    return d.isValid() && b->currentText() == b->itemText(b->currentIndex()) ? d.toString()
+                                                                             : b->currentText();
+  };
+  s.serial_port = port(serial_port_);
+  s.serial_baud = serial_baud_->currentText().toInt();
+  s.modbus_port = port(modbus_port_);
+  s.modbus_baud = modbus_baud_->currentText().toInt();
+  s.modbus_unit = modbus_unit_->value();
+  s.replay_file = replay_file_->text();
+  return s;
+}
+
+}  // namespace hydrocast::ui
