@@ -1,0 +1,109 @@
+// The trained HydroCast model: the three-stage cascade of method.md section 2,
+// the regime ensemble, the single-network baseline and the fitted physics
+// baselines, with everything needed to use them on new sensor readings.
+// This is the in-memory form of the model file (model_file.hpp).
+//
+// Units: networks see raw inputs in the units of the feature tables below
+// (SI: Pa, m^3/s, degC, m, s) through their min-max scalers.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "nn/min_max_scaler.hpp"
+#include "nn/mlp.hpp"
+
+namespace hydrocast::predict {
+
+/// A network with its input and output scalers (eq. 21).
+struct ScaledNet {
+  nn::Mlp net;
+  nn::MinMaxScaler in;   ///< one column per input feature
+  nn::MinMaxScaler out;  ///< one column per output
+  /// -1: output 0 is the predicted quantity itself. k >= 0: output 0 is the
+  /// change over raw input k, so the prediction is input[k] + output 0 (the
+  /// displacement networks predict x1 - x0 and add the measured x0; see
+  /// docs/training.md "Displacement target").
+  int residual_input = -1;
+};
+
+/// Inputs and outputs of each stage, in this order (method.md's table):
+///  stage 1 (flow):   pn, T, dp, dx, dt              -> Qs(t0)
+///  stage 2 (state):  pn, pr, dp, T, Qs, t1          -> pn1, pr1, dp1, T1, Qs1
+///  stage 3 (displ.): pn1, pr1, dp1, T1, Qs1, dpn, x0, t1 -> x1
+/// with dp = pn - pr, dx the displacement change over the feature window
+/// dt (dt and the horizon t1 are fixed inputs), dpn = pn1 - pn (the change of
+/// cap pressure over the horizon, from stage 2), all at t0 unless marked 1.
+inline constexpr int kStage1Inputs = 5, kStage1Outputs = 1;
+inline constexpr int kStage2Inputs = 6, kStage2Outputs = 5;
+inline constexpr int kStage3Inputs = 8, kStage3Outputs = 1;
+
+struct Cascade {
+  ScaledNet stage1, stage2, stage3;
+};
+
+/// One set of raw sensor readings at t0 plus the window feature: what every
+/// model is fed (measured channels only).
+struct Features {
+  double pn = 0, pr = 0, qs = 0, temp = 0, x = 0;  ///< measured at t0 (SI)
+  double dx = 0;                                   ///< x(t0) - x(t0 - window) [m]
+};
+
+/// Gating of the ensemble: regime = 0 (low) if value < thresholds[0],
+/// 1 (mid) if < thresholds[1], else 2 (high). `variable` names the input the
+/// rule reads: "pn" (cap pressure, default: terciles of the training set's
+/// load), "T", "qs".
+struct RegimeRule {
+  std::string variable = "pn";
+  std::array<double, 2> thresholds{0.0, 0.0};
+  int regime(const Features& f) const;
+};
+
+struct Ensemble {
+  RegimeRule rule;
+  std::array<Cascade, 3> members;  ///< low, mid, high
+};
+
+/// Single BP network (paper Table 2): the same external inputs at t0
+/// (pn, pr, dp, T, qs, dx, x0, t1) straight to x1.
+inline constexpr int kSingleInputs = 8;
+
+/// Physics and kinematic baselines, fitted on training strokes.
+struct Baselines {
+  int kinematic_n = 5;                           ///< samples in the least-squares speed fit
+  double eq17_k1 = 0, eq17_k2 = 0, eq17_eb = 0;  ///< identified eq. 17 parameters (SI)
+};
+
+/// Range of each raw input seen in training (for out-of-envelope flags).
+struct Envelope {
+  std::vector<std::string> names;  ///< pn, pr, qs, T, x, dx
+  std::vector<double> lo, hi;
+};
+
+struct RigIdentity {
+  std::string id;
+  double bore = 0, rod = 0, stroke = 0;  ///< m
+};
+
+struct Model {
+  int format_version = 1;
+  double horizon = 0.1;         ///< t1 - t0 [s]
+  double window = 0.05;         ///< dx feature window [s]
+  double stride = 0.01;         ///< rows of the stage datasets every stride [s]
+  double sample_period = 0.01;  ///< of the campaign it was trained on [s]
+  RigIdentity rig;
+  Cascade cascade;
+  Ensemble ensemble;
+  bool has_ensemble = false;
+  ScaledNet single_bp;
+  bool has_single_bp = false;
+  Baselines baselines;
+  Envelope envelope;
+  std::string trainer;       ///< "paper" or "lm"
+  std::string best;          ///< name of the model chosen on validation strokes
+  std::string summary_json;  ///< training data summary, picks, CV curves, metrics (JSON text)
+};
+
+}  // namespace hydrocast::predict

@@ -1,0 +1,751 @@
+#include "predict/realtime.hpp"
+
+#include <bit>
+#include <cmath>
+#include <initializer_list>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
+
+namespace hydrocast::predict {
+namespace {
+
+using Net = RealtimePredictor::Net;
+using Layer = RealtimePredictor::Layer;
+using CompiledCascade = RealtimePredictor::CompiledCascade;
+
+#define HC_INLINE inline __attribute__((always_inline))
+
+// Coefficients 1/k! of the degree-13 Taylor polynomial of exp(r).
+constexpr double kC[14] = {1.0,
+                           1.0,
+                           0.5,
+                           1.0 / 6.0,
+                           1.0 / 24.0,
+                           1.0 / 120.0,
+                           1.0 / 720.0,
+                           1.0 / 5040.0,
+                           1.0 / 40320.0,
+                           1.0 / 362880.0,
+                           1.0 / 3628800.0,
+                           1.0 / 39916800.0,
+                           1.0 / 479001600.0,
+                           1.0 / 6227020800.0};
+constexpr double kLog2e = 1.4426950408889634074;
+constexpr double kLn2Hi = 6.93147180369123816490e-01;  // high bits of ln 2 (exact product with n)
+constexpr double kLn2Lo = 1.90821492927058770002e-10;
+constexpr double kShift = 6755399441055744.0;  // 1.5 * 2^52: rounds to an integer in the low bits
+constexpr double kExpLo = -708.0, kExpHi = 709.0;
+
+std::size_t block_stride(const Layer& L) { return 4 + 4 * static_cast<std::size_t>(L.n_in); }
+
+// ---------------------------------------------------------------------------
+// Portable kernel.
+
+inline double exp_portable(double x) noexcept {
+  x = x < kExpLo ? kExpLo : x;
+  x = x > kExpHi ? kExpHi : x;
+  const double t = x * kLog2e + kShift;
+  const double n = t - kShift;
+  const double r = (x - n * kLn2Hi) - n * kLn2Lo;
+  // Estrin's scheme, the same association as the AVX2 kernel's.
+  const double r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
+  const double p01 = kC[0] + kC[1] * r, p23 = kC[2] + kC[3] * r, p45 = kC[4] + kC[5] * r;
+  const double p67 = kC[6] + kC[7] * r, p89 = kC[8] + kC[9] * r, pab = kC[10] + kC[11] * r;
+  const double pcd = kC[12] + kC[13] * r;
+  const double q0 = p01 + p23 * r2, q1 = p45 + p67 * r2, q2 = p89 + pab * r2;
+  const double s0 = q0 + q1 * r4, s1 = q2 + pcd * r4;
+  const double p = s0 + s1 * r8;
+  const std::uint64_t bits = std::bit_cast<std::uint64_t>(t);
+  const double scale = std::bit_cast<double>((bits << 52) + (std::uint64_t{1023} << 52));
+  return p * scale;
+}
+
+template <ExpMode M>
+inline double sigmoid_portable(double z) noexcept {
+  if constexpr (M == ExpMode::Exact) {
+    return 1.0 / (1.0 + std::exp(-z));
+  } else {
+    return 1.0 / (1.0 + exp_portable(-z));
+  }
+}
+
+template <ExpMode M>
+void net_portable(const Net& n, const double* params, const double* x, double* y) noexcept {
+  alignas(64) double bufa[kMaxUnits + 4];
+  alignas(64) double bufb[kMaxUnits + 4];
+  alignas(64) double scaled[kMaxUnits];
+  const double* in = x;
+  if (!n.in_folded) {
+    // Exactly the scaler's (x - min) / (max - min); a fixed column has an
+    // infinite range and becomes 0.
+    for (int i = 0; i < n.n_in; ++i) {
+      const auto c = static_cast<std::size_t>(i);
+      scaled[i] = (x[i] - n.in_min[c]) / n.in_range[c];
+    }
+    in = scaled;
+  }
+  double* out = bufa;
+  for (int l = 0; l < n.n_layers; ++l) {
+    const Layer& L = n.layers[static_cast<std::size_t>(l)];
+    const double* blk = params + L.w;
+    for (int ib = 0; ib < L.blocks; ++ib, blk += block_stride(L)) {
+      // As Eigen's matrix-vector product in core/nn: the products summed in
+      // the order of j, then the bias added.
+      double acc[4] = {0, 0, 0, 0};
+      for (int j = 0; j < L.n_in; ++j) {
+        const double aj = in[j];
+        for (int k = 0; k < 4; ++k) acc[k] += blk[4 + 4 * j + k] * aj;
+      }
+      for (int k = 0; k < 4; ++k) acc[k] += blk[k];
+      for (int k = 0; k < 4; ++k) out[4 * ib + k] = L.sigmoid ? sigmoid_portable<M>(acc[k]) : acc[k];
+    }
+    in = out;
+    out = out == bufa ? bufb : bufa;
+  }
+  for (int i = 0; i < n.n_out; ++i) {
+    const auto c = static_cast<std::size_t>(i);
+    y[i] = n.out_folded ? in[i] : n.out_min[c] + in[i] * n.out_range[c];
+  }
+  if (n.residual >= 0) y[0] += x[n.residual];
+}
+
+template <ExpMode M>
+void cascade_portable(const CompiledCascade& c, const double* params, const Features& f, double horizon,
+                      double window, Prediction& p) noexcept {
+  const double dp = f.pn - f.pr;
+  const double in1[5] = {f.pn, f.temp, dp, f.dx, window};
+  double qs = 0;
+  net_portable<M>(c.s1, params, in1, &qs);
+  const double in2[6] = {f.pn, f.pr, dp, f.temp, qs, horizon};
+  double s[5];
+  net_portable<M>(c.s2, params, in2, s);
+  const double in3[8] = {s[0], s[1], s[2], s[3], s[4], s[0] - f.pn, f.x, horizon};
+  double x1 = 0;
+  net_portable<M>(c.s3, params, in3, &x1);
+  p.qs = qs;
+  for (int i = 0; i < 5; ++i) p.state[static_cast<std::size_t>(i)] = s[i];
+  p.x1 = x1;
+}
+
+// ---------------------------------------------------------------------------
+// AVX2 + FMA kernel. Every function here is compiled for that target alone
+// and only called after __builtin_cpu_supports said so.
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define HC_HAVE_AVX2_KERNEL 1
+#define HC_AVX2 __attribute__((target("avx2,fma")))
+
+// kC[k] + kC[k + 1] * r
+HC_AVX2 HC_INLINE __m256d coef_pair(__m256d r, int k) noexcept {
+  return _mm256_fmadd_pd(_mm256_set1_pd(kC[k + 1]), r, _mm256_set1_pd(kC[k]));
+}
+
+// exp(x) on 4 lanes; PlusOne: 1 + exp(x) (the sigmoid's denominator, with the
+// last multiply fused into the addition).
+template <bool PlusOne = false>
+HC_AVX2 HC_INLINE __m256d exp4(__m256d x) noexcept {
+  // max(lo, x) and min(hi, x) return x when it is NaN (second operand).
+  x = _mm256_min_pd(_mm256_set1_pd(kExpHi), _mm256_max_pd(_mm256_set1_pd(kExpLo), x));
+  const __m256d shift = _mm256_set1_pd(kShift);
+  const __m256d t = _mm256_fmadd_pd(x, _mm256_set1_pd(kLog2e), shift);
+  const __m256d n = _mm256_sub_pd(t, shift);
+  // (x - n ln2_hi) - n ln2_lo, the second product formed alongside the first.
+  const __m256d r =
+      _mm256_sub_pd(_mm256_fnmadd_pd(n, _mm256_set1_pd(kLn2Hi), x), _mm256_mul_pd(n, _mm256_set1_pd(kLn2Lo)));
+  const __m256d r2 = _mm256_mul_pd(r, r), r4 = _mm256_mul_pd(r2, r2), r8 = _mm256_mul_pd(r4, r4);
+  const __m256d q0 = _mm256_fmadd_pd(coef_pair(r, 2), r2, coef_pair(r, 0));
+  const __m256d q1 = _mm256_fmadd_pd(coef_pair(r, 6), r2, coef_pair(r, 4));
+  const __m256d q2 = _mm256_fmadd_pd(coef_pair(r, 10), r2, coef_pair(r, 8));
+  const __m256d s0 = _mm256_fmadd_pd(q1, r4, q0);
+  const __m256d s1 = _mm256_fmadd_pd(coef_pair(r, 12), r4, q2);
+  const __m256d p = _mm256_fmadd_pd(s1, r8, s0);
+  // t's low bits hold n: shifted into the exponent field, plus the bias.
+  const __m256i e = _mm256_add_epi64(_mm256_slli_epi64(_mm256_castpd_si256(t), 52),
+                                     _mm256_set1_epi64x(std::int64_t{1023} << 52));
+  if constexpr (PlusOne) {
+    return _mm256_fmadd_pd(p, _mm256_castsi256_pd(e), _mm256_set1_pd(1.0));
+  } else {
+    return _mm256_mul_pd(p, _mm256_castsi256_pd(e));
+  }
+}
+
+template <ExpMode M>
+HC_AVX2 HC_INLINE __m256d sigmoid4(__m256d z, int lanes) noexcept {
+  const __m256d one = _mm256_set1_pd(1.0);
+  if constexpr (M == ExpMode::Exact) {
+    alignas(32) double v[4];
+    _mm256_store_pd(v, z);
+    for (int k = 0; k < 4; ++k) v[k] = k < lanes ? std::exp(-v[k]) : 1.0;
+    return _mm256_div_pd(one, _mm256_add_pd(one, _mm256_load_pd(v)));
+  } else {
+    (void)lanes;
+    return _mm256_div_pd(one, exp4<true>(_mm256_sub_pd(_mm256_setzero_pd(), z)));
+  }
+}
+
+// Keeps the compiler from fusing a product with the following addition (the
+// exact mode rounds both, as the training code's build does).
+HC_AVX2 HC_INLINE __m256d no_contract(__m256d v) noexcept {
+  asm("" : "+x"(v));
+  return v;
+}
+
+HC_AVX2 HC_INLINE __m256d term(const double* w, const double* in, int j) noexcept {
+  return _mm256_mul_pd(_mm256_loadu_pd(w + 4 * j), _mm256_broadcast_sd(in + j));
+}
+HC_AVX2 HC_INLINE __m256d term_add(const double* w, const double* in, int j, __m256d a) noexcept {
+  return _mm256_fmadd_pd(_mm256_loadu_pd(w + 4 * j), _mm256_broadcast_sd(in + j), a);
+}
+
+// One block of 4 units: bias + sum_j w_j * in[j]. Exact mode: one sum in
+// the order of j, as core/nn; fast mode: four partial sums (a shorter chain).
+template <ExpMode M, int NIn, bool LateLast = false>
+HC_AVX2 HC_INLINE __m256d block_sum(const double* blk, const double* in, int n_in) noexcept {
+  if constexpr (M == ExpMode::Fast && LateLast && NIn > 1) {
+    // The last input is ready after the others (stage 2's qs): its term goes
+    // on top of the sum of the rest, one multiply-add after it arrives.
+    return term_add(blk + 4, in, NIn - 1, block_sum<M, NIn - 1>(blk, in, NIn - 1));
+  }
+  const int n = NIn > 0 ? NIn : n_in;
+  const double* w = blk + 4;
+  if constexpr (M == ExpMode::Exact) {
+    // As Eigen's matrix-vector product in core/nn: the products summed in the
+    // order of j from the first, then the bias added; no fused multiply-add.
+    __m256d a = no_contract(term(w, in, 0));
+    for (int j = 1; j < n; ++j) a = _mm256_add_pd(a, no_contract(term(w, in, j)));
+    return _mm256_add_pd(a, _mm256_loadu_pd(blk));
+  }
+  __m256d a0 = term_add(w, in, 0, _mm256_loadu_pd(blk));
+  if (n == 1) return a0;
+  __m256d a1 = term(w, in, 1);
+  if (n == 2) return _mm256_add_pd(a0, a1);
+  __m256d a2 = term(w, in, 2);
+  if (n == 3) return _mm256_add_pd(_mm256_add_pd(a0, a1), a2);
+  __m256d a3 = term(w, in, 3);
+  int j = 4;
+  for (; j + 4 <= n; j += 4) {
+    a0 = term_add(w, in, j, a0);
+    a1 = term_add(w, in, j + 1, a1);
+    a2 = term_add(w, in, j + 2, a2);
+    a3 = term_add(w, in, j + 3, a3);
+  }
+  if (j < n) a0 = term_add(w, in, j, a0);
+  if (j + 1 < n) a1 = term_add(w, in, j + 1, a1);
+  if (j + 2 < n) a2 = term_add(w, in, j + 2, a2);
+  return _mm256_add_pd(_mm256_add_pd(a0, a1), _mm256_add_pd(a2, a3));
+}
+
+// One layer; NIn, NOut > 0 fix the sizes at compile time, 0 reads them from L.
+// Sig: 1 sigmoid units, -1 as L says.
+template <ExpMode M, int NIn, int NOut, int Sig = -1, bool LateLast = false>
+HC_AVX2 HC_INLINE void dense(const Layer& L, const double* params, const double* in, double* out) noexcept {
+  const int n_in = NIn > 0 ? NIn : L.n_in;
+  const int n_out = NOut > 0 ? NOut : L.n_out;
+  const int blocks = (n_out + 3) / 4;
+  const std::size_t stride = 4 + 4 * static_cast<std::size_t>(n_in);
+  const double* blk = params + L.w;
+  for (int ib = 0; ib < blocks; ++ib, blk += stride) {
+    __m256d z = block_sum<M, NIn, LateLast>(blk, in, n_in);
+    if (Sig == 1 || (Sig < 0 && L.sigmoid)) z = sigmoid4<M>(z, n_out - 4 * ib);
+    _mm256_storeu_pd(out + 4 * ib, z);
+  }
+}
+
+// Output scaling when not folded, and the residual input. y holds the last
+// layer's values (padded to a multiple of 4).
+HC_AVX2 HC_INLINE void finish(const Net& n, const double* x, double* y) noexcept {
+  if (!n.out_folded) {
+    // min + y * range, rounded as the scaler's inverse_value (no fusing).
+    for (int i = 0; i < n.n_out; i += 4) {
+      const auto c = static_cast<std::size_t>(i);
+      const __m256d t = no_contract(_mm256_mul_pd(_mm256_loadu_pd(y + i), _mm256_loadu_pd(&n.out_range[c])));
+      _mm256_storeu_pd(y + i, _mm256_add_pd(_mm256_loadu_pd(&n.out_min[c]), t));
+    }
+  }
+  if (n.residual >= 0) y[0] += x[n.residual];
+}
+
+// The exact mode's input scaling, exactly the scaler's (x - min) / (max - min)
+// (a fixed column has an infinite range and becomes 0). x holds the stage's
+// inputs padded to a multiple of 4.
+HC_AVX2 HC_INLINE const double* scale_inputs(const Net& n, const double* x, double* buf) noexcept {
+  if (n.in_folded) return x;
+  for (int i = 0; i < n.n_in; i += 4) {
+    const auto c = static_cast<std::size_t>(i);
+    _mm256_store_pd(buf + i,
+                    _mm256_div_pd(_mm256_sub_pd(_mm256_loadu_pd(x + i), _mm256_loadu_pd(&n.in_min[c])),
+                                  _mm256_loadu_pd(&n.in_range[c])));
+  }
+  return buf;
+}
+
+// Any shape: layers of runtime sizes through two stack buffers.
+template <ExpMode M>
+HC_AVX2 HC_INLINE void net_any(const Net& n, const double* params, const double* x, double* y) noexcept {
+  alignas(64) double bufa[kMaxUnits + 4];
+  alignas(64) double bufb[kMaxUnits + 4];
+  alignas(64) double scaled[kMaxUnits + 4];
+  const double* in = scale_inputs(n, x, scaled);
+  double* out = bufa;
+  for (int l = 0; l < n.n_layers; ++l) {
+    const Layer& L = n.layers[static_cast<std::size_t>(l)];
+    double* dst = l == n.n_layers - 1 ? y : out;
+    dense<M, 0, 0>(L, params, in, dst);
+    in = dst;
+    out = out == bufa ? bufb : bufa;
+  }
+  finish(n, x, y);
+}
+
+// Fixed shapes: sizes and input indices known at compile time, so a hidden
+// layer's values stay in registers and the next layer broadcasts their lanes
+// (no round trip through memory between layers).
+struct MemIn {
+  const double* p;
+};
+struct RegIn {
+  const __m256d* v;
+};
+struct MemOut {
+  double* p;
+};
+struct RegOut {
+  __m256d* v;
+};
+
+template <int J>
+HC_AVX2 HC_INLINE __m256d bcast(MemIn s) noexcept {
+  return _mm256_broadcast_sd(s.p + J);
+}
+template <int J>
+HC_AVX2 HC_INLINE __m256d bcast(RegIn s) noexcept {
+  return _mm256_permute4x64_pd(s.v[J / 4], (J % 4) * 0x55);
+}
+HC_AVX2 HC_INLINE void put(MemOut d, int ib, __m256d z) noexcept { _mm256_storeu_pd(d.p + 4 * ib, z); }
+HC_AVX2 HC_INLINE void put(RegOut d, int ib, __m256d z) noexcept { d.v[ib] = z; }
+
+template <int J, class Src>
+HC_AVX2 HC_INLINE __m256d tmul(const double* w, Src s) noexcept {
+  return _mm256_mul_pd(_mm256_loadu_pd(w + 4 * J), bcast<J>(s));
+}
+template <int J, class Src>
+HC_AVX2 HC_INLINE __m256d tfma(const double* w, Src s, __m256d a) noexcept {
+  return _mm256_fmadd_pd(_mm256_loadu_pd(w + 4 * J), bcast<J>(s), a);
+}
+
+// Exact mode: the products in the order of j, unfused (as block_sum).
+template <int J, int N, class Src>
+HC_AVX2 HC_INLINE __m256d seq_sum(const double* w, Src s, __m256d a) noexcept {
+  if constexpr (J >= N) {
+    return a;
+  } else {
+    return seq_sum<J + 1, N>(w, s, _mm256_add_pd(a, no_contract(tmul<J>(w, s))));
+  }
+}
+
+// Fast mode: four partial sums, term j into sum j % 4 (as block_sum).
+template <int J, int N, class Src>
+HC_AVX2 HC_INLINE void part_sum(const double* w, Src s, __m256d (&a)[4]) noexcept {
+  if constexpr (J < N) {
+    a[J % 4] = tfma<J>(w, s, a[J % 4]);
+    part_sum<J + 1, N>(w, s, a);
+  }
+}
+
+template <ExpMode M, int N, bool LateLast, class Src>
+HC_AVX2 HC_INLINE __m256d block_sum_fixed(const double* blk, Src s) noexcept {
+  const double* w = blk + 4;
+  if constexpr (M == ExpMode::Exact) {
+    return _mm256_add_pd(seq_sum<1, N>(w, s, no_contract(tmul<0>(w, s))), _mm256_loadu_pd(blk));
+  } else if constexpr (LateLast && N > 1) {
+    return tfma<N - 1>(w, s, block_sum_fixed<M, N - 1, false>(blk, s));
+  } else {
+    __m256d a[4] = {tfma<0>(w, s, _mm256_loadu_pd(blk)), _mm256_setzero_pd(), _mm256_setzero_pd(),
+                    _mm256_setzero_pd()};
+    if constexpr (N > 1) a[1] = tmul<1>(w, s);
+    if constexpr (N > 2) a[2] = tmul<2>(w, s);
+    if constexpr (N > 3) a[3] = tmul<3>(w, s);
+    part_sum<4, N>(w, s, a);
+    if constexpr (N == 1) return a[0];
+    if constexpr (N == 2) return _mm256_add_pd(a[0], a[1]);
+    if constexpr (N == 3) return _mm256_add_pd(_mm256_add_pd(a[0], a[1]), a[2]);
+    if constexpr (N > 3) return _mm256_add_pd(_mm256_add_pd(a[0], a[1]), _mm256_add_pd(a[2], a[3]));
+  }
+}
+
+template <ExpMode M, int NIn, int NOut, bool Hidden, bool LateLast, class Src, class Dst>
+HC_AVX2 HC_INLINE void dense_fixed(const Layer& L, const double* params, Src in, Dst out) noexcept {
+  constexpr int blocks = (NOut + 3) / 4;
+  constexpr std::size_t stride = 4 + 4 * static_cast<std::size_t>(NIn);
+  const double* blk = params + L.w;
+  for (int ib = 0; ib < blocks; ++ib, blk += stride) {
+    __m256d z = block_sum_fixed<M, NIn, LateLast>(blk, in);
+    if (Hidden || L.sigmoid) z = sigmoid4<M>(z, NOut - 4 * ib);
+    put(out, ib, z);
+  }
+}
+
+constexpr int kMaxBlocks = kMaxUnits / 4;
+
+template <ExpMode M, bool LateLast, int Last, int L, int NIn, int NOut>
+HC_AVX2 HC_INLINE void layer_fixed(const Net& n, const double* params, const double* in,
+                                   __m256d (&h)[2][kMaxBlocks], double* y) noexcept {
+  const Layer& ly = n.layers[static_cast<std::size_t>(L)];
+  constexpr bool hidden = L != Last, late = LateLast && L == 0;
+  if constexpr (L == 0 && L == Last) {
+    dense_fixed<M, NIn, NOut, hidden, late>(ly, params, MemIn{in}, MemOut{y});
+  } else if constexpr (L == 0) {
+    dense_fixed<M, NIn, NOut, hidden, late>(ly, params, MemIn{in}, RegOut{h[0]});
+  } else if constexpr (L == Last) {
+    dense_fixed<M, NIn, NOut, hidden, late>(ly, params, RegIn{h[(L + 1) & 1]}, MemOut{y});
+  } else {
+    dense_fixed<M, NIn, NOut, hidden, late>(ly, params, RegIn{h[(L + 1) & 1]}, RegOut{h[L & 1]});
+  }
+}
+
+// Fixed shape W = (inputs, hidden..., outputs), unrolled.
+template <ExpMode M, bool LateLast, int... W, int... L>
+HC_AVX2 HC_INLINE void net_fixed_layers(const Net& n, const double* params, const double* x, double* y,
+                                        std::integer_sequence<int, L...>) noexcept {
+  constexpr int w[] = {W...};
+  constexpr int last = static_cast<int>(sizeof...(L)) - 1;
+  __m256d h[2][kMaxBlocks];
+  alignas(64) double scaled[kMaxUnits + 4];
+  const double* in = scale_inputs(n, x, scaled);
+  (layer_fixed<M, LateLast, last, L, w[L], w[L + 1]>(n, params, in, h, y), ...);
+  finish(n, x, y);
+}
+
+// LateLast: the last input is computed just before the call (see block_sum).
+template <ExpMode M, bool LateLast, int... W>
+HC_AVX2 HC_INLINE void net_fixed(const Net& n, const double* params, const double* x, double* y) noexcept {
+  net_fixed_layers<M, LateLast, W...>(n, params, x, y, std::make_integer_sequence<int, sizeof...(W) - 1>{});
+}
+
+// The cascade. Each stage writes its outputs straight into the next stage's
+// input buffer (4-wide stores; the padding lanes are overwritten after).
+template <ExpMode M, bool Standard>
+HC_AVX2 void cascade_avx2(const CompiledCascade& c, const double* params, const Features& f, double horizon,
+                          double window, Prediction& p) noexcept {
+  constexpr int k = M == ExpMode::Fast ? 1 : 0;  // the constant input is folded
+  const double dp = f.pn - f.pr;
+  alignas(32) double in1[8] = {f.pn, f.temp, dp, f.dx, window, 0, 0, 0};
+  alignas(32) double in2[8] = {f.pn, f.pr, dp, f.temp, 0, 0, 0, 0};
+  alignas(32) double in3[8];
+  if constexpr (Standard) {
+    net_fixed<M, false, kStage1Inputs - k, 12, kStage1Outputs>(c.s1, params, in1, in2 + 4);
+  } else {
+    net_any<M>(c.s1, params, in1, in2 + 4);
+  }
+  in2[5] = horizon;
+  if constexpr (Standard) {
+    net_fixed<M, true, kStage2Inputs - k, 9, 10, kStage2Outputs>(c.s2, params, in2, in3);
+  } else {
+    net_any<M>(c.s2, params, in2, in3);
+  }
+  in3[5] = in3[0] - f.pn;
+  in3[6] = f.x;
+  in3[7] = horizon;
+  alignas(32) double out3[4];
+  if constexpr (Standard) {
+    net_fixed<M, false, kStage3Inputs - k, 8, kStage3Outputs>(c.s3, params, in3, out3);
+  } else {
+    net_any<M>(c.s3, params, in3, out3);
+  }
+  p.qs = in2[4];
+  for (int i = 0; i < 5; ++i) p.state[static_cast<std::size_t>(i)] = in3[i];
+  p.x1 = out3[0];
+}
+
+HC_AVX2 double exp_avx2(double x) noexcept { return _mm256_cvtsd_f64(exp4(_mm256_set1_pd(x))); }
+
+#endif  // AVX2 kernel
+
+bool cpu_has_avx2() noexcept {
+#ifdef HC_HAVE_AVX2_KERNEL
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+#else
+  return false;
+#endif
+}
+
+RealtimePredictor::Kernel pick_kernel(ExpMode mode, bool simd, bool standard) {
+#ifdef HC_HAVE_AVX2_KERNEL
+  if (simd) {
+    if (mode == ExpMode::Exact)
+      return standard ? cascade_avx2<ExpMode::Exact, true> : cascade_avx2<ExpMode::Exact, false>;
+    return standard ? cascade_avx2<ExpMode::Fast, true> : cascade_avx2<ExpMode::Fast, false>;
+  }
+#else
+  (void)simd;
+  (void)standard;
+#endif
+  return mode == ExpMode::Exact ? cascade_portable<ExpMode::Exact> : cascade_portable<ExpMode::Fast>;
+}
+
+}  // namespace
+
+bool simd_available() noexcept { return cpu_has_avx2(); }
+
+double fast_exp(double x, bool simd) noexcept {
+#ifdef HC_HAVE_AVX2_KERNEL
+  if (simd && cpu_has_avx2()) return exp_avx2(x);
+#else
+  (void)simd;
+#endif
+  return exp_portable(x);
+}
+
+namespace {
+
+int field_index(const std::string& name) {
+  if (name == "pn") return 0;
+  if (name == "pr") return 1;
+  if (name == "qs" || name == "Qs") return 2;
+  if (name == "T" || name == "temp") return 3;
+  if (name == "x" || name == "x0") return 4;
+  if (name == "dx") return 5;
+  return -1;
+}
+
+// The stage's last input is the model's constant (window or horizon): its
+// term is folded into the first layer's biases and the kernels read only the
+// inputs before it.
+Net compile_net(const ScaledNet& s, double constant_input, bool fold, std::vector<double>& params,
+                const char* what) {
+  const nn::Mlp& m = s.net;
+  if (m.inputs() > kMaxUnits || m.outputs() > kMaxUnits || m.layer_count() > kMaxWeightLayers) {
+    throw std::invalid_argument(std::string(what) + ": network exceeds the real-time predictor's capacity");
+  }
+  if (s.in.columns() != m.inputs() || s.out.columns() != m.outputs()) {
+    throw std::invalid_argument(std::string(what) + ": scaler columns do not match the network");
+  }
+  if (s.residual_input >= m.inputs() || s.residual_input < -1) {
+    throw std::invalid_argument(std::string(what) + ": residual input out of range");
+  }
+  Net n;
+  n.in_folded = fold;
+  n.n_in = fold ? m.inputs() - 1 : m.inputs();
+  n.n_out = m.outputs();
+  n.n_layers = m.layer_count();
+  n.residual = s.residual_input;
+  n.out_folded = fold && m.output_activation() == nn::OutputActivation::Linear;
+  // Input scaler x' = (x - min) / range; a fixed column is 0 for any finite x
+  // (range +inf): weight 0, no bias term.
+  std::vector<double> in_min(static_cast<std::size_t>(m.inputs())), in_range(in_min.size());
+  for (int i = 0; i < m.inputs(); ++i) {
+    const auto c = static_cast<std::size_t>(i);
+    if (s.in.fixed(i)) {
+      in_min[c] = s.in.fixed_value(i);
+      in_range[c] = std::numeric_limits<double>::infinity();
+    } else {
+      in_min[c] = s.in.min(i);
+      in_range[c] = s.in.max(i) - s.in.min(i);
+    }
+  }
+  for (std::size_t c = 0; c < in_min.size(); ++c) {
+    n.in_min[c] = in_min[c];
+    n.in_range[c] = in_range[c];
+  }
+  for (int i = 0; i < n.n_out; ++i) {
+    const auto c = static_cast<std::size_t>(i);
+    n.out_min[c] = s.out.min(i);
+    n.out_range[c] = s.out.max(i) - s.out.min(i);
+  }
+  for (int l = 0; l < n.n_layers; ++l) {
+    Layer& L = n.layers[static_cast<std::size_t>(l)];
+    const bool first = fold && l == 0, last = l == n.n_layers - 1;
+    const int n_in = m.layer_inputs(l);
+    L.n_in = first ? n_in - 1 : n_in;
+    L.n_out = m.layer_outputs(l);
+    if (L.n_out > kMaxUnits) throw std::invalid_argument(std::string(what) + ": layer wider than kMaxUnits");
+    L.blocks = (L.n_out + 3) / 4;
+    L.sigmoid = !last || m.output_activation() == nn::OutputActivation::Sigmoid;
+    const auto w = m.weights(l);
+    const auto b = m.bias(l);
+    L.w = params.size();
+    for (int ib = 0; ib < L.blocks; ++ib) {
+      // Folded biases and weights of the block's units, in long double so that
+      // the folding adds no more than the final rounding to double.
+      long double bias[4] = {0, 0, 0, 0};
+      std::vector<long double> wt(static_cast<std::size_t>(4 * L.n_in), 0.0L);
+      for (int k = 0; k < 4; ++k) {
+        const int i = 4 * ib + k;
+        if (i >= L.n_out) continue;
+        long double bi = b[i];
+        for (int j = 0; j < n_in; ++j) {
+          long double wij = w(i, j);
+          if (first) {
+            const auto c = static_cast<std::size_t>(j);
+            const long double r = in_range[c];
+            if (std::isinf(r)) {
+              wij = 0;
+            } else {
+              wij = wij / r;
+              bi -= wij * static_cast<long double>(in_min[c]);
+            }
+            if (j == n_in - 1) {  // the constant input
+              bi += wij * static_cast<long double>(constant_input);
+              continue;
+            }
+          }
+          wt[static_cast<std::size_t>(4 * j + k)] = wij;
+        }
+        bias[k] = bi;
+        if (last && n.out_folded) {
+          const auto c = static_cast<std::size_t>(i);
+          const long double r = n.out_range[c];
+          bias[k] = static_cast<long double>(n.out_min[c]) + bias[k] * r;
+          for (int j = 0; j < L.n_in; ++j) wt[static_cast<std::size_t>(4 * j + k)] *= r;
+        }
+      }
+      for (long double v : bias) params.push_back(static_cast<double>(v));
+      for (long double v : wt) params.push_back(static_cast<double>(v));
+    }
+  }
+  return n;
+}
+
+bool standard_shape(const Net& n, int n_in, std::initializer_list<int> hidden, int n_out) {
+  if (n.n_in != n_in || n.n_out != n_out || n.n_layers != static_cast<int>(hidden.size()) + 1) return false;
+  int l = 0;
+  for (int h : hidden) {
+    if (n.layers[static_cast<std::size_t>(l++)].n_out != h) return false;
+  }
+  return true;
+}
+
+bool standard_shape(const RealtimePredictor::CompiledCascade& c, bool fold) {
+  const int k = fold ? 1 : 0;
+  return standard_shape(c.s1, kStage1Inputs - k, {12}, kStage1Outputs) &&
+         standard_shape(c.s2, kStage2Inputs - k, {9, 10}, kStage2Outputs) &&
+         standard_shape(c.s3, kStage3Inputs - k, {8}, kStage3Outputs);
+}
+
+RealtimePredictor::CompiledCascade compile_cascade(const Cascade& c, double horizon, double window, bool fold,
+                                                   std::vector<double>& params, const std::string& what) {
+  if (c.stage1.net.inputs() != kStage1Inputs || c.stage1.net.outputs() != kStage1Outputs ||
+      c.stage2.net.inputs() != kStage2Inputs || c.stage2.net.outputs() != kStage2Outputs ||
+      c.stage3.net.inputs() != kStage3Inputs || c.stage3.net.outputs() != kStage3Outputs) {
+    throw std::invalid_argument(what + ": stage shapes differ from the cascade's");
+  }
+  return {compile_net(c.stage1, window, fold, params, "stage1"),
+          compile_net(c.stage2, horizon, fold, params, "stage2"),
+          compile_net(c.stage3, horizon, fold, params, "stage3")};
+}
+
+}  // namespace
+
+RealtimePredictor::RealtimePredictor(const Model& m, ExpMode mode, bool simd)
+    : mode_(mode), horizon_(m.horizon), window_(m.window), has_ensemble_(m.has_ensemble) {
+  // The exact mode keeps the scalers separate and the training code's order
+  // of summation, so that its rounding stays that of core/nn; the fast mode
+  // folds them into the weights.
+  const bool fold = mode == ExpMode::Fast;
+  params_.reserve(8192);
+  cascades_[0] = compile_cascade(m.cascade, horizon_, window_, fold, params_, "cascade");
+  bool standard = standard_shape(cascades_[0], fold);
+  if (has_ensemble_) {
+    for (std::size_t r = 0; r < 3; ++r) {
+      cascades_[r + 1] = compile_cascade(m.ensemble.members[r], horizon_, window_, fold, params_, "ensemble");
+      standard = standard && standard_shape(cascades_[r + 1], fold);
+    }
+    rule_field_ = field_index(m.ensemble.rule.variable);
+    if (rule_field_ < 0)
+      throw std::invalid_argument("ensemble.rule.variable: unknown input '" + m.ensemble.rule.variable + "'");
+    th0_ = m.ensemble.rule.thresholds[0];
+    th1_ = m.ensemble.rule.thresholds[1];
+  }
+  params_.shrink_to_fit();
+  simd_ = simd && cpu_has_avx2();
+  kernel_ = pick_kernel(mode_, simd_, standard);
+  const Envelope& e = m.envelope;
+  if (e.lo.size() != e.names.size() || e.hi.size() != e.names.size()) {
+    throw std::invalid_argument("envelope: names, lo and hi differ in length");
+  }
+  for (std::size_t i = 0; i < e.names.size(); ++i) {
+    const int k = field_index(e.names[i]);
+    if (k < 0)
+      throw std::invalid_argument("envelope.names[" + std::to_string(i) + "]: unknown input '" + e.names[i] +
+                                  "'");
+    env_lo_[static_cast<std::size_t>(k)] = e.lo[i];
+    env_hi_[static_cast<std::size_t>(k)] = e.hi[i];
+    env_present_ |= 1u << k;
+  }
+}
+
+void RealtimePredictor::check_envelope(const Features& f, Prediction& p) const noexcept {
+  const double v[kEnvelopeInputs] = {f.pn, f.pr, f.qs, f.temp, f.x, f.dx};
+  std::uint32_t flags = 0;
+  for (int i = 0; i < kEnvelopeInputs; ++i) {
+    const auto c = static_cast<std::size_t>(i);
+    double ex = 0.0;
+    if (!std::isfinite(v[i])) {
+      ex = std::nan("");
+    } else if (v[i] < env_lo_[c]) {
+      ex = v[i] - env_lo_[c];
+    } else if (v[i] > env_hi_[c]) {
+      ex = v[i] - env_hi_[c];
+    }
+    if (!(env_present_ & (1u << i))) ex = std::isfinite(v[i]) ? 0.0 : ex;
+    p.excess[c] = ex;
+    if (ex != 0.0) flags |= 1u << i;  // NaN != 0 is true
+  }
+  p.out_of_envelope = flags;
+}
+
+Prediction RealtimePredictor::predict(const Features& f) const noexcept {
+  Prediction p;
+  check_envelope(f, p);
+  std::size_t idx = 0;
+  if (has_ensemble_) {
+    const double v[kEnvelopeInputs] = {f.pn, f.pr, f.qs, f.temp, f.x, f.dx};
+    const double g = v[rule_field_];
+    p.regime = g < th0_ ? 0 : (g < th1_ ? 1 : 2);
+    idx = static_cast<std::size_t>(p.regime) + 1;
+  }
+  kernel_(cascades_[idx], params_.data(), f, horizon_, window_, p);
+  return p;
+}
+
+FeatureStream::FeatureStream(double window, double sample_period) {
+  if (!(window > 0) || !(sample_period > 0))
+    throw std::invalid_argument("window and sample period must be > 0");
+  const double k = window / sample_period;
+  const double r = std::round(k);
+  if (r < 1 || std::abs(k - r) > 1e-6 * r || r > 1e7) {
+    throw std::invalid_argument("window / sample period must be an integer >= 1, got " + std::to_string(k));
+  }
+  lag_ = static_cast<int>(r);
+  ring_.assign(static_cast<std::size_t>(lag_) + 1, 0.0);
+}
+
+bool FeatureStream::push(double pn, double pr, double qs, double temp, double x, Features& out) noexcept {
+  const std::size_t n = ring_.size();
+  ring_[head_] = x;
+  head_ = head_ + 1 == n ? 0 : head_ + 1;
+  if (count_ < n) ++count_;
+  if (count_ < n) return false;
+  // Full: the slot after the newest (now at head_) holds the sample `lag` periods ago.
+  out.pn = pn;
+  out.pr = pr;
+  out.qs = qs;
+  out.temp = temp;
+  out.x = x;
+  out.dx = x - ring_[head_];
+  return true;
+}
+
+void FeatureStream::reset() noexcept {
+  head_ = 0;
+  count_ = 0;
+}
+
+}  // namespace hydrocast::predict

@@ -1,0 +1,172 @@
+// Real-time inference of a HydroCast model: the whole cascade of method.md
+// section 2 with the ensemble's regime gating, from one set of sensor
+// readings, without allocating, throwing or locking.
+//
+// Everything that can fail or allocate happens in the constructor: the
+// networks are copied into one contiguous parameter block laid out for the
+// kernel, the regime rule and the envelope become indices into Features, and
+// the kernel variant is chosen once. predict() then only reads that block
+// and fixed-size stack buffers.
+//
+// Compiled form of a network: each layer's units in blocks of 4 (padded with
+// zero units); a block is its 4 biases followed, for each input, by the 4
+// weights of that input side by side, so the kernel does one 4-wide
+// multiply-add per input.
+//  - Fast mode: the input scaler is folded into the first layer (w / range,
+//    bias minus w * min / range; a fixed column gets weight 0, so a
+//    non-finite reading still gives NaN), the model's constant input of each
+//    stage (the window dt of stage 1, the horizon t1 of stages 2 and 3) into
+//    its biases, and the output scaler into a linear output layer (w * range,
+//    min plus bias * range); the sums run in four partial sums.
+//  - Exact mode: the scalers stay separate ((x - min) / range before, min +
+//    y * range after) and each sum runs in the order of the inputs, as in the
+//    training code's networks, so that the outputs equal Mlp::forward_one with
+//    the scalers to <= 1e-12 relative (tested). Folding would change the
+//    rounding by a few units in the last place, which the outputs that are
+//    themselves small differences (x1 - x0, dp1) magnify beyond that bound.
+//
+// Kernels, chosen in the constructor:
+//  - AVX2 + FMA (__builtin_cpu_supports), compiled for that target only in
+//    its own functions, so the release build needs no -march flag; fully
+//    unrolled for the standard shapes (5-12-1, 6-9-10-5, 8-8-1), with
+//    runtime sizes for other shapes;
+//  - a portable scalar kernel (x86-64 baseline and other CPUs).
+//
+// Two exponentials (ExpMode):
+//  - Exact: std::exp, so the outputs equal those of the training code to
+//    rounding. Comparisons with FANN and the exported C use this mode.
+//  - Fast: fast_exp(), 4 lanes at a time in the AVX2 kernel: range reduction
+//    x = n ln2 + r, |r| <= ln2 / 2, the degree-13 Taylor polynomial of exp(r)
+//    evaluated by Estrin's scheme (depth 4 instead of 13), times 2^n built in
+//    the exponent bits. Relative error against std::exp at most
+//    kFastExpMaxRelError on [-708, 709] (tested); the outputs of the whole
+//    cascade are within 1e-6 relative of the exact mode (tested; measured of
+//    the order of 1e-12). The application's live predictions use this mode
+//    (latency.hpp, kAppExpMode).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "predict/model.hpp"
+
+namespace hydrocast::predict {
+
+enum class ExpMode { Exact, Fast };
+
+/// Bound of |fast_exp(x) / std::exp(x) - 1| for x in [-708, 709], both
+/// kernels (the polynomial's truncation is below 1e-17; the rest is rounding).
+inline constexpr double kFastExpMaxRelError = 6e-16;
+
+/// The fast mode's exponential: range reduction x = n ln2 + r, |r| <= ln2 / 2,
+/// exp(r) by its Taylor polynomial of degree 13 in Estrin's scheme, times 2^n
+/// built in the exponent bits. Inputs are clamped to [-708, 709] (NaN stays
+/// NaN). simd = true: the AVX2 + FMA lane code the predictor uses, when the
+/// CPU has it; false: the portable kernel's.
+double fast_exp(double x, bool simd = true) noexcept;
+
+/// True when this CPU runs the AVX2 + FMA kernel.
+bool simd_available() noexcept;
+
+/// The raw inputs the envelope flags, in this order (Features' fields).
+inline constexpr int kEnvelopeInputs = 6;
+inline constexpr std::array<const char*, kEnvelopeInputs> kEnvelopeNames{"pn", "pr", "qs", "T", "x", "dx"};
+
+struct Prediction {
+  double x1 = 0;                      ///< predicted displacement one horizon ahead [m]
+  double qs = 0;                      ///< stage 1: estimated flow at t0 [m^3/s]
+  std::array<double, 5> state{};      ///< stage 2: pn1, pr1, dp1, T1, Qs1 at t1
+  int regime = -1;                    ///< ensemble member used (0 low, 1 mid, 2 high), -1 without ensemble
+  std::uint32_t out_of_envelope = 0;  ///< bit i set: input kEnvelopeNames[i] outside the training range
+  /// Per input: 0 inside the range, value - hi above it, value - lo (negative)
+  /// below it, NaN for a non-finite reading (also flagged).
+  std::array<double, kEnvelopeInputs> excess{};
+  bool in_envelope() const { return out_of_envelope == 0; }
+};
+
+/// Compile-time capacity of one network in the predictor.
+inline constexpr int kMaxUnits = 64;        ///< units per layer (and inputs)
+inline constexpr int kMaxWeightLayers = 5;  ///< hidden layers + output
+
+class RealtimePredictor {
+ public:
+  /// Throws std::invalid_argument if a network exceeds the capacity above or
+  /// the envelope names an unknown input. simd = false forces the portable
+  /// kernel (for tests and comparisons); true picks AVX2 + FMA when the CPU
+  /// has it.
+  explicit RealtimePredictor(const Model& m, ExpMode mode = ExpMode::Exact, bool simd = true);
+
+  /// The cascade (the ensemble member chosen by the regime rule if the model
+  /// has an ensemble) on one set of readings. Allocation-free, noexcept.
+  Prediction predict(const Features& f) const noexcept;
+  /// Envelope flags alone (also filled in by predict()).
+  void check_envelope(const Features& f, Prediction& p) const noexcept;
+
+  ExpMode mode() const { return mode_; }
+  /// True when predict() runs the AVX2 + FMA kernel.
+  bool simd() const { return simd_; }
+  bool has_ensemble() const { return has_ensemble_; }
+  double horizon() const { return horizon_; }
+
+  // Compiled form, public for the kernels.
+  struct Layer {
+    int n_in = 0, n_out = 0, blocks = 0;  ///< blocks = ceil(n_out / 4)
+    bool sigmoid = true;
+    /// Offset into params of block 0; block i starts at w + i * (4 + 4 * n_in):
+    /// 4 biases, then n_in groups of 4 weights.
+    std::size_t w = 0;
+  };
+  struct Net {
+    /// n_in: inputs the first layer reads (in the fast mode the stage's inputs
+    /// without its constant last one, which is folded into the biases).
+    int n_in = 0, n_out = 0, n_layers = 0;
+    int residual = -1;  ///< >= 0: raw input added to output 0 (ScaledNet::residual_input)
+    /// Input scaler and constant input folded into the first layer (fast
+    /// mode); else x' = (x - min) / range first (fixed column: range +inf).
+    bool in_folded = true;
+    bool out_folded = true;  ///< output scaler folded into the last layer; else y = min + y' * range
+    std::array<Layer, kMaxWeightLayers> layers{};
+    std::array<double, kMaxUnits> in_min{}, in_range{};
+    std::array<double, kMaxUnits> out_min{}, out_range{};
+  };
+  struct CompiledCascade {
+    Net s1, s2, s3;
+  };
+  using Kernel = void (*)(const CompiledCascade&, const double* params, const Features&, double horizon,
+                          double window, Prediction&) noexcept;
+
+ private:
+  ExpMode mode_;
+  bool simd_ = false;
+  Kernel kernel_ = nullptr;
+  double horizon_ = 0, window_ = 0;
+  bool has_ensemble_ = false;
+  int rule_field_ = 0;  // index into the Features fields (pn, pr, qs, temp, x, dx)
+  double th0_ = 0, th1_ = 0;
+  std::array<CompiledCascade, 4> cascades_{};  // [0] the single cascade, [1..3] ensemble members
+  std::array<double, kEnvelopeInputs> env_lo_{}, env_hi_{};
+  std::uint32_t env_present_ = 0;
+  std::vector<double> params_;  // sized once in the constructor
+};
+
+/// Computes the window feature dx = x(t0) - x(t0 - window) from a stream of
+/// samples at a fixed period, with a ring buffer sized in the constructor.
+class FeatureStream {
+ public:
+  /// window / sample_period must be close to an integer >= 1 (rel. 1e-6);
+  /// throws std::invalid_argument otherwise.
+  FeatureStream(double window, double sample_period);
+  /// Adds one sample; returns true and fills `out` once a full window is
+  /// available. Allocation-free.
+  bool push(double pn, double pr, double qs, double temp, double x, Features& out) noexcept;
+  void reset() noexcept;
+  int lag() const { return lag_; }
+
+ private:
+  int lag_;
+  std::vector<double> ring_;
+  std::size_t head_ = 0, count_ = 0;
+};
+
+}  // namespace hydrocast::predict

@@ -1,0 +1,59 @@
+#include "predict/reference.hpp"
+
+namespace hydrocast::predict {
+
+Eigen::VectorXd predict_scaled(const ScaledNet& s, const Eigen::Ref<const Eigen::VectorXd>& raw_inputs) {
+  Eigen::MatrixXd x = raw_inputs;
+  s.in.transform_in_place(x);
+  Eigen::MatrixXd y = s.net.forward_one(x.col(0));
+  Eigen::VectorXd out = s.out.inverse_transform(y).col(0);
+  if (s.residual_input >= 0) out(0) += raw_inputs(s.residual_input);
+  return out;
+}
+
+Eigen::VectorXd stage1_inputs(const Features& f, double window) {
+  Eigen::VectorXd v(kStage1Inputs);
+  v << f.pn, f.temp, f.pn - f.pr, f.dx, window;
+  return v;
+}
+
+Eigen::VectorXd stage2_inputs(const Features& f, double qs0, double horizon) {
+  Eigen::VectorXd v(kStage2Inputs);
+  v << f.pn, f.pr, f.pn - f.pr, f.temp, qs0, horizon;
+  return v;
+}
+
+Eigen::VectorXd stage3_inputs(const Features& f, const std::array<double, 5>& s, double horizon) {
+  Eigen::VectorXd v(kStage3Inputs);
+  v << s[0], s[1], s[2], s[3], s[4], s[0] - f.pn, f.x, horizon;
+  return v;
+}
+
+Eigen::VectorXd single_inputs(const Features& f, double horizon) {
+  Eigen::VectorXd v(kSingleInputs);
+  v << f.pn, f.pr, f.pn - f.pr, f.temp, f.qs, f.dx, f.x, horizon;
+  return v;
+}
+
+CascadeTrace trace_cascade(const Cascade& c, const Features& f, double horizon, double window) {
+  CascadeTrace t;
+  t.qs0 = predict_scaled(c.stage1, stage1_inputs(f, window))(0);
+  const Eigen::VectorXd s = predict_scaled(c.stage2, stage2_inputs(f, t.qs0, horizon));
+  for (int k = 0; k < 5; ++k) t.state1[static_cast<std::size_t>(k)] = s(k);
+  t.x1 = predict_scaled(c.stage3, stage3_inputs(f, t.state1, horizon))(0);
+  return t;
+}
+
+double predict_cascade(const Cascade& c, const Features& f, double horizon, double window) {
+  return trace_cascade(c, f, horizon, window).x1;
+}
+
+double predict_single(const ScaledNet& net, const Features& f, double horizon) {
+  return predict_scaled(net, single_inputs(f, horizon))(0);
+}
+
+double predict_ensemble(const Ensemble& e, const Features& f, double horizon, double window) {
+  return predict_cascade(e.members[static_cast<std::size_t>(e.rule.regime(f))], f, horizon, window);
+}
+
+}  // namespace hydrocast::predict

@@ -1,0 +1,274 @@
+// Real-time predictor against a second implementation: the networks of
+// core/nn (Mlp::forward_one) with the scalers' own transforms.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "predict/model_file.hpp"
+#include "predict/realtime.hpp"
+#include "test_models.hpp"
+
+namespace hydrocast::predict {
+namespace {
+
+using testing::random_cascade;
+using testing::random_features;
+using testing::random_model;
+
+// Second implementation: method.md's cascade written with core/nn alone.
+Eigen::VectorXd ref_net(const ScaledNet& s, const Eigen::VectorXd& raw) {
+  Eigen::VectorXd x(raw.size());
+  for (Eigen::Index c = 0; c < raw.size(); ++c) x[c] = s.in.transform_value(c, raw[c]);
+  const Eigen::VectorXd y = s.net.forward_one(x);
+  Eigen::VectorXd out(y.size());
+  for (Eigen::Index c = 0; c < y.size(); ++c) out[c] = s.out.inverse_value(c, y[c]);
+  if (s.residual_input >= 0) out[0] += raw[s.residual_input];
+  return out;
+}
+
+struct RefOut {
+  double qs, x1;
+  Eigen::VectorXd state;
+};
+
+RefOut ref_cascade(const Cascade& c, const Features& f, double horizon, double window) {
+  Eigen::VectorXd i1(5), i2(6), i3(8);
+  i1 << f.pn, f.temp, f.pn - f.pr, f.dx, window;
+  const double qs = ref_net(c.stage1, i1)[0];
+  i2 << f.pn, f.pr, f.pn - f.pr, f.temp, qs, horizon;
+  const Eigen::VectorXd s = ref_net(c.stage2, i2);
+  i3 << s[0], s[1], s[2], s[3], s[4], s[0] - f.pn, f.x, horizon;
+  return {qs, ref_net(c.stage3, i3)[0], s};
+}
+
+RefOut ref_model(const Model& m, const Features& f) {
+  const Cascade& c =
+      m.has_ensemble ? m.ensemble.members[static_cast<std::size_t>(m.ensemble.rule.regime(f))] : m.cascade;
+  return ref_cascade(c, f, m.horizon, m.window);
+}
+
+double rel(double a, double b) {
+  const double s = std::max(std::abs(a), std::abs(b));
+  return s == 0 ? 0 : std::abs(a - b) / s;
+}
+
+double max_rel_vs_reference(const Model& m, ExpMode mode, int n, std::uint64_t seed, bool simd = true) {
+  const RealtimePredictor rt(m, mode, simd);
+  std::mt19937_64 rng(seed);
+  double worst = 0;
+  for (int i = 0; i < n; ++i) {
+    const Features f = random_features(rng);
+    const Prediction p = rt.predict(f);
+    const RefOut r = ref_model(m, f);
+    worst = std::max({worst, rel(p.x1, r.x1), rel(p.qs, r.qs)});
+    for (int k = 0; k < 5; ++k)
+      worst = std::max(worst, rel(p.state[static_cast<std::size_t>(k)], r.state[k]));
+  }
+  return worst;
+}
+
+// Both kernels: AVX2 + FMA (when this CPU has it) and the portable one.
+TEST(Realtime, ExactModeEqualsCoreNnOnRandomModels) {
+  std::printf("AVX2 + FMA kernel available: %s\n", simd_available() ? "yes" : "no");
+  for (bool simd : {true, false}) {
+    double all = 0;
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+      const nn::InitScheme init = seed % 2 ? nn::InitScheme::Xavier : nn::InitScheme::Uniform01;
+      const Model m = random_model(seed, seed % 3 != 0, true, init);
+      EXPECT_EQ(RealtimePredictor(m, ExpMode::Exact, simd).simd(), simd && simd_available());
+      const double worst = max_rel_vs_reference(m, ExpMode::Exact, 2000, seed + 100, simd);
+      EXPECT_LE(worst, 1e-12) << "seed " << seed << " simd " << simd;
+      all = std::max(all, worst);
+    }
+    std::printf("exact mode (%s kernel): max relative difference to core/nn %.3g (bound 1e-12)\n",
+                simd ? "SIMD" : "portable", all);
+  }
+}
+
+TEST(Realtime, ExactModeOnOtherShapes) {
+  std::mt19937_64 rng(77);
+  Model m = random_model(20, false, false);
+  // Wide, deep and sigmoid-output networks; widths not multiples of 4.
+  m.cascade = random_cascade(rng, m.horizon, m.window, {33}, {3, 17, 5}, {1, 2, 3, 4});
+  m.cascade.stage2.net = nn::Mlp(6, {3, 17, 5}, 5, nn::OutputActivation::Sigmoid);
+  m.cascade.stage2.net.initialise(nn::InitScheme::NguyenWidrow, 5);
+  for (bool simd : {true, false}) {
+    EXPECT_LE(max_rel_vs_reference(m, ExpMode::Exact, 2000, 3, simd), 1e-12);
+    EXPECT_LE(max_rel_vs_reference(m, ExpMode::Fast, 2000, 3, simd), 1e-6);
+  }
+  m.cascade.stage1.net = nn::Mlp(5, {64, 64, 64, 64}, 1);
+  m.cascade.stage1.net.initialise(nn::InitScheme::Xavier, 9);
+  for (bool simd : {true, false}) {
+    EXPECT_LE(max_rel_vs_reference(m, ExpMode::Exact, 500, 4, simd), 1e-12);
+    EXPECT_LE(max_rel_vs_reference(m, ExpMode::Fast, 500, 4, simd), 1e-6);
+  }
+  m.cascade.stage1.net = nn::Mlp(5, {65}, 1);
+  EXPECT_THROW(RealtimePredictor{m}, std::invalid_argument);
+}
+
+TEST(Realtime, ConstructedModelGivesTheHandComputedValue) {
+  Model m = random_model(21, false, false);
+  // Stage 3 with zero weights: sigmoid(b0) = 0.5 in every hidden unit, the
+  // output is b_out + sum 0.5 * w_out; with w_out = 1 and b_out = 0.25 over
+  // 8 hidden units: 0.25 + 4 = 4.25 in scaled units.
+  auto& net = m.cascade.stage3.net;
+  net.parameters().setZero();
+  net.weights(1).setOnes();
+  net.bias(1)[0] = 0.25;
+  m.cascade.stage3.residual_input = 6;
+  const double lo = m.cascade.stage3.out.min(0), hi = m.cascade.stage3.out.max(0);
+  Features f;
+  f.pn = 5e6;
+  f.pr = 1e6;
+  f.temp = 40;
+  f.x = 0.1;
+  f.dx = 0.001;
+  const Prediction p = RealtimePredictor(m).predict(f);
+  EXPECT_NEAR(p.x1, lo + 4.25 * (hi - lo) + 0.1, 1e-15 * std::abs(p.x1));
+}
+
+TEST(Realtime, FastExpBound) {
+  for (bool simd : {true, false}) {
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(-708.0, 709.0), small(-2.0, 2.0);
+    double worst = 0;
+    for (int i = 0; i < 2'000'000; ++i) {
+      const double x = i % 2 ? u(rng) : small(rng);
+      worst = std::max(worst, std::abs(fast_exp(x, simd) / std::exp(x) - 1.0));
+    }
+    for (double x :
+         {0.0, -0.0, 1.0, -1.0, 0.5 * std::log(2.0), -0.5 * std::log(2.0), -708.0, 709.0, 1e-300}) {
+      worst = std::max(worst, std::abs(fast_exp(x, simd) / std::exp(x) - 1.0));
+    }
+    std::printf("fast_exp (%s): max relative error %.3g (bound %.3g)\n", simd ? "SIMD" : "portable", worst,
+                kFastExpMaxRelError);
+    EXPECT_LE(worst, kFastExpMaxRelError);
+    EXPECT_EQ(fast_exp(-1000.0, simd), fast_exp(-708.0, simd));  // clamped, sigmoid(+big) = 1 either way
+    EXPECT_EQ(fast_exp(1000.0, simd), fast_exp(709.0, simd));
+    EXPECT_TRUE(std::isnan(fast_exp(std::numeric_limits<double>::quiet_NaN(), simd)));
+  }
+}
+
+TEST(Realtime, FastModeWithinBoundOfExact) {
+  double worst = 0;
+  for (std::uint64_t seed = 30; seed < 36; ++seed) {
+    const Model m =
+        random_model(seed, true, false, seed % 2 ? nn::InitScheme::Xavier : nn::InitScheme::Uniform01);
+    const RealtimePredictor exact(m, ExpMode::Exact), fast(m, ExpMode::Fast),
+        portable(m, ExpMode::Fast, false);
+    std::mt19937_64 rng(seed);
+    for (int i = 0; i < 5000; ++i) {
+      const Features f = random_features(rng);
+      const Prediction a = exact.predict(f), b = fast.predict(f), c = portable.predict(f);
+      worst = std::max({worst, rel(a.x1, b.x1), rel(a.qs, b.qs), rel(a.x1, c.x1), rel(a.qs, c.qs)});
+      for (std::size_t k = 0; k < 5; ++k)
+        worst = std::max({worst, rel(a.state[k], b.state[k]), rel(a.state[k], c.state[k])});
+      EXPECT_EQ(a.regime, b.regime);
+      EXPECT_EQ(a.out_of_envelope, b.out_of_envelope);
+    }
+  }
+  std::printf("fast mode: max relative difference to exact %.3g (bound 1e-6)\n", worst);
+  EXPECT_LE(worst, 1e-6);
+}
+
+TEST(Realtime, GatingPicksTheRuleMember) {
+  const Model m = random_model(40, true, false);
+  const RealtimePredictor rt(m);
+  std::mt19937_64 rng(1);
+  int seen[3] = {0, 0, 0};
+  for (int i = 0; i < 3000; ++i) {
+    const Features f = random_features(rng);
+    const Prediction p = rt.predict(f);
+    const int r = m.ensemble.rule.regime(f);
+    ASSERT_EQ(p.regime, r);
+    ++seen[r];
+    const RefOut own = ref_cascade(m.ensemble.members[static_cast<std::size_t>(r)], f, m.horizon, m.window);
+    ASSERT_LE(rel(p.x1, own.x1), 1e-12) << p.x1 << " " << own.x1;
+  }
+  for (int r = 0; r < 3; ++r) EXPECT_GT(seen[r], 100);
+  // Thresholds are half-open: exactly thresholds[0] is mid.
+  Features f = random_features(rng);
+  f.pn = m.ensemble.rule.thresholds[0];
+  EXPECT_EQ(rt.predict(f).regime, 1);
+  // Without an ensemble the single cascade is used.
+  Model single = m;
+  single.has_ensemble = false;
+  EXPECT_EQ(RealtimePredictor(single).predict(f).regime, -1);
+  EXPECT_LE(rel(RealtimePredictor(single).predict(f).x1, ref_cascade(m.cascade, f, m.horizon, m.window).x1),
+            1e-12);
+}
+
+TEST(Realtime, EnvelopeFlagsWithTheAmount) {
+  Model m = random_model(41, false, false);
+  m.envelope.names = {"T", "pn", "dx"};  // any order and subset
+  m.envelope.lo = {20, 1e6, -0.01};
+  m.envelope.hi = {60, 2e7, 0.01};
+  const RealtimePredictor rt(m);
+  Features f;
+  f.pn = 5e6;
+  f.temp = 40;
+  f.dx = 0;
+  Prediction p = rt.predict(f);
+  EXPECT_TRUE(p.in_envelope());
+  f.temp = 65;
+  f.pn = 0.5e6;
+  f.pr = 1e9;  // pr has no range in this model: never flagged
+  p = rt.predict(f);
+  EXPECT_EQ(p.out_of_envelope, (1u << 3) | (1u << 0));
+  EXPECT_DOUBLE_EQ(p.excess[3], 5.0);
+  EXPECT_DOUBLE_EQ(p.excess[0], -0.5e6);
+  EXPECT_EQ(p.excess[1], 0.0);
+  f.temp = 40;
+  f.pn = 5e6;
+  f.dx = std::numeric_limits<double>::quiet_NaN();
+  p = rt.predict(f);
+  EXPECT_EQ(p.out_of_envelope, 1u << 5);
+  EXPECT_TRUE(std::isnan(p.excess[5]));
+  // A non-finite reading reaches the outputs as NaN in every mode and kernel.
+  for (ExpMode mode : {ExpMode::Exact, ExpMode::Fast}) {
+    for (bool simd : {true, false}) EXPECT_TRUE(std::isnan(RealtimePredictor(m, mode, simd).predict(f).x1));
+  }
+  m.envelope.names[0] = "load";
+  EXPECT_THROW(RealtimePredictor{m}, std::invalid_argument);
+}
+
+TEST(Realtime, SavedAndLoadedModelPredictsBitForBit) {
+  const Model m = random_model(42, true, true);
+  const Model back = model_from_json_text(model_to_json_text(m), {});
+  for (ExpMode mode : {ExpMode::Exact, ExpMode::Fast}) {
+    const RealtimePredictor a(m, mode), b(back, mode);
+    std::mt19937_64 rng(3);
+    for (int i = 0; i < 2000; ++i) {
+      const Features f = random_features(rng);
+      const Prediction pa = a.predict(f), pb = b.predict(f);
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(pa.x1), std::bit_cast<std::uint64_t>(pb.x1));
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(pa.qs), std::bit_cast<std::uint64_t>(pb.qs));
+    }
+  }
+}
+
+TEST(Realtime, FeatureStreamWindow) {
+  FeatureStream s(0.05, 0.01);
+  EXPECT_EQ(s.lag(), 5);
+  Features f;
+  int emitted = 0;
+  for (int i = 0; i < 20; ++i) {
+    const double x = 0.001 * i * i;
+    if (s.push(1, 2, 3, 4, x, f)) {
+      ++emitted;
+      const double x_old = 0.001 * (i - 5) * (i - 5);
+      EXPECT_DOUBLE_EQ(f.dx, x - x_old) << i;
+      EXPECT_EQ(f.x, x);
+      EXPECT_EQ(f.temp, 4);
+    } else {
+      EXPECT_LT(i, 5);
+    }
+  }
+  EXPECT_EQ(emitted, 15);
+  EXPECT_THROW(FeatureStream(0.05, 0.03), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hydrocast::predict
