@@ -4,3 +4,8 @@ if(TARGET hydrocast-cli)
   set_tests_properties(e2e_default_campaign PROPERTIES FIXTURES_SETUP default_campaign
     ENVIRONMENT "HC_BIN_DIR=${CMAKE_BINARY_DIR}/bin;HC_E2E_DIR=${CMAKE_BINARY_DIR}/e2e")
 endif()
+if(TARGET hydrocast-cli)
+  hc_gtest(e2e_train_evaluate LABELS e2e SOURCES test_train_evaluate.cpp DEPS nlohmann_json::nlohmann_json TIMEOUT 240)
+  set_tests_properties(e2e_train_evaluate PROPERTIES FIXTURES_REQUIRED default_campaign
+    ENVIRONMENT "HC_BIN_DIR=${CMAKE_BINARY_DIR}/bin;HC_E2E_DIR=${CMAKE_BINARY_DIR}/e2e")
+endif()

@@ -1,0 +1,98 @@
+// hydrocast-cli evaluate: metrics of every model of a model file on the
+// campaign's test strokes (docs/training.md "Metrics").
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "predict/latency.hpp"
+
+#include "cli.hpp"
+#include "eval/pipeline.hpp"
+#include "predict/model_file.hpp"
+
+namespace hydrocast::cli {
+namespace {
+
+std::string num(const nlohmann::json& v, const char* fmt) {
+  if (!v.is_number()) return "-";
+  char b[48];
+  std::snprintf(b, sizeof b, fmt, v.get<double>());
+  return b;
+}
+
+void table(const nlohmann::json& models, const char* title, const char* sub, const char* regime) {
+  std::printf("%s\n  %-10s %10s %10s %10s %10s %8s\n", title, "model", "MAE um", "RMSE um", "max um", "R2",
+              "RMSE %st");
+  for (const auto& [name, j] : models.items()) {
+    const nlohmann::json* m = &j;
+    if (regime) m = &(*m)["regimes"][regime];
+    if (sub) m = &(*m)[sub];
+    std::printf("  %-10s %10s %10s %10s %10s %8s\n", name.c_str(), num((*m)["mae_um"], "%.2f").c_str(),
+                num((*m)["rmse_um"], "%.2f").c_str(), num((*m)["max_um"], "%.1f").c_str(),
+                num((*m)["r2"], "%.8f").c_str(), num((*m)["rmse_pct_stroke"], "%.5f").c_str());
+  }
+}
+
+int cmd_evaluate(const std::vector<std::string>& args) {
+  Options o("evaluate", "Evaluates every model of a model file on the campaign's test strokes.");
+  o.value("campaign", "FILE", "campaign file (.hcdb)", std::nullopt, true)
+      .value("model", "FILE", "model file (.json)", std::nullopt, true)
+      .value("repetitions", "N", "robustness repetitions per level", "100")
+      .flag("json", "print one JSON object");
+  if (!o.parse(args)) return 0;
+  const predict::Model m = predict::load_model(o.str("model"));
+  const eval::CampaignData data = eval::load_campaign(o.str("campaign"));
+  eval::RobustnessOptions ro;
+  ro.repetitions = static_cast<int>(o.integer("repetitions"));
+  if (ro.repetitions < 1) throw UsageError("--repetitions must be at least 1");
+  nlohmann::json j = eval::evaluate_model(data, m, ro);
+  {
+    // latency of one prediction of the real-time predictor in the app's mode,
+    // beside FANN's fann_run on the same networks (measured afresh each run)
+    std::vector<predict::Features> feats;
+    const long w = std::max(1L, std::lround(m.window / data.sample_period));
+    for (const auto& s : data.strokes) {
+      for (size_t i = static_cast<size_t>(w); i < s.size() && feats.size() < 20000; i += 25)
+        feats.push_back(
+            {s.pn[i], s.pr[i], s.qs[i], s.temp[i], s.x[i], s.x[i] - s.x[i - static_cast<size_t>(w)]});
+    }
+    if (!feats.empty()) {
+      const predict::LatencyFigures lat = predict::measure_latency(m, feats);
+      j["latency_ns"] = {{"median", lat.median},
+                         {"p99", lat.p99},
+                         {"chained_median", lat.chained_median},
+                         {"fann_median", lat.fann_median}};
+    }
+  }
+  if (o.on("json")) {
+    std::cout << j.dump() << '\n';
+    return 0;
+  }
+  const auto& s = j["sensor"];
+  std::printf(
+      "test strokes %d, rows %d; displacement sensor: resolution %.1f um, linearity %.1f um, noise %.1f um\n",
+      j["test_strokes"].get<int>(), j["test_rows"].get<int>(), s["resolution_um"].get<double>(),
+      s["linearity_um"].get<double>(), s["noise_um"].get<double>());
+  table(j["models"], "against the true displacement:", nullptr, nullptr);
+  table(j["models"], "against the measured displacement:", "measured", nullptr);
+  for (const char* g : {"low", "mid", "high"}) {
+    const std::string t = std::string("regime ") + g + " (true displacement):";
+    table(j["models"], t.c_str(), nullptr, g);
+  }
+  if (j.contains("latency_ns"))
+    std::printf(
+        "latency of one prediction: median %.0f ns, p99 %.0f ns, chained median %.0f ns; FANN %.0f ns\n",
+        j["latency_ns"]["median"].get<double>(), j["latency_ns"]["p99"].get<double>(),
+        j["latency_ns"]["chained_median"].get<double>(), j["latency_ns"]["fann_median"].get<double>());
+  std::printf("best on validation: %s\nrobustness (mean |dx1| um): %s, log-log slope %.3f\n",
+              j["best"].get<std::string>().c_str(), j["robustness"].dump().c_str(),
+              j["robustness_slope"].get<double>());
+  return 0;
+}
+
+const Register reg("evaluate", "Metrics of every model of a model file on the campaign's test strokes.",
+                   cmd_evaluate);
+
+}  // namespace
+}  // namespace hydrocast::cli

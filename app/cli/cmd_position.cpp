@@ -1,0 +1,253 @@
+// hydrocast-cli position: the predictive valve-closing experiment on the
+// rig's digital twin (docs/positioning.md). --calibrate measures the rig's
+// effective stopping delay on the conditions of the campaign's training
+// strokes; with --model the three closing strategies (naive, kinematic,
+// model) are run on the conditions of the test strokes.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli.hpp"
+#include "eval/dataset.hpp"
+#include "eval/positioning.hpp"
+#include "eval/split.hpp"
+#include "predict/model_file.hpp"
+
+namespace hydrocast::cli {
+namespace {
+
+std::vector<double> parse_targets(const std::string& s) {
+  std::vector<double> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      out.push_back(std::stod(item) * 1e-3);
+    } catch (const std::exception&) {
+      throw UsageError("--targets: '" + item + "' is not a number of mm");
+    }
+  }
+  if (out.empty()) throw UsageError("--targets: no target");
+  return out;
+}
+
+/// Stroke indices of the split part `part` stored in a model's summary.
+std::vector<int> split_of(const eval::CampaignData& d, const predict::Model& m, const std::string& part) {
+  std::vector<int> out;
+  const auto sum = nlohmann::json::parse(m.summary_json.empty() ? "{}" : m.summary_json);
+  if (!sum.contains("split")) return out;
+  std::map<std::int64_t, int> by_id;
+  for (std::size_t i = 0; i < d.strokes.size(); ++i) by_id[d.strokes[i].id] = static_cast<int>(i);
+  for (const auto& id : sum["split"][part]) {
+    auto it = by_id.find(id.get<std::int64_t>());
+    if (it != by_id.end()) out.push_back(it->second);
+  }
+  return out;
+}
+
+std::vector<Condition> conditions_at(const eval::CampaignData& d, const std::vector<int>& idx,
+                                     int max_count) {
+  std::vector<Condition> all;
+  for (int i : idx) all.push_back(d.strokes[static_cast<std::size_t>(i)].condition);
+  return eval::conditions_of(all, max_count);
+}
+
+nlohmann::json calibration_json(const eval::Calibration& c, int n_train) {
+  nlohmann::json pts = nlohmann::json::array();
+  for (const auto& p : c.points)
+    pts.push_back({{"load_mpa", p.condition.load_pa * 1e-6},
+                   {"flow_lmin", p.condition.flow_m3s * 6e4},
+                   {"temp_c", p.condition.temp_c},
+                   {"speed_mm_s", p.speed * 1e3},
+                   {"overshoot_mm", p.overshoot * 1e3},
+                   {"overshoot_true_mm", p.overshoot_true * 1e3},
+                   {"delay_ms", p.delay() * 1e3}});
+  return {{"stopping_delay_ms", c.delay * 1e3},
+          {"stopping_delay_true_ms", c.delay_true * 1e3},
+          {"rms_residual_mm", c.rms_residual * 1e3},
+          {"delay_min_ms", c.min_delay * 1e3},
+          {"delay_max_ms", c.max_delay * 1e3},
+          {"delay_sd_ms", c.sd_delay * 1e3},
+          {"conditions", c.points.size()},
+          {"training_strokes", n_train},
+          {"points", pts}};
+}
+
+void print_stats_table(const nlohmann::json& strategies, const char* title) {
+  std::printf("%s\n  %-10s %10s %10s %10s\n", title, "strategy", "mean mm", "p95 mm", "max mm");
+  for (const char* s : {"naive", "kinematic", "model"}) {
+    if (!strategies.contains(s)) continue;
+    const auto& j = strategies[s];
+    std::printf("  %-10s %10.4f %10.4f %10.4f\n", s, j["mean_mm"].get<double>(), j["p95_mm"].get<double>(),
+                j["max_mm"].get<double>());
+  }
+}
+
+int cmd_position(const std::vector<std::string>& args) {
+  Options o("position",
+            "Stops cylinder 12 at target positions on the digital twin by closing valve 7 early (naive, "
+            "kinematic, model) and reports the stop errors; --calibrate measures the stopping delay.");
+  o.value("campaign", "FILE",
+          "campaign file (.hcdb): its rig, its training strokes (calibration) and test strokes", std::nullopt,
+          true)
+      .value("model", "FILE", "HydroCast model file (.json) for the model strategy")
+      .value("predictor", "NAME", "learned predictor of the model: best, cascade, ensemble, single_bp",
+             "best")
+      .value("delay-ms", "MS", "stopping delay for the kinematic strategy (default: calibrate now)")
+      .value("targets", "MM,...", "target positions [mm]", "50,100,150,200")
+      .value("conditions", "N", "at most N conditions of the test strokes, spread evenly (0: all)", "24")
+      .value("calibrate-conditions", "N", "at most N conditions of the training strokes for the calibration",
+             "12")
+      .value("calibrate-at", "MM", "position at which the calibration commands centre [mm]", "125")
+      .value("seed", "S", "random seed of the split (without a model) and the sensors' noise", "1")
+      .value("threads", "N", "worker threads", "2")
+      .flag("calibrate", "measure the stopping delay only")
+      .flag("no-interpolate", "close only at samples (no crossing between samples)")
+      .flag("json", "print one JSON object");
+  if (!o.parse(args)) return 0;
+  const eval::CampaignData data = eval::load_campaign(o.str("campaign"));
+  const auto seed = static_cast<std::uint64_t>(o.integer("seed"));
+  std::optional<predict::Model> model;
+  if (o.has("model")) model = predict::load_model(o.str("model"));
+
+  // training and test strokes: the model's split, else the training split of `train --seed`
+  std::vector<int> train, test;
+  if (model) {
+    train = split_of(data, *model, "train");
+    test = split_of(data, *model, "test");
+  }
+  if (train.empty() || test.empty()) {
+    const eval::StrokeSplit sp = eval::split_strokes(static_cast<int>(data.strokes.size()), seed);
+    if (train.empty()) train = sp.train;
+    if (test.empty()) test = sp.test;
+  }
+  eval::LoopSettings ls;
+  ls.interpolate = !o.on("no-interpolate");
+  if (model) {
+    const double span = (model->baselines.kinematic_n - 1) * model->sample_period;
+    ls.speed_samples = std::max(2, static_cast<int>(std::lround(span / ls.period)) + 1);
+  }
+  auto make_plant = [&] { return std::make_unique<eval::TwinPlant>(data.rig); };
+
+  nlohmann::json out;
+  double delay = 0.0;
+  if (o.has("delay-ms") && !o.on("calibrate")) {
+    delay = o.num("delay-ms") * 1e-3;
+    out["stopping_delay_ms"] = delay * 1e3;
+    out["stopping_delay_source"] = "--delay-ms";
+  } else {
+    const std::vector<Condition> cc =
+        conditions_at(data, train, static_cast<int>(o.integer("calibrate-conditions")));
+    auto plant = make_plant();
+    const eval::Calibration cal =
+        eval::calibrate_stopping_delay(*plant, cc, seed, o.num("calibrate-at") * 1e-3, ls);
+    delay = cal.delay;
+    out = calibration_json(cal, static_cast<int>(train.size()));
+    out["stopping_delay_source"] = "calibrated on training strokes";
+    if (!o.on("json")) {
+      std::printf(
+          "stopping_delay_ms %.2f (true position: %.2f ms), fit overshoot = speed x delay on %zu conditions "
+          "of %zu training strokes; per condition %.2f..%.2f ms (sd %.2f), rms residual %.4f mm\n",
+          cal.delay * 1e3, cal.delay_true * 1e3, cal.points.size(), train.size(), cal.min_delay * 1e3,
+          cal.max_delay * 1e3, cal.sd_delay * 1e3, cal.rms_residual * 1e3);
+    }
+  }
+  if (o.on("calibrate")) {
+    if (o.on("json")) std::cout << out.dump(2) << '\n';
+    return 0;
+  }
+
+  std::vector<eval::StrategySpec> strategies = {eval::naive_strategy(),
+                                                eval::kinematic_strategy(delay, ls.speed_samples)};
+  std::string warning;
+  if (model) {
+    const std::string which = eval::learned_predictor_of(*model, o.str("predictor"));
+    strategies.push_back(eval::model_strategy(*model, which));
+    out["model"] = {{"file", o.str("model")}, {"predictor", which}, {"horizon_ms", model->horizon * 1e3}};
+    const double diff = model->horizon - delay;
+    out["model"]["horizon_minus_delay_ms"] = diff * 1e3;
+    // a model trained on a campaign can only have a horizon that is a whole number of its sample periods
+    const bool closest = std::abs(diff) <= 0.5 * model->sample_period + 1e-9;
+    out["model"]["horizon_matches_delay"] = closest;
+    char b[320];
+    std::snprintf(b, sizeof b,
+                  "the model's horizon (%.1f ms) %s the calibrated stopping delay (%.2f ms)%s; the model "
+                  "strategy closes %.1f ms %s",
+                  model->horizon * 1e3, closest ? "is the closest whole sample period to" : "DIFFERS FROM",
+                  delay * 1e3,
+                  closest ? ""
+                          : (" by more than half a sample period: retrain with train --horizon " +
+                             std::to_string(static_cast<int>(std::lround(delay / model->sample_period) *
+                                                             std::lround(model->sample_period * 1e3))))
+                                .c_str(),
+                  std::abs(diff) * 1e3, diff > 0 ? "early" : "late");
+    warning = b;
+    out["model"]["horizon_note"] = warning;
+    if (!closest) std::fprintf(stderr, "hydrocast-cli position: warning: %s\n", warning.c_str());
+  }
+  eval::ExperimentSettings es;
+  es.targets = parse_targets(o.str("targets"));
+  es.loop = ls;
+  es.seed = seed;
+  es.threads = static_cast<int>(o.integer("threads"));
+  const std::vector<Condition> conds = conditions_at(data, test, static_cast<int>(o.integer("conditions")));
+  Progress bar("position");
+  es.progress = [&](int done, int total) {
+    bar.update(static_cast<double>(done) / std::max(total, 1),
+               std::to_string(done) + "/" + std::to_string(total));
+    return true;
+  };
+  const auto runs = eval::run_experiment(make_plant, conds, strategies, es);
+  bar.done();
+  std::vector<double> loads;
+  for (const auto& s : data.strokes) loads.push_back(s.condition.load_pa);
+  nlohmann::json sum = eval::summarize(runs, eval::LoadTerciles::of(loads));
+  double lat = 0.0;
+  for (const auto& r : runs)
+    if (r.strategy == eval::Strategy::model) lat = std::max(lat, r.latency_max);
+  sum["model_runtime_max_ms"] = lat * 1e3;
+  sum["stopping_delay_ms"] = delay * 1e3;
+  if (out.contains("model")) sum["model"] = out["model"];
+  out.erase("model");
+  sum["calibration"] = out;
+  sum["loop"] = {{"period_ms", ls.period * 1e3},
+                 {"interpolate", ls.interpolate},
+                 {"speed_samples", ls.speed_samples},
+                 {"rest_average_s", ls.rest_average}};
+  sum["experiment"] = {{"conditions", conds.size()},
+                       {"test_strokes", test.size()},
+                       {"targets_mm", parse_targets(o.str("targets"))}};
+  for (auto& t : sum["experiment"]["targets_mm"]) t = t.get<double>() * 1e3;
+  if (o.on("json")) {
+    std::cout << sum.dump(2) << '\n';
+    return 0;
+  }
+  std::printf("%zu conditions of %zu test strokes x %zu targets; stopping delay %.2f ms\n", conds.size(),
+              test.size(), es.targets.size(), delay * 1e3);
+  if (!warning.empty()) std::printf("%s\n", warning.c_str());
+  print_stats_table(sum["strategies"], "|stop error| against the measured position:");
+  print_stats_table(sum["true"]["strategies"], "|stop error| against the true position:");
+  for (const char* g : {"low", "mid", "high"})
+    if (sum["regimes"].contains(g))
+      print_stats_table(sum["regimes"][g], (std::string("load regime ") + g + " (measured):").c_str());
+  std::printf("sensor linearity error at the targets:");
+  for (const auto& l : sum["sensor_linearity"])
+    std::printf(" %.0f mm: %+.4f mm;", l["target_mm"].get<double>(), l["linearity_error_mm"].get<double>());
+  std::printf(
+      "\nper condition (mean |stop error| mm): load MPa, flow L/min, temp C: naive kinematic model\n");
+  for (const auto& c : sum["conditions"])
+    std::printf("  %5.1f %4.1f %4.0f: %8.4f %8.4f %8.4f\n", c["load_mpa"].get<double>(),
+                c["flow_lmin"].get<double>(), c["temp_c"].get<double>(), c.value("naive_mean_mm", NAN),
+                c.value("kinematic_mean_mm", NAN), c.value("model_mean_mm", NAN));
+  if (sum.contains("checks")) std::printf("checks: %s\n", sum["checks"].dump().c_str());
+  return 0;
+}
+
+const Register reg("position", "predictive valve closing on the digital twin: stop errors per strategy",
+                   cmd_position);
+
+}  // namespace
+}  // namespace hydrocast::cli

@@ -1,0 +1,147 @@
+// hydrocast-cli train: node search and training of every HydroCast model on a
+// campaign (docs/training.md); writes the model file.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli.hpp"
+#include "eval/pipeline.hpp"
+#include "predict/model_file.hpp"
+#ifdef HC_HAVE_MPI
+#include <memory>
+#include <thread>
+
+#include "eval/mpi_search.hpp"
+#endif
+
+namespace hydrocast::cli {
+namespace {
+
+int cmd_train(const std::vector<std::string>& args) {
+  Options o("train", "Searches node counts, trains the cascade, ensemble, single BP network and baselines.");
+  o.value("campaign", "FILE", "campaign file (.hcdb)", std::nullopt, true)
+      .value("out", "FILE", "model file to write (.json)", std::nullopt, true)
+      .value("preset", "NAME", "trainer: paper (backprop, paper preset) or lm (Levenberg-Marquardt)", "paper")
+      .value("search", "NAME", "full (paper grids 4-13, 10 folds) or quick (grid 4,8,12, 3 folds)", "full")
+      .value("pick", "RULE", "pick rule that builds the model: paper or fewest", "paper")
+      .value("horizon", "MS", "prediction horizon [ms]", "100")
+      .value("window", "MS", "dx feature window [ms]", "50")
+      .value("stride", "MS", "rows every MS of a stroke (training datasets)", "200")
+      .value("search-stride", "MS", "rows every MS of a stroke (node-search datasets)", "500")
+      .value("search-rows", "N",
+             "rows of the node-search datasets at most, evenly spaced (0: all; auto: 3000 full, 1500 quick)",
+             "auto")
+      .value("fit-rows", "N", "training rows of each final fit at most (0: all; auto: all full, 6000 quick)",
+             "auto")
+      .value("lm-epochs", "N", "Levenberg-Marquardt epoch cap (auto: 1000 full, 100 quick)", "auto")
+      .value("flow-target", "NAME", "stage-1 target: lag (lag-shifted measured flow), measured, theoretical",
+             "lag")
+      .value("regime", "VAR", "ensemble gating variable: pn, T, qs (terciles on the training set)", "pn")
+      .value("seed", "S", "random seed (split, folds, initial weights)", "1")
+      .value("threads", "N", "worker threads (0: all cores)", "0")
+      .flag("no-single-search", "train the single BP network with the stage-3 pick instead of its own search")
+      .flag("studies", "also run the optimiser ablation and the LM-vs-preset comparison")
+      .flag("skip-nonfinite", "drop rows that touch a missing (NaN) sample instead of failing")
+      .flag("report", "evaluate the trained model on the test strokes and print the JSON")
+      .flag("progress", "print progress lines with ETA to stderr")
+      .flag("mpi", "distribute the node search over the processes of mpirun; rank 0 writes the model");
+  if (!o.parse(args)) return 0;
+  eval::TrainOptions t;
+  t.rows.horizon = o.num("horizon") / 1000.0;
+  t.rows.window = o.num("window") / 1000.0;
+  t.rows.stride = o.num("stride") / 1000.0;
+  t.search_stride = o.num("search-stride") / 1000.0;
+  t.rows.flow_target = eval::flow_target_from_string(o.str("flow-target"));
+  auto count = [&](const char* name) -> long {
+    const std::string v = o.str(name);
+    if (v == "auto") return -1;
+    char* end = nullptr;
+    const long n = std::strtol(v.c_str(), &end, 10);
+    if (v.empty() || *end != '\0' || n < 0)
+      throw UsageError(std::string("--") + name + " must be auto or a count >= 0");
+    return n;
+  };
+  if (const long n = count("search-rows"); n >= 0)
+    t.search_max_rows = t.quick_search_max_rows = static_cast<std::size_t>(n);
+  if (const long n = count("fit-rows"); n >= 0)
+    t.fit_max_rows = t.quick_fit_max_rows = static_cast<std::size_t>(n);
+  if (const long n = count("lm-epochs"); n >= 0) {
+    if (n < 1) throw UsageError("--lm-epochs must be at least 1");
+    t.trainer.lm.epochs = t.quick_lm_epochs = static_cast<int>(n);
+  }
+  t.rows.skip_nonfinite = o.on("skip-nonfinite");
+  t.preset = o.str("preset");
+  if (t.preset != "paper" && t.preset != "lm") throw UsageError("--preset must be paper or lm");
+  t.search = o.str("search");
+  if (t.search != "full" && t.search != "quick") throw UsageError("--search must be full or quick");
+  t.pick = o.str("pick");
+  if (t.pick != "paper" && t.pick != "fewest") throw UsageError("--pick must be paper or fewest");
+  t.regime_variable = o.str("regime");
+  if (t.regime_variable != "pn" && t.regime_variable != "T" && t.regime_variable != "qs")
+    throw UsageError("--regime must be pn, T or qs");
+  t.seed = static_cast<std::uint64_t>(o.integer("seed"));
+  t.threads = static_cast<int>(o.integer("threads"));
+  t.search_single = !o.on("no-single-search");
+  t.studies = o.on("studies");
+  int rank = 0;
+#ifdef HC_HAVE_MPI
+  std::unique_ptr<eval::mpi::Session> mpi;
+  if (o.on("mpi")) {
+    mpi = std::make_unique<eval::mpi::Session>();
+    rank = mpi->rank();
+    t.rank = mpi->rank();
+    t.ranks = mpi->size();
+    t.combine = eval::mpi::allreduce_sum;
+    if (t.threads == 0)
+      t.threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / mpi->size());
+  }
+#else
+  if (o.on("mpi"))
+    throw UsageError("--mpi: this build has no MPI (configure with HC_WITH_MPI=ON and OpenMPI)");
+#endif
+  Progress bar("train");
+  const bool lines = o.on("progress") && rank == 0;
+  const auto start = std::chrono::steady_clock::now();
+  double last = -1e9;
+  t.progress = [&](double f, const std::string& what) {
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double eta = f > 0.01 ? el * (1.0 - f) / f : 0.0;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%s, %.0f s elapsed, ETA %.0f s", what.c_str(), el, eta);
+    bar.update(f, buf);
+    if (lines && (el - last > 10.0 || f >= 1.0)) {
+      last = el;
+      std::fprintf(stderr, "train: %5.1f %% %s\n", 100.0 * f, buf);
+    }
+    return true;
+  };
+  const eval::CampaignData data = eval::load_campaign(o.str("campaign"));
+  eval::TrainOutput r = eval::train_model(data, t);
+  bar.done();
+  if (rank != 0) return 0;
+  predict::save_model(r.model, o.str("out"));
+  nlohmann::json brief = {{"model", o.str("out")},
+                          {"picks", r.summary["picks"]},
+                          {"best", r.model.best},
+                          {"lag_samples", r.summary["rows"]["lag"]},
+                          {"lag_identification", r.summary["lag_identification"]},
+                          {"rows", r.summary["rows"]},
+                          {"search_seconds", r.summary["search_seconds"]},
+                          {"three_stage_search_seconds", r.summary["three_stage_search_seconds"]},
+                          {"train_seconds", r.summary["train_seconds"]},
+                          {"validation_rmse_um", r.summary["validation_rmse_um"]}};
+  if (r.summary.contains("ablation")) brief["ablation"] = r.summary["ablation"];
+  if (r.summary.contains("lm_vs_paper")) brief["lm_vs_paper"] = r.summary["lm_vs_paper"];
+  if (o.on("report")) brief["evaluation"] = eval::evaluate_model(data, r.model);
+  std::cout << brief.dump(2) << '\n';
+  return 0;
+}
+
+const Register reg("train", "Trains the cascade, ensemble, single BP network and baselines on a campaign.",
+                   cmd_train);
+
+}  // namespace
+}  // namespace hydrocast::cli

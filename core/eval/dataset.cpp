@@ -1,0 +1,321 @@
+#include "eval/dataset.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "data/campaign_store.hpp"
+#include "physics/flow_balance.hpp"
+
+namespace hydrocast::eval {
+
+namespace {
+
+StrokeSeries series_of(const Stroke& s) {
+  StrokeSeries out;
+  out.id = s.id;
+  out.condition = s.condition;
+  const std::size_t n = s.samples.size();
+  for (auto* v : {&out.t, &out.pn, &out.pr, &out.qs, &out.temp, &out.x, &out.x_true}) v->reserve(n);
+  for (const Sample& p : s.samples) {
+    out.t.push_back(p.t);
+    out.pn.push_back(p.measured.pn);
+    out.pr.push_back(p.measured.pr);
+    out.qs.push_back(p.measured.qs);
+    out.temp.push_back(p.measured.temp);
+    out.x.push_back(p.measured.x);
+    out.x_true.push_back(p.truth.x);
+  }
+  return out;
+}
+
+void finish(CampaignData& d) {
+  if (d.strokes.empty()) throw EvalError("the campaign has no complete strokes");
+  double period = 0.0;
+  for (const auto& s : d.strokes) {
+    if (s.size() < 2) continue;
+    const double p = (s.t.back() - s.t.front()) / static_cast<double>(s.size() - 1);
+    if (!(p > 0.0) || !std::isfinite(p))
+      throw EvalError("stroke " + std::to_string(s.id) + ": sample times are not increasing");
+    if (period == 0.0) period = p;
+    if (std::abs(p - period) > 1e-3 * period) {
+      std::ostringstream o;
+      o << "stroke " << s.id << ": sample period " << p << " s differs from " << period
+        << " s of the first stroke (a campaign must have one sample rate)";
+      throw EvalError(o.str());
+    }
+  }
+  if (period == 0.0) throw EvalError("the campaign's strokes have fewer than 2 samples");
+  d.sample_period = period;
+  d.has_truth = std::all_of(d.strokes.begin(), d.strokes.end(), [](const StrokeSeries& s) {
+    return std::all_of(s.x_true.begin(), s.x_true.end(), [](double v) { return std::isfinite(v); });
+  });
+}
+
+double at(const std::vector<double>& v, int i) { return v[static_cast<std::size_t>(i)]; }
+
+}  // namespace
+
+CampaignData load_campaign(const std::string& path) {
+  CampaignStore store = CampaignStore::open(path);
+  CampaignData d;
+  const std::string rj = store.rig_json();
+  d.rig = rj.empty() ? rig::default_rig() : rig::parse_rig_json(rj);
+  store.for_each_stroke(
+      [&](const Stroke& s) {
+        if (s.status == StrokeStatus::complete) d.strokes.push_back(series_of(s));
+      },
+      true);
+  if (d.strokes.empty()) throw EvalError("campaign '" + path + "' has no complete strokes");
+  finish(d);
+  return d;
+}
+
+CampaignData make_campaign(const std::vector<Stroke>& strokes, const rig::RigConfig& rig) {
+  CampaignData d;
+  d.rig = rig;
+  for (const auto& s : strokes)
+    if (s.status == StrokeStatus::complete) d.strokes.push_back(series_of(s));
+  finish(d);
+  return d;
+}
+
+FlowTarget flow_target_from_string(const std::string& s) {
+  if (s == "lag") return FlowTarget::LagShifted;
+  if (s == "measured") return FlowTarget::Measured;
+  if (s == "theoretical") return FlowTarget::Theoretical;
+  throw EvalError("unknown flow target '" + s + "' (lag, measured, theoretical)");
+}
+
+const char* to_string(FlowTarget t) {
+  switch (t) {
+    case FlowTarget::LagShifted:
+      return "lag";
+    case FlowTarget::Measured:
+      return "measured";
+    case FlowTarget::Theoretical:
+      return "theoretical";
+  }
+  return "?";
+}
+
+int samples_of(double seconds, double period, const char* what) {
+  const double n = seconds / period;
+  const double r = std::round(n);
+  if (!(seconds > 0.0) || r < 1.0 || std::abs(n - r) > 1e-6 * std::max(1.0, r)) {
+    std::ostringstream o;
+    o << what << " " << seconds << " s is not a whole positive number of sample periods (" << period << " s)";
+    throw EvalError(o.str());
+  }
+  return static_cast<int>(r);
+}
+
+std::vector<Row> build_rows(const CampaignData& data, const std::vector<int>& strokes,
+                            const RowSettings& rs) {
+  const double T = data.sample_period;
+  const int h = samples_of(rs.horizon, T, "horizon");
+  const int w = samples_of(rs.window, T, "window");
+  const int st = samples_of(rs.stride, T, "stride");
+  const int back = std::max(w, rs.history - 1);
+  const int ahead = h + std::max(rs.max_lag, rs.lag);
+  const double s0 = data.rig.piston_area();
+  std::vector<Row> rows;
+  for (int si : strokes) {
+    const StrokeSeries& s = data.strokes.at(static_cast<std::size_t>(si));
+    const int n = static_cast<int>(s.size());
+    for (int i = back; i + ahead < n; i += st) {
+      bool ok = true;
+      for (int k = i - back; k <= i + ahead && ok; ++k) {
+        const double v[5] = {at(s.pn, k), at(s.pr, k), at(s.qs, k), at(s.temp, k), at(s.x, k)};
+        for (int c = 0; c < 5; ++c) {
+          if (std::isfinite(v[c])) continue;
+          if (rs.skip_nonfinite) {
+            ok = false;
+            break;
+          }
+          static const char* names[5] = {"pn", "pr", "qs", "temp", "x"};
+          std::ostringstream o;
+          o << "stroke " << s.id << ", sample " << k << " (t = " << at(s.t, k) << " s): measured channel "
+            << names[c] << " is not a finite number (missing sample?); clean the campaign or train with "
+            << "--skip-nonfinite";
+          throw EvalError(o.str());
+        }
+      }
+      if (!ok) continue;
+      Row r;
+      r.stroke = si;
+      r.i = i;
+      r.f.pn = at(s.pn, i);
+      r.f.pr = at(s.pr, i);
+      r.f.qs = at(s.qs, i);
+      r.f.temp = at(s.temp, i);
+      r.f.x = at(s.x, i);
+      r.f.dx = at(s.x, i) - at(s.x, i - w);
+      switch (rs.flow_target) {
+        case FlowTarget::LagShifted:
+          r.qs0 = at(s.qs, i + rs.lag);
+          r.qs1 = at(s.qs, i + h + rs.lag);
+          break;
+        case FlowTarget::Measured:
+          r.qs0 = at(s.qs, i);
+          r.qs1 = at(s.qs, i + h);
+          break;
+        case FlowTarget::Theoretical:
+          r.qs0 = physics::theoretical_flow(r.f.dx, s0, rs.window);
+          r.qs1 = physics::theoretical_flow(at(s.x, i + h) - at(s.x, i + h - w), s0, rs.window);
+          break;
+      }
+      r.pn1 = at(s.pn, i + h);
+      r.pr1 = at(s.pr, i + h);
+      r.temp1 = at(s.temp, i + h);
+      r.x1 = at(s.x, i + h);
+      r.x1_true = at(s.x_true, i + h);
+      rows.push_back(r);
+    }
+  }
+  return rows;
+}
+
+namespace {
+// Removes the least-squares line over the index from v.
+void detrend(std::vector<double>& v) {
+  const double n = static_cast<double>(v.size());
+  double mt = (n - 1) / 2, mv = 0, stv = 0, stt = 0;
+  for (double a : v) mv += a;
+  mv /= n;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const double dt = static_cast<double>(k) - mt;
+    stv += dt * (v[k] - mv);
+    stt += dt * dt;
+  }
+  const double b = stt > 0 ? stv / stt : 0.0;
+  for (std::size_t k = 0; k < v.size(); ++k) v[k] -= mv + b * (static_cast<double>(k) - mt);
+}
+}  // namespace
+
+LagIdentification identify_flow_lag_detail(const CampaignData& data, const std::vector<int>& strokes,
+                                           int max_lag, double min_correlation) {
+  const double s0 = data.rig.piston_area();
+  const double T = data.sample_period;
+  LagIdentification out;
+  out.best_correlation = -2.0;
+  for (int lag = 0; lag <= max_lag; ++lag) {
+    double sxy = 0, sxx = 0, syy = 0;
+    std::size_t used = 0;
+    for (int si : strokes) {
+      const StrokeSeries& s = data.strokes.at(static_cast<std::size_t>(si));
+      const int n = static_cast<int>(s.size());
+      std::vector<double> a, b;
+      for (int k = 1; k + 1 + max_lag < n; ++k) {
+        const double ql = s0 * (at(s.x, k + 1) - at(s.x, k - 1)) / (2 * T);
+        const double q = at(s.qs, k + lag);
+        if (!std::isfinite(ql) || !std::isfinite(q)) continue;
+        a.push_back(q);
+        b.push_back(ql);
+      }
+      if (a.size() < 3) continue;
+      detrend(a);
+      detrend(b);
+      for (std::size_t k = 0; k < a.size(); ++k) {
+        sxy += a[k] * b[k];
+        sxx += a[k] * a[k];
+        syy += b[k] * b[k];
+      }
+      used += a.size();
+    }
+    const double c = (sxx > 0 && syy > 0) ? sxy / std::sqrt(sxx * syy) : 0.0;
+    out.correlation.push_back(c);
+    if (lag == 0) out.samples = used;
+    if (c > out.best_correlation) out.best_correlation = c, out.best_shift = lag;
+  }
+  out.identifiable = out.best_correlation >= min_correlation;
+  out.lag = out.identifiable ? out.best_shift : 0;
+  return out;
+}
+
+int identify_flow_lag(const CampaignData& data, const std::vector<int>& strokes, int max_lag,
+                      double min_correlation) {
+  return identify_flow_lag_detail(data, strokes, max_lag, min_correlation).lag;
+}
+
+namespace {
+StageData make(std::size_t nin, std::size_t nout, std::size_t n, std::vector<std::string> in,
+               std::vector<std::string> out, std::vector<int> fixed) {
+  StageData d;
+  d.x.resize(static_cast<Eigen::Index>(nin), static_cast<Eigen::Index>(n));
+  d.y.resize(static_cast<Eigen::Index>(nout), static_cast<Eigen::Index>(n));
+  d.in_names = std::move(in);
+  d.out_names = std::move(out);
+  d.fixed = std::move(fixed);
+  return d;
+}
+}  // namespace
+
+StageData stage1_data(const std::vector<Row>& rows, const RowSettings& rs) {
+  StageData d = make(5, 1, rows.size(), {"pn", "T", "dp", "dx", "dt"}, {"Qs"}, {4});
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const Row& r = rows[k];
+    const auto c = static_cast<Eigen::Index>(k);
+    d.x.col(c) << r.f.pn, r.f.temp, r.f.pn - r.f.pr, r.f.dx, rs.window;
+    d.y(0, c) = r.qs0;
+  }
+  return d;
+}
+
+StageData stage2_data(const std::vector<Row>& rows, const RowSettings& rs) {
+  StageData d =
+      make(6, 5, rows.size(), {"pn", "pr", "dp", "T", "Qs", "t1"}, {"pn1", "pr1", "dp1", "T1", "Qs1"}, {5});
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const Row& r = rows[k];
+    const auto c = static_cast<Eigen::Index>(k);
+    d.x.col(c) << r.f.pn, r.f.pr, r.f.pn - r.f.pr, r.f.temp, r.qs0, rs.horizon;
+    d.y.col(c) << r.pn1, r.pr1, r.pn1 - r.pr1, r.temp1, r.qs1;
+  }
+  return d;
+}
+
+StageData stage3_data(const std::vector<Row>& rows, const RowSettings& rs) {
+  StageData d = make(8, 1, rows.size(), {"pn1", "pr1", "dp1", "T1", "Qs1", "dpn", "x0", "t1"}, {"x1"}, {7});
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const Row& r = rows[k];
+    const auto c = static_cast<Eigen::Index>(k);
+    d.x.col(c) << r.pn1, r.pr1, r.pn1 - r.pr1, r.temp1, r.qs1, r.pn1 - r.f.pn, r.f.x, rs.horizon;
+    d.y(0, c) = r.x1;
+  }
+  return d;
+}
+
+StageData single_data(const std::vector<Row>& rows, const RowSettings& rs) {
+  StageData d = make(8, 1, rows.size(), {"pn", "pr", "dp", "T", "qs", "dx", "x0", "t1"}, {"x1"}, {7});
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const Row& r = rows[k];
+    const auto c = static_cast<Eigen::Index>(k);
+    d.x.col(c) << r.f.pn, r.f.pr, r.f.pn - r.f.pr, r.f.temp, r.f.qs, r.f.dx, r.f.x, rs.horizon;
+    d.y(0, c) = r.x1;
+  }
+  return d;
+}
+
+void check_not_constant(const StageData& d, const std::string& stage) {
+  if (d.x.cols() == 0) throw EvalError(stage + ": no rows (strokes too short for the horizon and window?)");
+  for (Eigen::Index r = 0; r < d.x.rows(); ++r) {
+    if (std::find(d.fixed.begin(), d.fixed.end(), static_cast<int>(r)) != d.fixed.end()) continue;
+    if (d.x.row(r).maxCoeff() == d.x.row(r).minCoeff()) {
+      std::ostringstream o;
+      o << stage << ": input '" << d.in_names[static_cast<std::size_t>(r)] << "' is constant (" << d.x(r, 0)
+        << ") over the training data; a measured channel must vary to be min-max scaled "
+        << "(check the sensor, or train on a campaign where it varies)";
+      throw EvalError(o.str());
+    }
+  }
+  for (Eigen::Index r = 0; r < d.y.rows(); ++r) {
+    if (d.y.row(r).maxCoeff() == d.y.row(r).minCoeff()) {
+      std::ostringstream o;
+      o << stage << ": target '" << d.out_names[static_cast<std::size_t>(r)] << "' is constant (" << d.y(r, 0)
+        << ") over the training data; a measured channel must vary to be min-max scaled";
+      throw EvalError(o.str());
+    }
+  }
+}
+
+}  // namespace hydrocast::eval

@@ -1,0 +1,616 @@
+#include "eval/pipeline.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "eval/baselines.hpp"
+#include "eval/metrics.hpp"
+#include "eval/split.hpp"
+#include "nn/random.hpp"
+
+namespace hydrocast::eval {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+std::vector<Row> rows_of(const std::vector<Row>& all, const std::vector<int>& strokes) {
+  std::set<int> in(strokes.begin(), strokes.end());
+  std::vector<Row> out;
+  for (const Row& r : all)
+    if (in.count(r.stroke)) out.push_back(r);
+  return out;
+}
+
+std::vector<int> all_strokes(const CampaignData& d) {
+  std::vector<int> v(d.strokes.size());
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = static_cast<int>(i);
+  return v;
+}
+
+std::vector<std::int64_t> ids_of(const CampaignData& d, const std::vector<int>& idx) {
+  std::vector<std::int64_t> v;
+  for (int i : idx) v.push_back(d.strokes[static_cast<std::size_t>(i)].id);
+  return v;
+}
+
+double regime_value(const Row& r, const std::string& var) {
+  if (var == "T") return r.f.temp;
+  if (var == "qs") return r.f.qs;
+  return r.f.pn;
+}
+
+struct StageSet {
+  StageData s1, s2, s3, single;
+};
+StageSet stages_of(const std::vector<Row>& rows, const RowSettings& rs) {
+  return {stage1_data(rows, rs), stage2_data(rows, rs), stage3_data(rows, rs), single_data(rows, rs)};
+}
+
+// Final fit on the rows of `strokes`: early stopping on an inner split of them.
+FitResult fit_final(const StageData& d, const std::vector<Row>& rows, const std::vector<int>& strokes,
+                    const std::vector<int>& hidden, int residual, const TrainerSpec& spec,
+                    std::uint64_t seed) {
+  std::vector<int> s = strokes;
+  shuffle(s, derive_seed(seed, 11));
+  const std::size_t nstop = std::clamp<std::size_t>(
+      static_cast<std::size_t>(std::lround(spec.inner_fraction * static_cast<double>(s.size()))), 1,
+      s.size() - 1);
+  std::vector<int> stop(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(nstop));
+  std::vector<int> fit(s.begin() + static_cast<std::ptrdiff_t>(nstop), s.end());
+  const StageData a = select_strokes(d, rows, fit), b = select_strokes(d, rows, stop);
+  return fit_stage(a, &b, hidden, residual, spec, derive_seed(seed, 12));
+}
+
+std::vector<std::vector<int>> singles(const std::vector<int>& g) {
+  std::vector<std::vector<int>> c;
+  for (int h : g) c.push_back({h});
+  return c;
+}
+std::vector<std::vector<int>> pairs(const std::vector<int>& g) {
+  std::vector<std::vector<int>> c;
+  for (int a : g)
+    for (int b : g) c.push_back({a, b});
+  return c;
+}
+
+nlohmann::json train_result_json(const nn::TrainResult& r) {
+  return {{"train_mse", r.train_mse},           {"val_mse", r.val_mse},      {"iterations", r.iterations},
+          {"best_iteration", r.best_iteration}, {"seconds", r.wall_seconds}, {"stop", nn::to_string(r.stop)}};
+}
+
+}  // namespace
+
+std::vector<double> cascade_batch(const predict::Cascade& c, const std::vector<Row>& rows,
+                                  const RowSettings& rs) {
+  const StageData d1 = stage1_data(rows, rs);
+  const Eigen::MatrixXd q0 = predict_batch(c.stage1, d1.x);
+  StageData d2 = stage2_data(rows, rs);
+  d2.x.row(4) = q0.row(0);
+  const Eigen::MatrixXd s = predict_batch(c.stage2, d2.x);
+  StageData d3 = stage3_data(rows, rs);
+  d3.x.topRows(5) = s;
+  d3.x.row(5) = s.row(0) - d2.x.row(0);
+  const Eigen::MatrixXd x1 = predict_batch(c.stage3, d3.x);
+  return std::vector<double>(x1.data(), x1.data() + x1.size());
+}
+
+std::vector<double> ensemble_batch(const predict::Ensemble& e, const std::vector<Row>& rows,
+                                   const RowSettings& rs) {
+  std::vector<double> out(rows.size());
+  for (int m = 0; m < 3; ++m) {
+    std::vector<Row> sub;
+    std::vector<std::size_t> at;
+    for (std::size_t k = 0; k < rows.size(); ++k)
+      if (e.rule.regime(rows[k].f) == m) sub.push_back(rows[k]), at.push_back(k);
+    if (sub.empty()) continue;
+    const auto p = cascade_batch(e.members[static_cast<std::size_t>(m)], sub, rs);
+    for (std::size_t k = 0; k < at.size(); ++k) out[at[k]] = p[k];
+  }
+  return out;
+}
+
+std::vector<double> single_batch(const predict::ScaledNet& n, const std::vector<Row>& rows,
+                                 const RowSettings& rs) {
+  const Eigen::MatrixXd y = predict_batch(n, single_data(rows, rs).x);
+  return std::vector<double>(y.data(), y.data() + y.size());
+}
+
+std::vector<double> robustness(const predict::Cascade& c, const std::vector<Row>& all_rows,
+                               const RowSettings& rs, const RobustnessOptions& o) {
+  std::vector<Row> rows = all_rows;
+  if (rows.size() > o.max_rows) {
+    std::vector<Row> sub;
+    const double step = static_cast<double>(rows.size()) / static_cast<double>(o.max_rows);
+    for (std::size_t k = 0; k < o.max_rows; ++k) sub.push_back(rows[static_cast<std::size_t>(k * step)]);
+    rows = sub;
+  }
+  if (rows.empty()) throw EvalError("robustness: no rows");
+  const StageData d1 = stage1_data(rows, rs);
+  const Eigen::MatrixXd q0 = predict_batch(c.stage1, d1.x);
+  StageData d2 = stage2_data(rows, rs);
+  d2.x.row(4) = q0.row(0);
+  const Eigen::MatrixXd s2 = c.stage2.in.transform(d2.x);
+  StageData d3 = stage3_data(rows, rs);
+  const std::vector<double> base = cascade_batch(c, rows, rs);
+  nn::Rng rng(o.seed);
+  std::vector<double> out;
+  const Eigen::Index n = static_cast<Eigen::Index>(rows.size());
+  for (double lvl : o.levels) {
+    double sum = 0;
+    for (int rep = 0; rep < o.repetitions; ++rep) {
+      Eigen::MatrixXd p2 = s2;
+      std::vector<int> r2 = {4};
+      if (o.shared_inputs) r2 = {0, 2, 3, 4};
+      for (int r : r2)
+        for (Eigen::Index k = 0; k < n; ++k) p2(r, k) += nn::uniform(rng, -lvl, lvl);
+      const Eigen::MatrixXd st = c.stage2.out.inverse_transform(c.stage2.net.forward(p2));
+      Eigen::MatrixXd x3 = d3.x;
+      x3.topRows(5) = st;
+      x3.row(5) = st.row(0) - d2.x.row(0);
+      Eigen::MatrixXd p3 = c.stage3.in.transform(x3);
+      for (int r = 0; r < 6; ++r)
+        for (Eigen::Index k = 0; k < n; ++k) p3(r, k) += nn::uniform(rng, -lvl, lvl);
+      Eigen::MatrixXd y = c.stage3.out.inverse_transform(c.stage3.net.forward(p3));
+      if (c.stage3.residual_input >= 0) y.row(0) += x3.row(c.stage3.residual_input);
+      for (Eigen::Index k = 0; k < n; ++k) sum += std::abs(y(0, k) - base[static_cast<std::size_t>(k)]);
+    }
+    out.push_back(sum / (static_cast<double>(n) * o.repetitions));
+  }
+  return out;
+}
+
+std::vector<Row> cap_rows(const std::vector<Row>& rows, std::size_t max) {
+  if (max == 0 || rows.size() <= max) return rows;
+  std::vector<Row> out;
+  out.reserve(max);
+  const double step = static_cast<double>(rows.size()) / static_cast<double>(max);
+  for (std::size_t k = 0; k < max; ++k)
+    out.push_back(rows[static_cast<std::size_t>(static_cast<double>(k) * step)]);
+  return out;
+}
+
+double loglog_slope(const std::vector<double>& levels, const std::vector<double>& errors) {
+  const std::size_t n = levels.size();
+  double mx = 0, my = 0;
+  for (std::size_t i = 0; i < n; ++i) mx += std::log(levels[i]), my += std::log(errors[i]);
+  mx /= static_cast<double>(n);
+  my /= static_cast<double>(n);
+  double sxy = 0, sxx = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    sxy += (std::log(levels[i]) - mx) * (std::log(errors[i]) - my);
+    sxx += (std::log(levels[i]) - mx) * (std::log(levels[i]) - mx);
+  }
+  return sxy / sxx;
+}
+
+RowSettings row_settings_of(const predict::Model& m) {
+  RowSettings rs;
+  rs.horizon = m.horizon;
+  rs.window = m.window;
+  rs.stride = m.stride;
+  const auto j = nlohmann::json::parse(m.summary_json.empty() ? "{}" : m.summary_json);
+  if (j.contains("rows")) {
+    const auto& r = j["rows"];
+    rs.history = r.value("history", rs.history);
+    rs.lag = r.value("lag", rs.lag);
+    rs.max_lag = r.value("max_lag", rs.max_lag);
+    rs.flow_target = flow_target_from_string(r.value("flow_target", std::string("lag")));
+  }
+  return rs;
+}
+
+TrainOutput train_model(const CampaignData& data, const TrainOptions& opt) {
+  const auto t_all = Clock::now();
+  auto report = [&](double f, const std::string& what) {
+    if (opt.progress && !opt.progress(f, what)) throw EvalError("training cancelled");
+  };
+  const bool quick = opt.search == "quick";
+  if (!quick && opt.search != "full") throw EvalError("unknown search '" + opt.search + "' (full, quick)");
+  const int folds = quick ? opt.quick_folds : opt.folds;
+  const std::vector<int>& grid = quick ? opt.quick_grid : opt.grid;
+  const StrokeSplit split = split_strokes(static_cast<int>(data.strokes.size()), opt.seed);
+  std::vector<int> trainval = split.train;
+  trainval.insert(trainval.end(), split.validation.begin(), split.validation.end());
+  std::sort(trainval.begin(), trainval.end());
+  if (static_cast<int>(trainval.size()) < folds)
+    throw EvalError(std::to_string(folds) + "-fold cross-validation needs at least " + std::to_string(folds) +
+                    " train + validation strokes; the campaign has " + std::to_string(data.strokes.size()) +
+                    " strokes (" + std::to_string(trainval.size()) + " for train + validation)");
+
+  RowSettings rs = opt.rows;
+  LagIdentification lag_id;
+  if (rs.flow_target == FlowTarget::LagShifted) {
+    lag_id = identify_flow_lag_detail(data, split.train, rs.max_lag, opt.min_lag_correlation);
+    rs.lag = lag_id.lag;
+  }
+  const std::vector<Row> rows_tv = build_rows(data, trainval, rs);
+  const std::vector<Row> rows_train = rows_of(rows_tv, split.train);
+  const std::vector<Row> rows_val = rows_of(rows_tv, split.validation);
+  if (rows_train.empty() || rows_val.empty())
+    throw EvalError(
+        "no rows in the training or validation strokes: strokes shorter than the history, window and "
+        "horizon");
+  {
+    const StageSet all = stages_of(rows_train, rs);
+    check_not_constant(all.s1, "stage 1");
+    check_not_constant(all.s2, "stage 2");
+    check_not_constant(all.s3, "stage 3");
+    check_not_constant(all.single, "single BP");
+  }
+
+  RowSettings rs_search = rs;
+  rs_search.stride = quick ? std::max(opt.search_stride, opt.quick_search_stride) : opt.search_stride;
+  const std::size_t search_cap = quick ? opt.quick_search_max_rows : opt.search_max_rows;
+  const std::vector<Row> rows_search = cap_rows(build_rows(data, trainval, rs_search), search_cap);
+  const StageSet se = stages_of(rows_search, rs);
+  // final fits: a row budget of the training rows (baselines, regime
+  // thresholds and the envelope use every training row)
+  const std::size_t fit_cap = quick ? opt.quick_fit_max_rows : opt.fit_max_rows;
+  const std::vector<Row> rows_fit = cap_rows(rows_train, fit_cap);
+  const StageSet tr = stages_of(rows_fit, rs);
+
+  SearchSettings ss;
+  ss.folds = folds;
+  ss.seed = opt.seed;
+  ss.threads = opt.threads;
+  ss.trainer = opt.trainer;
+  ss.trainer.trainer = opt.preset;
+  if (quick) ss.trainer.lm.epochs = std::min(ss.trainer.lm.epochs, opt.quick_lm_epochs);
+  ss.rules = opt.rules;
+  ss.rank = opt.rank;
+  ss.ranks = opt.ranks;
+  ss.combine = opt.combine;
+
+  nlohmann::json summary;
+  summary["seed"] = opt.seed;
+  summary["preset"] = opt.preset;
+  summary["search"] = opt.search;
+  summary["folds"] = folds;
+  summary["split"] = {{"train", ids_of(data, split.train)},
+                      {"validation", ids_of(data, split.validation)},
+                      {"test", ids_of(data, split.test)}};
+  summary["rows"] = {{"horizon", rs.horizon},
+                     {"window", rs.window},
+                     {"stride", rs.stride},
+                     {"search_stride", opt.search_stride},
+                     {"history", rs.history},
+                     {"lag", rs.lag},
+                     {"lag_s", rs.lag * data.sample_period},
+                     {"max_lag", rs.max_lag},
+                     {"flow_target", to_string(rs.flow_target)},
+                     {"train_rows", rows_train.size()},
+                     {"fit_rows", rows_fit.size()},
+                     {"fit_max_rows", fit_cap},
+                     {"validation_rows", rows_val.size()},
+                     {"search_stride_used", rs_search.stride},
+                     {"search_rows", rows_search.size()},
+                     {"search_max_rows", search_cap}};
+  summary["lag_identification"] = {{"identifiable", lag_id.identifiable},
+                                   {"lag", lag_id.lag},
+                                   {"best_shift", lag_id.best_shift},
+                                   {"best_correlation", lag_id.best_correlation},
+                                   {"min_correlation", opt.min_lag_correlation},
+                                   {"correlation", lag_id.correlation},
+                                   {"samples", lag_id.samples}};
+  summary["lm_epochs"] = ss.trainer.lm.epochs;
+  summary["bp_max_iterations"] = ss.trainer.bp.max_iterations;
+
+  // --- node searches -----------------------------------------------------
+  struct Job {
+    std::string name;
+    const StageData* d;
+    std::vector<std::vector<int>> cand;
+    int residual;
+  };
+  std::vector<Job> jobs = {{"stage1", &se.s1, singles(grid), -1},
+                           {"stage2", &se.s2, pairs(grid), -1},
+                           {"stage3", &se.s3, singles(grid), 6}};
+  if (opt.search_single) {
+    auto c = singles(grid);
+    for (auto& p : pairs(grid)) c.push_back(p);
+    jobs.push_back({"single_bp", &se.single, c, 6});
+  }
+  double total_tasks = 0, done_tasks = 0;
+  for (const auto& j : jobs)
+    total_tasks += static_cast<double>(j.cand.size() * static_cast<std::size_t>(folds));
+  std::map<std::string, StageSearch> found;
+  const auto t_search = Clock::now();
+  double three_stage_s = 0;
+  for (const auto& j : jobs) {
+    const double base = done_tasks;
+    found[j.name] =
+        node_search(j.name, *j.d, rows_search, trainval, j.cand, j.residual, ss, [&](int d, int n) {
+          if (!opt.progress) return true;
+          (void)n;
+          return opt.progress(0.85 * (base + d) / total_tasks, "search " + j.name);
+        });
+    done_tasks += static_cast<double>(j.cand.size() * static_cast<std::size_t>(folds));
+    if (j.name == "stage3") three_stage_s = since(t_search);
+    summary["search_results"][j.name] = search_json(found[j.name]);
+  }
+  summary["search_seconds"] = since(t_search);
+  summary["three_stage_search_seconds"] = three_stage_s;
+  auto pick = [&](const std::string& n) {
+    const auto& s = found.at(n);
+    return s.points.at(static_cast<std::size_t>(opt.pick == "fewest" ? s.pick_fewest : s.pick_paper)).hidden;
+  };
+  nlohmann::json picks;
+  for (const auto& [n, s] : found)
+    picks[n] = {{"paper_rule", s.points[static_cast<std::size_t>(s.pick_paper)].hidden},
+                {"fewest_rule", s.points[static_cast<std::size_t>(s.pick_fewest)].hidden},
+                {"used", pick(n)}};
+  picks["paper_reported"] = {{"stage1", {12}}, {"stage2", {9, 10}}, {"stage3", {8}}};
+  picks["rules"] = {{"fewest_tolerance_rmse", opt.rules.fewest_tolerance},
+                    {"stage2_output_threshold", opt.rules.output_threshold}};
+  summary["picks"] = picks;
+
+  // --- final fits ---------------------------------------------------------
+  report(0.86, "final fits");
+  predict::Model m;
+  m.horizon = rs.horizon;
+  m.window = rs.window;
+  m.stride = rs.stride;
+  m.sample_period = data.sample_period;
+  m.rig = {data.rig.id, data.rig.cylinder.bore, data.rig.cylinder.rod, data.rig.cylinder.stroke};
+  m.trainer = opt.preset;
+  TrainerSpec spec = ss.trainer;
+  const std::vector<int> h1 = pick("stage1"), h2 = pick("stage2"), h3 = pick("stage3");
+  const std::vector<int> hs = opt.search_single ? pick("single_bp") : h3;
+
+  // ensemble thresholds: terciles of the rule's variable on the training rows
+  std::vector<double> rv;
+  for (const Row& r : rows_train) rv.push_back(regime_value(r, opt.regime_variable));
+  std::sort(rv.begin(), rv.end());
+  m.ensemble.rule.variable = opt.regime_variable;
+  m.ensemble.rule.thresholds = {rv[rv.size() / 3], rv[2 * rv.size() / 3]};
+  std::array<std::vector<Row>, 3> reg_rows;
+  for (const Row& r : rows_fit) reg_rows[static_cast<std::size_t>(m.ensemble.rule.regime(r.f))].push_back(r);
+  std::array<StageSet, 3> reg_sets;
+  std::array<std::vector<int>, 3> reg_strokes;
+  for (std::size_t g = 0; g < 3; ++g) {
+    if (reg_rows[g].size() < 10)
+      throw EvalError("ensemble: too few training rows in regime " + std::to_string(g));
+    reg_sets[g] = stages_of(reg_rows[g], rs);
+    std::set<int> st;
+    for (const Row& r : reg_rows[g]) st.insert(r.stroke);
+    reg_strokes[g].assign(st.begin(), st.end());
+    if (reg_strokes[g].size() < 2)
+      throw EvalError("ensemble: regime " + std::to_string(g) + " has one stroke");
+  }
+
+  // 4 networks of the model + 9 of the ensemble, independent (teacher forcing)
+  std::vector<FitResult> fits(13);
+  parallel_for(13, opt.threads, [&](int k) {
+    const std::uint64_t sd = derive_seed(opt.seed, 100, static_cast<std::uint64_t>(k));
+    const StageSet& S = k < 4 ? tr : reg_sets[static_cast<std::size_t>((k - 4) / 3)];
+    const std::vector<Row>& R = k < 4 ? rows_fit : reg_rows[static_cast<std::size_t>((k - 4) / 3)];
+    const std::vector<int>& St = k < 4 ? split.train : reg_strokes[static_cast<std::size_t>((k - 4) / 3)];
+    const int stage = k < 4 ? k : (k - 4) % 3;
+    switch (stage) {
+      case 0:
+        fits[static_cast<std::size_t>(k)] = fit_final(S.s1, R, St, h1, -1, spec, sd);
+        break;
+      case 1:
+        fits[static_cast<std::size_t>(k)] = fit_final(S.s2, R, St, h2, -1, spec, sd);
+        break;
+      case 2:
+        fits[static_cast<std::size_t>(k)] = fit_final(S.s3, R, St, h3, 6, spec, sd);
+        break;
+      default:
+        fits[static_cast<std::size_t>(k)] = fit_final(S.single, R, St, hs, 6, spec, sd);
+    }
+  });
+  m.cascade = {fits[0].net, fits[1].net, fits[2].net};
+  m.single_bp = fits[3].net;
+  m.has_single_bp = true;
+  for (std::size_t g = 0; g < 3; ++g)
+    m.ensemble.members[g] = {fits[4 + 3 * g].net, fits[5 + 3 * g].net, fits[6 + 3 * g].net};
+  m.has_ensemble = true;
+  const char* fit_names[13] = {"stage1",      "stage2",      "stage3",     "single_bp",  "low.stage1",
+                               "low.stage2",  "low.stage3",  "mid.stage1", "mid.stage2", "mid.stage3",
+                               "high.stage1", "high.stage2", "high.stage3"};
+  for (std::size_t k = 0; k < 13; ++k)
+    summary["final_fits"][fit_names[k]] = train_result_json(fits[k].result);
+
+  // --- baselines ----------------------------------------------------------
+  report(0.95, "baselines");
+  std::vector<int> cand;
+  for (int n = 2; n <= rs.history; ++n) cand.push_back(n);
+  m.baselines.kinematic_n = fit_kinematic_n(data, rows_train, cand, rs.horizon);
+  const Eq17Fit e17 = fit_eq17(data, rows_train, rs);
+  m.baselines.eq17_k1 = e17.k1;
+  m.baselines.eq17_k2 = e17.k2;
+  m.baselines.eq17_eb = e17.eb;
+
+  // --- envelope -----------------------------------------------------------
+  m.envelope.names = {"pn", "pr", "qs", "T", "x", "dx"};
+  m.envelope.lo.assign(6, INFINITY);
+  m.envelope.hi.assign(6, -INFINITY);
+  for (const Row& r : rows_train) {
+    const double v[6] = {r.f.pn, r.f.pr, r.f.qs, r.f.temp, r.f.x, r.f.dx};
+    for (std::size_t c = 0; c < 6; ++c) {
+      m.envelope.lo[c] = std::min(m.envelope.lo[c], v[c]);
+      m.envelope.hi[c] = std::max(m.envelope.hi[c], v[c]);
+    }
+  }
+
+  // --- best model on validation strokes (measured displacement) ----------
+  std::vector<double> meas;
+  for (const Row& r : rows_val) meas.push_back(r.x1);
+  std::map<std::string, std::vector<double>> pv;
+  pv["cascade"] = cascade_batch(m.cascade, rows_val, rs);
+  pv["ensemble"] = ensemble_batch(m.ensemble, rows_val, rs);
+  pv["single_bp"] = single_batch(m.single_bp, rows_val, rs);
+  for (const Row& r : rows_val) {
+    pv["kinematic"].push_back(kinematic_predict(data.strokes[static_cast<std::size_t>(r.stroke)], r.i,
+                                                m.baselines.kinematic_n, data.sample_period, rs.horizon));
+    pv["eq17"].push_back(eq17_predict(data, r, m.baselines, rs));
+  }
+  double best_rmse = INFINITY;
+  for (const auto& [name, p] : pv) {
+    const Metrics mt = compute_metrics(p, meas);
+    summary["validation_rmse_um"][name] = mt.rmse * 1e6;
+    if (mt.rmse < best_rmse) best_rmse = mt.rmse, m.best = name;
+  }
+  summary["best"] = m.best;
+
+  // --- studies: optimiser ablation and LM vs paper preset (stage 3) -------
+  if (opt.studies) {
+    report(0.97, "studies");
+    TrainerSpec a = spec;
+    a.trainer = "paper";
+    a.bp.early_stopping = false;
+    nlohmann::json ab;
+    std::map<std::string, nn::TrainResult> res;
+    for (auto sch : {nn::WeightSchedule::Constant, nn::WeightSchedule::Sigmoid}) {
+      TrainerSpec b = a;
+      b.bp.schedule = sch;
+      res[std::string(nn::to_string(sch))] =
+          fit_final(tr.s3, rows_fit, split.train, h3, 6, b, derive_seed(opt.seed, 300)).result;
+    }
+    const double goal = std::max(res.begin()->second.train_mse, std::next(res.begin())->second.train_mse);
+    for (const auto& [n, r] : res) {
+      int it = -1;
+      for (std::size_t k = 0; k < r.train_history.size(); ++k)
+        if (r.train_history[k] <= goal) {
+          it = static_cast<int>(k);
+          break;
+        }
+      if (it < 0 && r.train_mse <= goal) it = r.iterations;
+      ab[n] = train_result_json(r);
+      ab[n]["iterations_to_goal"] = it;
+      ab[n]["seconds_to_goal"] = it < 0 ? -1.0 : r.wall_seconds * it / std::max(1, r.iterations);
+    }
+    ab["goal_train_mse"] = goal;
+    ab["stage"] = "stage3";
+    summary["ablation"] = ab;
+
+    TrainerSpec p = spec;
+    p.trainer = "paper";
+    const FitResult pr = fit_final(tr.s3, rows_fit, split.train, h3, 6, p, derive_seed(opt.seed, 301));
+    TrainerSpec l = spec;
+    l.trainer = "lm";
+    std::vector<std::pair<double, double>> hist;
+    // LM with its own progress record (time, validation MSE)
+    {
+      std::vector<int> s = split.train;
+      shuffle(s, derive_seed(derive_seed(opt.seed, 301), 11));
+      const std::size_t nstop = std::clamp<std::size_t>(
+          static_cast<std::size_t>(std::lround(l.inner_fraction * static_cast<double>(s.size()))), 1,
+          s.size() - 1);
+      std::vector<int> stop(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(nstop));
+      std::vector<int> fit(s.begin() + static_cast<std::ptrdiff_t>(nstop), s.end());
+      const StageData da = select_strokes(tr.s3, rows_fit, fit), db = select_strokes(tr.s3, rows_fit, stop);
+      const FitResult lr = fit_stage(da, &db, h3, 6, l, derive_seed(derive_seed(opt.seed, 301), 12),
+                                     [&](const nn::TrainProgress& tp) {
+                                       hist.emplace_back(tp.elapsed_seconds, tp.val_mse);
+                                       return true;
+                                     });
+      double t_reach = -1;
+      for (const auto& [t, v] : hist)
+        if (v <= pr.result.val_mse) {
+          t_reach = t;
+          break;
+        }
+      summary["lm_vs_paper"] = {{"paper", train_result_json(pr.result)},
+                                {"lm", train_result_json(lr.result)},
+                                {"paper_final_val_mse", pr.result.val_mse},
+                                {"lm_seconds_to_paper_val", t_reach},
+                                {"ratio", t_reach < 0 ? -1.0 : t_reach / pr.result.wall_seconds}};
+    }
+  }
+  summary["train_seconds"] = since(t_all);
+  m.summary_json = summary.dump();
+  report(1.0, "done");
+  return {m, summary};
+}
+
+nlohmann::json evaluate_model(const CampaignData& data, const predict::Model& m,
+                              const RobustnessOptions& ro) {
+  if (std::abs(data.sample_period - m.sample_period) > 1e-6 * m.sample_period)
+    throw EvalError("the campaign's sample period differs from the model's");
+  const RowSettings rs = row_settings_of(m);
+  const auto sum = nlohmann::json::parse(m.summary_json.empty() ? "{}" : m.summary_json);
+  std::vector<int> test;
+  if (sum.contains("split")) {
+    std::map<std::int64_t, int> by_id;
+    for (std::size_t i = 0; i < data.strokes.size(); ++i) by_id[data.strokes[i].id] = static_cast<int>(i);
+    for (auto id : sum["split"]["test"]) {
+      auto it = by_id.find(id.get<std::int64_t>());
+      if (it != by_id.end()) test.push_back(it->second);
+    }
+  } else {
+    test = all_strokes(data);
+  }
+  if (test.empty()) throw EvalError("none of the model's test strokes is in this campaign");
+  const std::vector<Row> rows = build_rows(data, test, rs);
+  if (rows.empty()) throw EvalError("the test strokes give no rows");
+  std::map<std::string, std::vector<double>> pred;
+  pred["cascade"] = cascade_batch(m.cascade, rows, rs);
+  if (m.has_ensemble) pred["ensemble"] = ensemble_batch(m.ensemble, rows, rs);
+  if (m.has_single_bp) pred["single_bp"] = single_batch(m.single_bp, rows, rs);
+  const Oracle oracle(data.rig);
+  for (const Row& r : rows) {
+    pred["kinematic"].push_back(kinematic_predict(data.strokes[static_cast<std::size_t>(r.stroke)], r.i,
+                                                  m.baselines.kinematic_n, data.sample_period, rs.horizon));
+    pred["eq17"].push_back(eq17_predict(data, r, m.baselines, rs));
+    pred["oracle"].push_back(oracle.predict(r, rs.horizon));
+  }
+  std::vector<double> truth, meas;
+  std::vector<int> regime;
+  for (const Row& r : rows) {
+    truth.push_back(r.x1_true);
+    meas.push_back(r.x1);
+    regime.push_back(m.ensemble.rule.regime(r.f));
+  }
+  const double stroke = data.rig.cylinder.stroke;
+  nlohmann::json out;
+  const char* rn[3] = {"low", "mid", "high"};
+  for (const auto& [name, p] : pred) {
+    nlohmann::json j = metrics_json(compute_metrics(p, truth), stroke);
+    j["measured"] = metrics_json(compute_metrics(p, meas), stroke);
+    for (int g = 0; g < 3; ++g) {
+      std::vector<double> a, b, c;
+      for (std::size_t k = 0; k < rows.size(); ++k)
+        if (regime[k] == g) a.push_back(p[k]), b.push_back(truth[k]), c.push_back(meas[k]);
+      j["regimes"][rn[g]] = metrics_json(compute_metrics(a, b), stroke);
+      j["regimes"][rn[g]]["measured"] = metrics_json(compute_metrics(a, c), stroke);
+    }
+    out["models"][name] = j;
+  }
+  out["best"] = m.best;
+  out["picks"] = sum.contains("picks") ? sum["picks"] : nlohmann::json::object();
+  const auto rob = robustness(m.cascade, rows, rs, ro);
+  RobustnessOptions ro2 = ro;
+  ro2.shared_inputs = true;
+  const auto rob2 = robustness(m.cascade, rows, rs, ro2);
+  nlohmann::json rj = nlohmann::json::object(), rj2 = nlohmann::json::object();
+  for (std::size_t k = 0; k < ro.levels.size(); ++k) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", ro.levels[k]);
+    rj[buf] = rob[k] * 1e6;
+    rj2[buf] = rob2[k] * 1e6;
+  }
+  out["robustness"] = rj;
+  out["robustness_slope"] = loglog_slope(ro.levels, rob);
+  out["robustness_with_shared_inputs"] = rj2;
+  out["robustness_with_shared_inputs_slope"] = loglog_slope(ro.levels, rob2);
+  out["robustness_repetitions"] = ro.repetitions;
+  out["test_rows"] = rows.size();
+  out["test_strokes"] = test.size();
+  out["truth_available"] = data.has_truth;
+  const auto& xs = data.rig.sensor(Channel::x);
+  const double res_um =
+      (xs.resolution > 0 ? xs.resolution : (xs.range_hi - xs.range_lo) / std::pow(2.0, xs.bits)) * 1e3;
+  out["sensor"] = {{"resolution_um", res_um},
+                   {"linearity_um", xs.linearity_fs * (xs.range_hi - xs.range_lo) * 1e3},
+                   {"noise_um", xs.noise_fs * (xs.range_hi - xs.range_lo) * 1e3}};
+  return out;
+}
+
+}  // namespace hydrocast::eval

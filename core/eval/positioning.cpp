@@ -1,0 +1,682 @@
+#include "eval/positioning.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <stdexcept>
+#include <thread>
+#include <tuple>
+
+#include "eval/dataset.hpp"
+#include "predict/reference.hpp"
+#include "rig/campaign_runner.hpp"
+#include "rig/rig_model.hpp"
+#include "rig/simulated_rig.hpp"
+
+namespace hydrocast::eval {
+
+// --- the digital twin --------------------------------------------------------
+
+struct TwinPlant::Impl {
+  rig::RigConfig cfg;
+  double rest_time = 0.5;
+  std::unique_ptr<rig::SimulatedRig> rig;
+};
+
+TwinPlant::TwinPlant(rig::RigConfig rig, double rest_time) : impl_(std::make_unique<Impl>()) {
+  impl_->cfg = std::move(rig);
+  impl_->rest_time = rest_time;
+}
+TwinPlant::~TwinPlant() = default;
+
+void TwinPlant::prepare(const Condition& c, std::uint64_t seed) {
+  auto& r = impl_->rig;
+  r = std::make_unique<rig::SimulatedRig>(impl_->cfg, seed, c.temp_c, c.load_pa);
+  rig::RigInputs u = r->inputs();
+  u.relief25_set = c.load_pa;
+  u.valve17 = 1;
+  u.valve7 = -1;
+  u.heater_on = true;
+  u.heater_set = c.temp_c;
+  r->command(u);
+  const double dt = 0.01;
+  const double t_ret = r->time();
+  double still_since = -1;
+  while (r->time() - t_ret < 20.0) {
+    const Sample s = r->next_sample(dt);
+    if (std::isfinite(s.measured.x) && s.measured.x < 0.5e-3 && std::abs(r->state()[rig::kV]) < 1e-3) {
+      if (still_since < 0) still_since = s.t;
+      if (s.t - still_since > 0.3) break;
+    } else {
+      still_since = -1;
+    }
+  }
+  u.valve17 = 0;
+  u.valve7 = 0;
+  if (c.valve8_only) {
+    u.throttle9_area = 0.0;
+    u.valve8_flow = c.flow_m3s;
+  } else {
+    u.throttle9_area = rig::throttle_area_for(impl_->cfg, c.load_pa, c.flow_m3s);
+    u.valve8_flow = 0.0;
+  }
+  r->command(u);
+  const double t_rest = r->time();
+  while (r->time() - t_rest < impl_->rest_time) r->next_sample(dt);
+}
+
+void TwinPlant::command_valve7(int position) {
+  rig::RigInputs u = impl_->rig->inputs();
+  u.valve7 = position;
+  impl_->rig->command(u);
+}
+
+void TwinPlant::advance_to(double t) {
+  if (t > impl_->rig->time()) impl_->rig->simulator().advance(t);
+}
+
+PlantSample TwinPlant::sample(double dt) {
+  const Sample s = impl_->rig->next_sample(dt);
+  PlantSample p;
+  p.t = s.t;
+  p.measured = s.measured;
+  p.x_true = impl_->rig->state()[rig::kX] * 1e-3;
+  p.v_true = impl_->rig->state()[rig::kV];
+  return p;
+}
+
+double TwinPlant::time() const { return impl_->rig ? impl_->rig->time() : 0.0; }
+
+double TwinPlant::linearity_error(double x) const {
+  if (!impl_->rig) throw std::logic_error("TwinPlant: prepare() first");
+  return impl_->rig->sensors().linearity_error(x);
+}
+
+// --- the plant computed by hand ---------------------------------------------
+
+SyntheticPlant::SyntheticPlant(Params p) : p_(std::move(p)) {
+  if (!p_.speed) {
+    const double s0 = std::numbers::pi * 0.025 * 0.025;
+    p_.speed = [s0](const Condition& c) { return c.flow_m3s / s0; };
+  }
+}
+
+void SyntheticPlant::prepare(const Condition& c, std::uint64_t) {
+  v_ = p_.speed(c);
+  t_ = 0.0;
+  x_ = p_.x_start;
+  valve_ = 0;
+  moving_ = false;
+  t_cmd_ = 0.0;
+  x_cmd_ = x_;
+}
+
+double SyntheticPlant::position_at(double t) const {
+  if (!moving_) return x_cmd_;
+  const double e = t - t_cmd_;
+  if (valve_ > 0) return x_cmd_ + v_ * e;
+  // centred: opening 1 for dead_time, then exp(-(e - dead_time) / tau)
+  const double open = std::min(e, p_.dead_time);
+  const double decay = std::max(e - p_.dead_time, 0.0);
+  return x_cmd_ + v_ * open + v_ * p_.tau * (1.0 - std::exp(-decay / p_.tau));
+}
+
+double SyntheticPlant::speed_at(double t) const {
+  if (!moving_) return 0.0;
+  const double e = t - t_cmd_;
+  if (valve_ > 0 || e < p_.dead_time) return v_;
+  return v_ * std::exp(-(e - p_.dead_time) / p_.tau);
+}
+
+void SyntheticPlant::command_valve7(int position) {
+  // only extend and centre are modelled; a command starts from the position reached
+  const int v = position > 0 ? 1 : 0;
+  if (v == valve_) return;
+  x_cmd_ = position_at(t_);
+  t_cmd_ = t_;
+  valve_ = v;
+  moving_ = moving_ || v > 0;
+  x_ = x_cmd_;
+}
+
+void SyntheticPlant::advance_to(double t) {
+  if (t > t_) t_ = t;
+  x_ = position_at(t_);
+}
+
+PlantSample SyntheticPlant::sample(double dt) {
+  advance_to(t_ + dt);
+  PlantSample s;
+  s.t = t_;
+  s.x_true = x_;
+  s.v_true = speed_at(t_);
+  double xm = x_ + p_.offset;
+  if (p_.resolution > 0.0) xm = std::round(xm / p_.resolution) * p_.resolution;
+  s.measured.x = xm;
+  s.measured.pn = 5e6;
+  s.measured.pr = 0.2e6;
+  s.measured.qs = v_ * std::numbers::pi * 0.025 * 0.025;
+  s.measured.temp = 40.0;
+  return s;
+}
+
+// --- history ------------------------------------------------------------------
+
+void History::push(double time, const Reading& r) {
+  auto put = [](std::vector<double>& v, double value) {
+    if (std::isfinite(value) || v.empty())
+      v.push_back(value);
+    else
+      v.push_back(v.back());
+  };
+  t.push_back(time);
+  put(pn, r.pn);
+  put(pr, r.pr);
+  put(qs, r.qs);
+  put(temp, r.temp);
+  put(x, r.x);
+}
+
+namespace {
+
+/// Least-squares line through the last n samples of x: slope and value at the last sample.
+std::pair<double, double> fit_last(const History& h, int n) {
+  const int m = std::min<int>(n, static_cast<int>(h.size()));
+  if (m < 2) return {0.0, h.x.empty() ? 0.0 : h.x.back()};
+  const std::size_t first = h.size() - static_cast<std::size_t>(m);
+  // abscissa in samples relative to the last sample: -(m-1) .. 0
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int cnt = 0;
+  for (int i = 0; i < m; ++i) {
+    const double y = h.x[first + static_cast<std::size_t>(i)];
+    if (!std::isfinite(y)) continue;
+    const double a = static_cast<double>(i - (m - 1));
+    sx += a;
+    sy += y;
+    sxx += a * a;
+    sxy += a * y;
+    ++cnt;
+  }
+  if (cnt < 2) return {0.0, h.x.back()};
+  const double den = cnt * sxx - sx * sx;
+  const double slope = (cnt * sxy - sx * sy) / den;  // per sample
+  const double icpt = (sy - slope * sx) / cnt;       // value at a = 0 (the last sample)
+  return {slope / h.period, icpt};
+}
+
+}  // namespace
+
+double History::speed(int n) const { return fit_last(*this, n).first; }
+
+// --- strategies -------------------------------------------------------------
+
+const char* to_string(Strategy s) {
+  switch (s) {
+    case Strategy::naive:
+      return "naive";
+    case Strategy::kinematic:
+      return "kinematic";
+    case Strategy::model:
+      return "model";
+  }
+  return "?";
+}
+
+StrategySpec naive_strategy() {
+  StrategySpec s;
+  s.kind = Strategy::naive;
+  s.predict = [](const History& h) { return h.x.back(); };
+  return s;
+}
+
+StrategySpec kinematic_strategy(double delay, int n) {
+  StrategySpec s;
+  s.kind = Strategy::kinematic;
+  s.predict = [delay, n](const History& h) { return h.x.back() + h.speed(n) * delay; };
+  return s;
+}
+
+std::string learned_predictor_of(const predict::Model& m, const std::string& requested) {
+  std::string w = requested;
+  if (w == "best") w = m.best;
+  if (w == "ensemble" && m.has_ensemble) return w;
+  if (w == "single_bp" && m.has_single_bp) return w;
+  if (w == "cascade") return w;
+  if (requested != "best") throw EvalError("the model has no learned predictor '" + requested + "'");
+  // the best is a baseline: the learned predictor with the smallest validation RMSE
+  const auto j = nlohmann::json::parse(m.summary_json.empty() ? "{}" : m.summary_json);
+  std::string pick = m.has_ensemble ? "ensemble" : "cascade";
+  if (j.contains("validation_rmse_um")) {
+    double best = INFINITY;
+    for (const char* n : {"cascade", "ensemble", "single_bp"}) {
+      if ((std::string(n) == "ensemble" && !m.has_ensemble) ||
+          (std::string(n) == "single_bp" && !m.has_single_bp))
+        continue;
+      if (j["validation_rmse_um"].contains(n) && j["validation_rmse_um"][n].get<double>() < best) {
+        best = j["validation_rmse_um"][n].get<double>();
+        pick = n;
+      }
+    }
+  }
+  return pick;
+}
+
+StrategySpec model_strategy(const predict::Model& m, const std::string& which, double fixed_latency) {
+  StrategySpec s;
+  s.kind = Strategy::model;
+  auto mp = std::make_shared<const predict::Model>(m);
+  const std::string w = learned_predictor_of(m, which);
+  s.predict = [mp, w](const History& h) -> double {
+    const int back = static_cast<int>(std::lround(mp->window / h.period));
+    if (static_cast<int>(h.size()) <= back)
+      return -std::numeric_limits<double>::infinity();  // not enough history for dx
+    const std::size_t k = h.size() - 1;
+    predict::Features f;
+    f.pn = h.pn[k];
+    f.pr = h.pr[k];
+    f.qs = h.qs[k];
+    f.temp = h.temp[k];
+    f.x = h.x[k];
+    f.dx = h.x[k] - h.x[k - static_cast<std::size_t>(back)];
+    if (w == "ensemble") return predict::predict_ensemble(mp->ensemble, f, mp->horizon, mp->window);
+    if (w == "single_bp") return predict::predict_single(mp->single_bp, f, mp->horizon);
+    return predict::predict_cascade(mp->cascade, f, mp->horizon, mp->window);
+  };
+  s.measure_runtime = fixed_latency < 0.0;
+  s.fixed_latency = std::max(fixed_latency, 0.0);
+  return s;
+}
+
+// --- one run ----------------------------------------------------------------
+
+namespace {
+
+struct RestResult {
+  double x_rest = NAN, x_rest_true = NAN;
+  bool stopped = false;
+};
+
+/// After the close: samples on the loop grid until the piston has stopped,
+/// then averages the measured and the true position over rest_average.
+RestResult settle_and_average(PositioningPlant& plant, double t_grid0, long long k, const LoopSettings& ls) {
+  RestResult r;
+  const double t_close = plant.time();
+  double slow_since = -1.0;
+  auto next = [&]() {
+    ++k;
+    const double t_next = t_grid0 + static_cast<double>(k) * ls.period;
+    return plant.sample(std::max(t_next - plant.time(), 1e-9));
+  };
+  while (plant.time() - t_close < ls.stop_timeout) {
+    const PlantSample s = next();
+    if (std::abs(s.v_true) < ls.stop_speed) {
+      if (slow_since < 0) slow_since = s.t;
+      if (s.t - slow_since >= ls.stop_hold) {
+        r.stopped = true;
+        break;
+      }
+    } else {
+      slow_since = -1.0;
+    }
+  }
+  const double t_avg = plant.time();
+  double sm = 0, st = 0;
+  int nm = 0, nt = 0;
+  while (plant.time() - t_avg < ls.rest_average - 1e-9) {
+    const PlantSample s = next();
+    if (std::isfinite(s.measured.x)) sm += s.measured.x, ++nm;
+    st += s.x_true, ++nt;
+  }
+  r.x_rest = nm > 0 ? sm / nm : NAN;
+  r.x_rest_true = nt > 0 ? st / nt : NAN;
+  return r;
+}
+
+}  // namespace
+
+PositioningRun run_positioning(PositioningPlant& plant, const Condition& c, std::uint64_t seed, double target,
+                               const StrategySpec& s, const LoopSettings& ls) {
+  PositioningRun run;
+  run.condition = c;
+  run.target = target;
+  run.strategy = s.kind;
+  plant.prepare(c, seed);
+  run.linearity_at_target = plant.linearity_error(target);
+  plant.command_valve7(1);
+  const double t0 = plant.time();
+  History h;
+  h.period = ls.period;
+  long long k = 0;
+  while (plant.time() - t0 < ls.stroke_timeout) {
+    ++k;
+    const double t_next = t0 + static_cast<double>(k) * ls.period;
+    const PlantSample smp = plant.sample(t_next - plant.time());
+    h.push(smp.t, smp.measured);
+    if (h.size() < 2) continue;
+    double latency = s.fixed_latency;
+    double p;
+    if (s.measure_runtime) {
+      const auto a = std::chrono::steady_clock::now();
+      p = s.predict(h);
+      latency = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+    } else {
+      p = s.predict(h);
+    }
+    run.latency_max = std::max(run.latency_max, latency);
+    const double crit = p - target;
+    double tau = -1.0;
+    if (crit >= 0.0) {
+      tau = 0.0;
+    } else if (ls.interpolate && std::isfinite(crit)) {
+      const double v = h.speed(ls.speed_samples);
+      if (v > 0.0 && crit + v * ls.period >= 0.0) tau = -crit / v;
+    }
+    if (tau < 0.0) continue;
+    // the predictor's runtime adds to the delay in full (the paper's lead time = horizon - runtime)
+    const double t_cmd = smp.t + tau + latency;
+    plant.advance_to(t_cmd);
+    plant.command_valve7(0);
+    run.reached = true;
+    run.t_close = t_cmd - t0;
+    run.speed_at_close = smp.v_true;
+    run.x_true_at_close = smp.x_true;
+    // the grid index of the next sample after the command
+    k = static_cast<long long>(std::floor((t_cmd - t0) / ls.period + 1e-9));
+    break;
+  }
+  if (!run.reached) {
+    plant.command_valve7(0);
+    k = static_cast<long long>(std::floor((plant.time() - t0) / ls.period + 1e-9));
+  }
+  const RestResult r = settle_and_average(plant, t0, k, ls);
+  run.stopped = r.stopped;
+  run.x_rest = r.x_rest;
+  run.x_rest_true = r.x_rest_true;
+  run.error = r.x_rest - target;
+  run.error_true = r.x_rest_true - target;
+  return run;
+}
+
+// --- calibration ------------------------------------------------------------
+
+Calibration calibrate_stopping_delay(PositioningPlant& plant, const std::vector<Condition>& conditions,
+                                     std::uint64_t seed, double command_at, const LoopSettings& ls) {
+  if (conditions.empty()) throw EvalError("calibration: no conditions");
+  Calibration cal;
+  for (std::size_t i = 0; i < conditions.size(); ++i) {
+    const Condition& c = conditions[i];
+    plant.prepare(c, seed * 0x9E3779B97F4A7C15ull + i);
+    plant.command_valve7(1);
+    const double t0 = plant.time();
+    History h;
+    h.period = ls.period;
+    long long k = 0;
+    bool cmd = false;
+    double x_cmd = 0, v_cmd = 0, xt_cmd = 0;
+    while (plant.time() - t0 < ls.stroke_timeout) {
+      ++k;
+      const PlantSample smp = plant.sample(t0 + static_cast<double>(k) * ls.period - plant.time());
+      h.push(smp.t, smp.measured);
+      if (h.size() > static_cast<std::size_t>(ls.speed_samples) && h.x.back() >= command_at) {
+        const auto [v, x] = fit_last(h, ls.speed_samples);
+        v_cmd = v;
+        x_cmd = x;
+        xt_cmd = smp.x_true;
+        plant.command_valve7(0);
+        cmd = true;
+        break;
+      }
+    }
+    if (!cmd) throw EvalError("calibration: the target position was not reached in one stroke");
+    const RestResult r = settle_and_average(plant, t0, k, ls);
+    CalibrationPoint pt;
+    pt.condition = c;
+    pt.speed = v_cmd;
+    pt.overshoot = r.x_rest - x_cmd;
+    pt.overshoot_true = r.x_rest_true - xt_cmd;
+    cal.points.push_back(pt);
+  }
+  double svo = 0, svv = 0, svt = 0;
+  for (const auto& p : cal.points) {
+    svo += p.speed * p.overshoot;
+    svt += p.speed * p.overshoot_true;
+    svv += p.speed * p.speed;
+  }
+  if (svv <= 0.0) throw EvalError("calibration: no motion at the command");
+  cal.delay = svo / svv;
+  cal.delay_true = svt / svv;
+  double ss = 0, sd = 0, sd2 = 0;
+  cal.min_delay = INFINITY;
+  cal.max_delay = -INFINITY;
+  for (const auto& p : cal.points) {
+    const double res = p.overshoot - p.speed * cal.delay;
+    ss += res * res;
+    const double d = p.delay();
+    sd += d;
+    sd2 += d * d;
+    cal.min_delay = std::min(cal.min_delay, d);
+    cal.max_delay = std::max(cal.max_delay, d);
+  }
+  const double n = static_cast<double>(cal.points.size());
+  cal.rms_residual = std::sqrt(ss / n);
+  cal.sd_delay = std::sqrt(std::max(sd2 / n - (sd / n) * (sd / n), 0.0));
+  return cal;
+}
+
+// --- statistics -------------------------------------------------------------
+
+AbsStats abs_stats(const std::vector<double>& v) {
+  AbsStats s;
+  std::vector<double> a;
+  for (double x : v)
+    if (std::isfinite(x)) a.push_back(std::abs(x));
+  s.n = a.size();
+  if (a.empty()) return s;
+  std::sort(a.begin(), a.end());
+  double sum = 0;
+  for (double x : a) sum += x;
+  s.mean = sum / static_cast<double>(a.size());
+  s.max = a.back();
+  const double r = 0.95 * static_cast<double>(a.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(r));
+  const std::size_t hi = std::min(lo + 1, a.size() - 1);
+  s.p95 = a[lo] + (a[hi] - a[lo]) * (r - static_cast<double>(lo));
+  return s;
+}
+
+LoadTerciles LoadTerciles::of(const std::vector<double>& loads) {
+  std::vector<double> u = loads;
+  std::sort(u.begin(), u.end());
+  u.erase(std::unique(u.begin(), u.end()), u.end());
+  if (u.empty()) throw EvalError("load terciles: no loads");
+  LoadTerciles t;
+  const std::size_t n = u.size();
+  // first index of the mid and the high third
+  const std::size_t i1 = (n + 2) / 3, i2 = (2 * n + 2) / 3;
+  t.t0 = i1 < n ? u[i1] : INFINITY;
+  t.t1 = i2 < n ? u[i2] : INFINITY;
+  if (n < 3) t.t0 = t.t1 = INFINITY;
+  return t;
+}
+
+std::vector<Condition> conditions_of(const std::vector<Condition>& all, int max_count) {
+  std::vector<Condition> u;
+  for (const auto& c : all) {
+    const bool seen = std::any_of(u.begin(), u.end(), [&](const Condition& d) {
+      return d.load_pa == c.load_pa && d.flow_m3s == c.flow_m3s && d.temp_c == c.temp_c &&
+             d.valve8_only == c.valve8_only;
+    });
+    if (!seen) u.push_back(c);
+  }
+  std::stable_sort(u.begin(), u.end(),
+                   [](const Condition& a, const Condition& b) { return a.index < b.index; });
+  if (max_count <= 0 || static_cast<int>(u.size()) <= max_count) return u;
+  std::vector<Condition> out;
+  const double step = static_cast<double>(u.size() - 1) / std::max(max_count - 1, 1);
+  for (int i = 0; i < max_count; ++i) out.push_back(u[static_cast<std::size_t>(std::lround(i * step))]);
+  return out;
+}
+
+// --- the experiment ---------------------------------------------------------
+
+std::vector<PositioningRun> run_experiment(
+    const std::function<std::unique_ptr<PositioningPlant>()>& make_plant,
+    const std::vector<Condition>& conditions, const std::vector<StrategySpec>& strategies,
+    const ExperimentSettings& es) {
+  const std::size_t nt = es.targets.size(), ns = strategies.size();
+  const std::size_t jobs = conditions.size() * nt;
+  std::vector<PositioningRun> out(jobs * ns);
+  std::atomic<std::size_t> next{0};
+  std::atomic<int> done{0};
+  std::atomic<bool> cancel{false};
+  std::mutex mu;
+  auto worker = [&] {
+    std::unique_ptr<PositioningPlant> plant = make_plant();
+    while (!cancel.load()) {
+      const std::size_t j = next.fetch_add(1);
+      if (j >= jobs) break;
+      const std::size_t ci = j / nt, ti = j % nt;
+      const std::uint64_t seed =
+          es.seed * 0xD1B54A32D192ED03ull + static_cast<std::uint64_t>(ci) * 1000003ull + ti * 7919ull;
+      for (std::size_t si = 0; si < ns; ++si)
+        out[j * ns + si] =
+            run_positioning(*plant, conditions[ci], seed, es.targets[ti], strategies[si], es.loop);
+      const int d = ++done;
+      if (es.progress) {
+        std::lock_guard<std::mutex> lk(mu);
+        if (!es.progress(d * static_cast<int>(ns), static_cast<int>(jobs * ns))) cancel.store(true);
+      }
+    }
+  };
+  const int threads = std::max(1, std::min<int>(es.threads, static_cast<int>(jobs)));
+  if (threads == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    for (int i = 0; i < threads; ++i) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+  }
+  if (cancel.load()) throw EvalError("positioning experiment cancelled");
+  return out;
+}
+
+namespace {
+
+nlohmann::json stats_json(const std::vector<double>& v) {
+  const AbsStats s = abs_stats(v);
+  return {{"mean_mm", s.mean * 1e3}, {"p95_mm", s.p95 * 1e3}, {"max_mm", s.max * 1e3}, {"n", s.n}};
+}
+
+const char* regime_name(int r) { return r == 0 ? "low" : (r == 1 ? "mid" : "high"); }
+
+using CondKey = std::tuple<double, double, double, bool>;
+CondKey key_of(const Condition& c) { return {c.temp_c, c.flow_m3s, c.load_pa, c.valve8_only}; }
+
+}  // namespace
+
+nlohmann::json summarize(const std::vector<PositioningRun>& runs, const LoadTerciles& terciles) {
+  const Strategy all[] = {Strategy::naive, Strategy::kinematic, Strategy::model};
+  // errors[measured/true][strategy][regime 0..2, 3 = all]
+  std::map<Strategy, std::array<std::vector<double>, 4>> em, et;
+  std::map<CondKey, std::map<Strategy, std::vector<double>>> by_cond, by_cond_true;
+  std::map<CondKey, Condition> cond_of;
+  std::map<double, std::vector<double>> lin;
+  int not_stopped = 0, not_reached = 0;
+  for (const auto& r : runs) {
+    const int g = terciles.regime(r.condition.load_pa);
+    for (int slot : {g, 3}) {
+      em[r.strategy][static_cast<std::size_t>(slot)].push_back(r.error);
+      et[r.strategy][static_cast<std::size_t>(slot)].push_back(r.error_true);
+    }
+    by_cond[key_of(r.condition)][r.strategy].push_back(r.error);
+    by_cond_true[key_of(r.condition)][r.strategy].push_back(r.error_true);
+    cond_of[key_of(r.condition)] = r.condition;
+    lin[r.target].push_back(r.linearity_at_target);
+    not_stopped += r.stopped ? 0 : 1;
+    not_reached += r.reached ? 0 : 1;
+  }
+  nlohmann::json j;
+  auto block = [&](std::map<Strategy, std::array<std::vector<double>, 4>>& e) {
+    nlohmann::json s, g;
+    for (Strategy st : all) {
+      if (!e.count(st)) continue;
+      s[to_string(st)] = stats_json(e[st][3]);
+      for (int r = 0; r < 3; ++r)
+        g[regime_name(r)][to_string(st)] = stats_json(e[st][static_cast<std::size_t>(r)]);
+    }
+    return std::pair{s, g};
+  };
+  auto [sm, gm] = block(em);
+  auto [st, gt] = block(et);
+  j["strategies"] = sm;
+  j["regimes"] = gm;
+  j["true"] = {{"strategies", st}, {"regimes", gt}};
+  j["regime_rule"] = {{"variable", "load (relief valve 25 set point)"},
+                      {"low_below_mpa", terciles.t0 * 1e-6},
+                      {"high_from_mpa", terciles.t1 * 1e-6}};
+  // per condition
+  nlohmann::json conds = nlohmann::json::array();
+  bool never_worse = true;
+  int model_better_than_kin = 0, compared = 0;
+  for (auto& [k, m] : by_cond) {
+    const Condition& c = cond_of[k];
+    nlohmann::json cj = {{"load_mpa", c.load_pa * 1e-6},
+                         {"flow_lmin", c.flow_m3s * 6e4},
+                         {"temp_c", c.temp_c},
+                         {"valve8_only", c.valve8_only},
+                         {"regime", regime_name(terciles.regime(c.load_pa))}};
+    for (Strategy s : all) {
+      if (!m.count(s)) continue;
+      cj[std::string(to_string(s)) + "_mean_mm"] = abs_stats(m[s]).mean * 1e3;
+      cj[std::string(to_string(s)) + "_signed_mean_mm"] = [&] {
+        double a = 0;
+        for (double e : m[s]) a += e;
+        return a / static_cast<double>(m[s].size()) * 1e3;
+      }();
+      cj[std::string(to_string(s)) + "_true_mean_mm"] = abs_stats(by_cond_true[k][s]).mean * 1e3;
+    }
+    if (m.count(Strategy::model) && m.count(Strategy::kinematic)) {
+      const double dm = abs_stats(m[Strategy::model]).mean, dk = abs_stats(m[Strategy::kinematic]).mean;
+      cj["model_minus_kinematic_mm"] = (dm - dk) * 1e3;
+      ++compared;
+      model_better_than_kin += dm < dk ? 1 : 0;
+    }
+    if (m.count(Strategy::model) && m.count(Strategy::naive)) {
+      const bool ok = abs_stats(m[Strategy::model]).mean <= abs_stats(m[Strategy::naive]).mean;
+      cj["model_not_worse_than_naive"] = ok;
+      never_worse = never_worse && ok;
+    }
+    conds.push_back(cj);
+  }
+  j["conditions"] = conds;
+  nlohmann::json lj = nlohmann::json::array();
+  for (auto& [t, v] : lin) {
+    double a = 0;
+    for (double x : v) a += x;
+    lj.push_back({{"target_mm", t * 1e3}, {"linearity_error_mm", a / static_cast<double>(v.size()) * 1e3}});
+  }
+  j["sensor_linearity"] = lj;
+  j["runs"] = runs.size();
+  j["runs_not_stopped"] = not_stopped;
+  j["runs_target_not_reached"] = not_reached;
+  if (em.count(Strategy::model) && em.count(Strategy::naive)) {
+    const double mm = abs_stats(em[Strategy::model][3]).mean, mn = abs_stats(em[Strategy::naive][3]).mean;
+    j["checks"] = {{"model_mean_mm", mm * 1e3},
+                   {"naive_mean_mm", mn * 1e3},
+                   {"model_over_naive", mn > 0 ? mm / mn : NAN},
+                   {"model_mean_le_0_05_mm", mm <= 0.05e-3},
+                   {"model_le_naive_over_20", mm <= mn / 20.0},
+                   {"model_never_worse_than_naive_per_condition", never_worse},
+                   {"conditions_model_better_than_kinematic", model_better_than_kin},
+                   {"conditions_compared", compared}};
+  }
+  return j;
+}
+
+}  // namespace hydrocast::eval

@@ -1,0 +1,460 @@
+// Tests of core/eval and core/predict/reference: splits, rows, lag, pick
+// rules, baselines, metrics against hand values and second implementations.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "eval/baselines.hpp"
+#include "eval/dataset.hpp"
+#include "eval/metrics.hpp"
+#include "eval/pipeline.hpp"
+#include "eval/search.hpp"
+#include "eval/split.hpp"
+#include "nn/errors.hpp"
+#include "nn/random.hpp"
+#include "physics/flow_balance.hpp"
+#include "predict/reference.hpp"
+
+using namespace hydrocast;
+using namespace hydrocast::eval;
+
+namespace {
+
+// Synthetic strokes: constant speed from the flow, pressures from the load,
+// slight temperature drift, sensor noise; true displacement kept.
+std::vector<Stroke> synthetic_strokes(int n, std::uint64_t seed, int samples = 160) {
+  const rig::RigConfig rig = rig::default_rig();
+  const double s0 = rig.piston_area();
+  nn::Rng rng(seed);
+  std::vector<Stroke> out;
+  for (int k = 0; k < n; ++k) {
+    Stroke s;
+    s.id = k + 1;
+    s.status = StrokeStatus::complete;
+    const double q = 3e-5 + 7e-5 * ((k * 7) % 11) / 10.0;
+    const double load = 1.5e6 + 8.5e6 * ((k * 5) % 13) / 12.0;
+    const double temp = 24.0 + 16.0 * (k % 3) / 2.0;
+    double x = 0.006;
+    for (int i = 0; i < samples; ++i) {
+      Sample p;
+      p.t = 0.01 * i;
+      const double ramp = std::min(1.0, 0.2 + i / 30.0);
+      const double v = ramp * q / s0;
+      x += v * 0.01;
+      p.truth = {load + 2e4 * std::sin(i / 7.0), 2e5 + 1e4 * std::cos(i / 5.0), ramp * q, temp + 0.002 * i,
+                 x};
+      p.measured = p.truth;
+      p.measured.pn += nn::uniform(rng, -5e3, 5e3);
+      p.measured.pr += nn::uniform(rng, -5e3, 5e3);
+      p.measured.qs =
+          (i >= 2 ? std::min(1.0, 0.2 + (i - 2) / 30.0) : 0.2) * q + nn::uniform(rng, -2e-7, 2e-7);
+      p.measured.temp += nn::uniform(rng, -0.01, 0.01);
+      p.measured.x = std::round((x + nn::uniform(rng, -3e-6, 3e-6)) / 1e-5) * 1e-5;
+      s.samples.push_back(p);
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+TrainOptions tiny_options() {
+  TrainOptions t;
+  t.search = "quick";
+  t.quick_folds = 2;
+  t.quick_grid = {3};
+  t.preset = "lm";
+  t.trainer.lm.epochs = 15;
+  t.search_stride = 0.3;
+  t.rows.stride = 0.1;
+  t.search_single = false;
+  t.threads = 2;
+  return t;
+}
+
+}  // namespace
+
+TEST(Split, SixTwoTwoByStrokeDisjointAndComplete) {
+  const StrokeSplit s = split_strokes(100, 5);
+  EXPECT_EQ(s.train.size(), 60u);
+  EXPECT_EQ(s.validation.size(), 20u);
+  EXPECT_EQ(s.test.size(), 20u);
+  std::set<int> all(s.train.begin(), s.train.end());
+  all.insert(s.validation.begin(), s.validation.end());
+  all.insert(s.test.begin(), s.test.end());
+  EXPECT_EQ(all.size(), 100u);
+  EXPECT_EQ(split_strokes(100, 5).test, s.test);  // reproducible
+  EXPECT_NE(split_strokes(100, 6).test, s.test);
+  EXPECT_THROW(split_strokes(2, 1), EvalError);
+}
+
+TEST(Split, KFoldCoversEveryStrokeOnce) {
+  std::vector<int> v;
+  for (int i = 0; i < 23; ++i) v.push_back(i * 2);
+  const auto f = kfold(v, 10, 3);
+  ASSERT_EQ(f.size(), 10u);
+  std::multiset<int> seen;
+  for (const auto& g : f) {
+    EXPECT_GE(g.size(), 2u);
+    EXPECT_LE(g.size(), 3u);
+    seen.insert(g.begin(), g.end());
+  }
+  EXPECT_EQ(std::vector<int>(seen.begin(), seen.end()), v);
+  EXPECT_THROW(kfold(std::vector<int>(9, 1), 10, 1), EvalError);
+  EXPECT_EQ(complement({1, 2, 3, 4}, {2, 4}), (std::vector<int>{1, 3}));
+}
+
+TEST(Metrics, HandValues) {
+  // errors 1, -2, 0, 1 on ref 1..4: MAE 1, RMSE sqrt(6/4), max 2, R2 = 1 - 6/5
+  const Metrics m = compute_metrics({2, 0, 3, 5}, {1, 2, 3, 4});
+  EXPECT_DOUBLE_EQ(m.mae, 1.0);
+  EXPECT_DOUBLE_EQ(m.rmse, std::sqrt(1.5));
+  EXPECT_DOUBLE_EQ(m.max, 2.0);
+  EXPECT_DOUBLE_EQ(m.r2, 1.0 - 6.0 / 5.0);
+  EXPECT_EQ(m.n, 4u);
+  const auto j = metrics_json(compute_metrics({1e-6}, {0.0}), 0.25);
+  EXPECT_NEAR(j["mae_um"].get<double>(), 1.0, 1e-9);
+  EXPECT_NEAR(j["rmse_pct_stroke"].get<double>(), 4e-4, 1e-12);
+}
+
+TEST(Rows, FeaturesTargetsAndLagShift) {
+  const auto strokes = synthetic_strokes(3, 1);
+  const CampaignData d = make_campaign(strokes, rig::default_rig());
+  EXPECT_NEAR(d.sample_period, 0.01, 1e-12);
+  RowSettings rs;
+  rs.lag = 2;
+  const auto rows = build_rows(d, {1}, rs);
+  ASSERT_FALSE(rows.empty());
+  const auto& s = strokes[1].samples;
+  const Row& r = rows[1];
+  EXPECT_EQ(r.i, 19 + 10);  // history 20 -> first t0 at 19, stride 10 samples
+  EXPECT_EQ(r.f.x, s[29].measured.x);
+  EXPECT_EQ(r.f.dx, s[29].measured.x - s[24].measured.x);
+  EXPECT_EQ(r.qs0, s[31].measured.qs);
+  EXPECT_EQ(r.qs1, s[41].measured.qs);
+  EXPECT_EQ(r.x1, s[39].measured.x);
+  EXPECT_EQ(r.x1_true, s[39].truth.x);
+  // last row leaves horizon + max_lag samples
+  EXPECT_LT(rows.back().i + 10 + 10, 160);
+  EXPECT_THROW(
+      [&] {
+        RowSettings b = rs;
+        b.horizon = 0.105;
+        build_rows(d, {0}, b);
+      }(),
+      EvalError);
+}
+
+TEST(Rows, NanInDataIsAClearError) {
+  auto strokes = synthetic_strokes(3, 1);
+  strokes[2].samples[50].measured.qs = kNaN;
+  const CampaignData d = make_campaign(strokes, rig::default_rig());
+  try {
+    build_rows(d, {0, 1, 2}, RowSettings{});
+    FAIL() << "expected EvalError";
+  } catch (const EvalError& e) {
+    EXPECT_NE(std::string(e.what()).find("stroke 3, sample 50"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("qs"), std::string::npos);
+  }
+  RowSettings skip;
+  skip.skip_nonfinite = true;
+  const auto rows = build_rows(d, {2}, skip);
+  for (const Row& r : rows) EXPECT_TRUE(r.i + 20 < 50 || r.i - 19 > 50);
+  EXPECT_LT(rows.size(), build_rows(d, {1}, skip).size());
+}
+
+TEST(Rows, EmptyCampaignAndConstantChannelAreClearErrors) {
+  EXPECT_THROW(make_campaign({}, rig::default_rig()), EvalError);
+  auto strokes = synthetic_strokes(12, 2);
+  for (auto& s : strokes)
+    for (auto& p : s.samples) p.measured.temp = 24.0;
+  const CampaignData d = make_campaign(strokes, rig::default_rig());
+  try {
+    train_model(d, tiny_options());
+    FAIL() << "expected EvalError";
+  } catch (const EvalError& e) {
+    EXPECT_NE(std::string(e.what()).find("'T' is constant"), std::string::npos) << e.what();
+  }
+  // fewer strokes than folds
+  TrainOptions t = tiny_options();
+  t.quick_folds = 10;
+  try {
+    train_model(make_campaign(synthetic_strokes(6, 1), rig::default_rig()), t);
+    FAIL() << "expected EvalError";
+  } catch (const EvalError& e) {
+    EXPECT_NE(std::string(e.what()).find("10-fold cross-validation needs at least 10"), std::string::npos)
+        << e.what();
+  }
+  // NaN in a measured channel through the whole pipeline
+  auto nan_strokes = synthetic_strokes(12, 2);
+  for (auto& s : nan_strokes) s.samples[60].measured.pn = kNaN;
+  try {
+    train_model(make_campaign(nan_strokes, rig::default_rig()), tiny_options());
+    FAIL() << "expected EvalError";
+  } catch (const EvalError& e) {
+    EXPECT_NE(std::string(e.what()).find("measured channel pn is not a finite number"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Lag, CrossCorrelationFindsTheShift) {
+  const rig::RigConfig rig = rig::default_rig();
+  const double s0 = rig.piston_area();
+  std::vector<Stroke> strokes;
+  nn::Rng rng(4);
+  for (int k = 0; k < 4; ++k) {
+    Stroke s;
+    s.id = k + 1;
+    s.status = StrokeStatus::complete;
+    std::vector<double> q(300);
+    for (auto& v : q) v = 5e-5 + nn::uniform(rng, -2e-5, 2e-5);
+    double x = 0;
+    for (int i = 0; i < 300; ++i) {
+      Sample p;
+      p.t = 0.01 * i;
+      p.measured = {1e6, 1e5, i >= 3 ? q[static_cast<std::size_t>(i - 3)] : 5e-5, 30, x};
+      p.truth = p.measured;
+      s.samples.push_back(p);
+      x += 0.01 * 0.5 * (q[static_cast<std::size_t>(i)] + q[static_cast<std::size_t>(std::min(i + 1, 299))]) /
+           s0;
+    }
+    strokes.push_back(s);
+  }
+  const CampaignData d = make_campaign(strokes, rig);
+  EXPECT_EQ(identify_flow_lag(d, {0, 1, 2, 3}, 10), 3);
+  const LagIdentification li = identify_flow_lag_detail(d, {0, 1, 2, 3}, 10);
+  EXPECT_TRUE(li.identifiable);
+  EXPECT_EQ(li.correlation.size(), 11u);
+  EXPECT_GT(li.best_correlation, 0.5);
+}
+
+// Strokes at constant flow (the default campaign's strokes once the start
+// transient is cut): the measured flow is noise around a constant, no shift
+// correlates, and the lag is reported as not identifiable (lag 0) whatever
+// shift the noise happens to favour.
+TEST(Lag, ConstantFlowIsNotIdentifiable) {
+  const rig::RigConfig rig = rig::default_rig();
+  const double s0 = rig.piston_area();
+  std::vector<Stroke> strokes;
+  nn::Rng rng(9);
+  for (int k = 0; k < 6; ++k) {
+    Stroke s;
+    s.id = k + 1;
+    s.status = StrokeStatus::complete;
+    const double q = 4e-5 + 1e-5 * k;
+    for (int i = 0; i < 400; ++i) {
+      Sample p;
+      p.t = 0.01 * i;
+      const double x = 0.006 + q / s0 * p.t;
+      p.truth = {1e6, 1e5, q, 30, x};
+      p.measured = p.truth;
+      p.measured.qs = q * (1 + nn::uniform(rng, -0.007, 0.007));
+      p.measured.x = std::round((x + nn::uniform(rng, -3e-6, 3e-6)) / 1e-5) * 1e-5;
+      s.samples.push_back(p);
+    }
+    strokes.push_back(s);
+  }
+  const CampaignData d = make_campaign(strokes, rig);
+  const LagIdentification li = identify_flow_lag_detail(d, {0, 1, 2, 3, 4, 5}, 10);
+  EXPECT_FALSE(li.identifiable);
+  EXPECT_EQ(li.lag, 0);
+  for (double c : li.correlation) EXPECT_LT(std::abs(c), 0.2);
+  // a threshold of -1 accepts any peak: then the noise's favourite shift is returned
+  EXPECT_EQ(identify_flow_lag(d, {0, 1, 2, 3, 4, 5}, 10, -1.0), li.best_shift);
+}
+
+// A first-order flow sensor (time constant 4 samples) on a flow that steps
+// between levels: for step-like flow the correlation peaks near the median of
+// the sensor's impulse response (ln 2 * 4 = 2.8 samples; the discrete median
+// is 2), less the half sample by which the central-difference QL lags here.
+TEST(Lag, FirstOrderSensorOnFlowSteps) {
+  const rig::RigConfig rig = rig::default_rig();
+  const double s0 = rig.piston_area();
+  std::vector<Stroke> strokes;
+  nn::Rng rng(5);
+  const double a = std::exp(-1.0 / 4.0);
+  for (int k = 0; k < 4; ++k) {
+    Stroke s;
+    s.id = k + 1;
+    s.status = StrokeStatus::complete;
+    double x = 0.006, q = 5e-5, qm = q;
+    for (int i = 0; i < 400; ++i) {
+      if (i % 20 == 0) q = 3e-5 + nn::uniform(rng, 0.0, 6e-5);
+      qm = a * qm + (1 - a) * q;
+      Sample p;
+      p.t = 0.01 * i;
+      p.truth = {1e6, 1e5, q, 30, x};
+      p.measured = p.truth;
+      p.measured.qs = qm;
+      s.samples.push_back(p);
+      x += 0.01 * q / s0;
+    }
+    strokes.push_back(s);
+  }
+  const LagIdentification li = identify_flow_lag_detail(make_campaign(strokes, rig), {0, 1, 2, 3}, 10);
+  EXPECT_TRUE(li.identifiable);
+  EXPECT_GE(li.lag, 1);
+  EXPECT_LE(li.lag, 2);
+  EXPECT_GT(li.correlation[static_cast<std::size_t>(li.lag)], li.correlation[0]);
+  EXPECT_GT(li.correlation[static_cast<std::size_t>(li.lag)], li.correlation[4]);
+}
+
+TEST(Rows, CapRowsIsEvenlySpacedAndKeepsOrder) {
+  std::vector<Row> rows(1000);
+  for (int k = 0; k < 1000; ++k) rows[static_cast<std::size_t>(k)].i = k;
+  const auto c = cap_rows(rows, 300);
+  ASSERT_EQ(c.size(), 300u);
+  for (std::size_t k = 1; k < c.size(); ++k) {
+    EXPECT_GT(c[k].i, c[k - 1].i);
+    EXPECT_LE(c[k].i - c[k - 1].i, 4);
+  }
+  EXPECT_EQ(c.front().i, 0);
+  EXPECT_GE(c.back().i, 990);
+  EXPECT_EQ(cap_rows(rows, 0).size(), 1000u);
+  EXPECT_EQ(cap_rows(rows, 5000).size(), 1000u);
+}
+
+TEST(Pick, PaperAndFewestRules) {
+  auto pt = [](std::vector<int> h, double score, std::vector<double> rmse) {
+    CvPoint p;
+    p.hidden = std::move(h);
+    p.score = score;
+    p.rmse = std::move(rmse);
+    return p;
+  };
+  PickRules r;  // 5 % RMSE tolerance, 10 % output threshold
+  std::vector<CvPoint> one = {pt({4}, 1.20, {1}), pt({6}, 1.05, {1}), pt({9}, 1.0, {1}), pt({12}, 1.01, {1})};
+  EXPECT_EQ(pick_paper(one, false, r), 2);
+  EXPECT_EQ(pick_fewest(one, r), 1);  // sqrt(1.05) <= 1.05 sqrt(1.0); sqrt(1.2) is not
+  std::vector<CvPoint> two = {pt({4, 4}, 1.0, {1.0, 1.5}), pt({5, 6}, 1.2, {1.09, 1.05}),
+                              pt({9, 10}, 0.9, {1.05, 1.0}), pt({4, 5}, 1.3, {1.2, 1.0})};
+  EXPECT_EQ(pick_paper(two, true, r), 1);  // fewest nodes with every output within 10 % of its best
+}
+
+TEST(Baselines, KinematicIsExactOnALineAndPicksN) {
+  StrokeSeries s;
+  for (int i = 0; i < 40; ++i) s.x.push_back(0.01 + 0.002 * i);
+  EXPECT_NEAR(kinematic_predict(s, 30, 5, 0.01, 0.1), 0.01 + 0.002 * 40, 1e-15);
+  // LS slope of (0, 1, 0, 1) over k = 0..3 is 0.2 per sample
+  StrokeSeries z;
+  z.x = {0, 1, 0, 1};
+  EXPECT_NEAR(kinematic_predict(z, 3, 4, 1.0, 2.0), 1.0 + 0.4, 1e-12);
+}
+
+TEST(Baselines, Eq17LeastSquaresRecoversParameters) {
+  const rig::RigConfig rig = rig::default_rig();
+  CampaignData d;
+  d.rig = rig;
+  const double s0 = rig.piston_area(), v0 = rig.cylinder.dead_volume_cap;
+  const double k1 = 3e-13, k2 = 2e-14, eb = 1.2e9, h = 0.1;
+  nn::Rng rng(9);
+  std::vector<Row> rows;
+  for (int k = 0; k < 200; ++k) {
+    Row r;
+    r.f.pn = nn::uniform(rng, 1e6, 1e7);
+    r.f.pr = nn::uniform(rng, 1e5, 5e5);
+    r.f.qs = nn::uniform(rng, 3e-5, 1e-4);
+    r.f.x = nn::uniform(rng, 0.01, 0.2);
+    r.pn1 = r.f.pn + nn::uniform(rng, -5e5, 5e5);
+    physics::Eq17Inputs in{h, r.f.qs, r.f.pn, r.pn1, r.f.pr, r.f.x, s0, v0, k1, k2, eb};
+    r.x1 = physics::one_step_displacement(in);
+    rows.push_back(r);
+  }
+  RowSettings rs;
+  const Eq17Fit f = fit_eq17(d, rows, rs);
+  EXPECT_NEAR(f.k1 / k1, 1.0, 1e-6);
+  EXPECT_NEAR(f.k2 / k2, 1.0, 1e-5);
+  EXPECT_NEAR(f.eb / eb, 1.0, 1e-6);
+}
+
+TEST(Baselines, OracleWithoutLeakageIsFlowOverArea) {
+  rig::RigConfig rig = rig::default_rig();
+  rig.cylinder.k1_ref = 0.0;
+  rig.cylinder.k2 = 0.0;
+  Row r;
+  r.f = {5e6, 2e5, 8e-5, 35.0, 0.1, 0.0};
+  EXPECT_NEAR(Oracle(rig).predict(r, 0.1), 0.1 + 0.1 * 8e-5 / rig.piston_area(), 1e-15);
+  // with leakage: Q1 = Ks dp Ka (1 + dp/EB) and Q2 = K2 pr lower the speed
+  const rig::RigConfig full = rig::default_rig();
+  const rig::RigModel m(full);
+  const double mu = m.viscosity(35.0, 0.5 * (5e6 + 2e5)), eb = m.bulk_modulus(5e6);
+  const double q1 = full.cylinder.k1_ref * m.viscosity(40.0, 0.0) / mu * 4.8e6 * (1 + 4.8e6 / eb);
+  const double q2 = full.cylinder.k2 * 2e5;
+  EXPECT_NEAR(Oracle(full).predict(r, 0.1), 0.1 + 0.1 * (8e-5 - q1 - q2) / full.piston_area(), 1e-15);
+}
+
+TEST(Search, SamePicksAndErrorsForAnyThreadCount) {
+  const CampaignData d = make_campaign(synthetic_strokes(12, 3), rig::default_rig());
+  std::vector<int> all;
+  for (int i = 0; i < 12; ++i) all.push_back(i);
+  const RowSettings rs;
+  const auto rows = build_rows(d, all, rs);
+  const StageData s1 = stage1_data(rows, rs);
+  SearchSettings ss;
+  ss.folds = 3;
+  ss.trainer.trainer = "lm";
+  ss.trainer.lm.epochs = 10;
+  ss.threads = 1;
+  const auto a = node_search("stage1", s1, rows, all, {{2}, {3}, {4}}, -1, ss);
+  ss.threads = 3;
+  const auto b = node_search("stage1", s1, rows, all, {{2}, {3}, {4}}, -1, ss);
+  ASSERT_EQ(a.points.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(a.points[i].fold_rmse, b.points[i].fold_rmse);
+    EXPECT_EQ(a.points[i].fold_rmse.size(), 3u);
+  }
+  EXPECT_EQ(a.pick_paper, b.pick_paper);
+  EXPECT_EQ(a.pick_fewest, b.pick_fewest);
+}
+
+TEST(Model, TrueChannelsDoNotChangeTheModel) {
+  auto with = synthetic_strokes(12, 7);
+  auto without = with;
+  for (auto& s : without)
+    for (auto& p : s.samples) p.truth = Reading{};
+  const TrainOptions t = tiny_options();
+  const auto a = train_model(make_campaign(with, rig::default_rig()), t);
+  const auto b = train_model(make_campaign(without, rig::default_rig()), t);
+  EXPECT_EQ(a.model.cascade.stage1.net, b.model.cascade.stage1.net);
+  EXPECT_EQ(a.model.cascade.stage2.net, b.model.cascade.stage2.net);
+  EXPECT_EQ(a.model.cascade.stage3.net, b.model.cascade.stage3.net);
+  EXPECT_EQ(a.model.single_bp.net, b.model.single_bp.net);
+  for (std::size_t g = 0; g < 3; ++g)
+    EXPECT_EQ(a.model.ensemble.members[g].stage3.net, b.model.ensemble.members[g].stage3.net);
+  EXPECT_EQ(a.model.baselines.kinematic_n, b.model.baselines.kinematic_n);
+  EXPECT_EQ(a.model.baselines.eq17_eb, b.model.baselines.eq17_eb);
+  EXPECT_EQ(a.model.ensemble.rule.thresholds, b.model.ensemble.rule.thresholds);
+  EXPECT_NE(a.model.cascade.stage3.net.parameters().norm(), 0.0);
+}
+
+TEST(Reference, MatchesTheBatchPathAndRejectsAnotherHorizon) {
+  const CampaignData d = make_campaign(synthetic_strokes(12, 8), rig::default_rig());
+  const auto out = train_model(d, tiny_options());
+  const predict::Model& m = out.model;
+  const RowSettings rs = row_settings_of(m);
+  const auto rows = build_rows(d, {0, 5}, rs);
+  const auto batch = cascade_batch(m.cascade, rows, rs);
+  const auto ens = ensemble_batch(m.ensemble, rows, rs);
+  const auto sng = single_batch(m.single_bp, rows, rs);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    EXPECT_NEAR(predict::predict_cascade(m.cascade, rows[k].f, m.horizon, m.window), batch[k], 1e-12);
+    EXPECT_NEAR(predict::predict_ensemble(m.ensemble, rows[k].f, m.horizon, m.window), ens[k], 1e-12);
+    EXPECT_NEAR(predict::predict_single(m.single_bp, rows[k].f, m.horizon), sng[k], 1e-12);
+  }
+  EXPECT_THROW(predict::predict_cascade(m.cascade, rows[0].f, 0.2, m.window), nn::ScalingError);
+}
+
+TEST(Robustness, ZeroNoiseGivesZeroAndErrorGrowsWithLevel) {
+  const CampaignData d = make_campaign(synthetic_strokes(12, 8), rig::default_rig());
+  const auto out = train_model(d, tiny_options());
+  const RowSettings rs = row_settings_of(out.model);
+  const auto rows = build_rows(d, {0, 1}, rs);
+  RobustnessOptions o;
+  o.levels = {0.0, 0.001, 0.1};
+  o.repetitions = 5;
+  const auto e = robustness(out.model.cascade, rows, rs, o);
+  EXPECT_EQ(e[0], 0.0);
+  EXPECT_GT(e[2], e[1]);
+  EXPECT_NEAR(loglog_slope({0.1, 0.01, 0.001}, {5.0, 0.5, 0.05}), 1.0, 1e-12);
+}

@@ -1,0 +1,186 @@
+// The positioning experiment pinned by cases computed by hand: a plant at
+// constant speed with a dead time plus first-order valve overshoots by
+// speed * (dead time + time constant) after a close, so every strategy's
+// stop error follows from the closing rule alone.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "eval/positioning.hpp"
+#include "rig/rig_config.hpp"
+
+namespace hydrocast::eval {
+namespace {
+
+Condition cond(double flow_lmin, double load_mpa = 5.0) {
+  Condition c;
+  c.index = 0;
+  c.flow_m3s = flow_lmin / 6e4;
+  c.load_pa = load_mpa * 1e6;
+  c.temp_c = 40.0;
+  return c;
+}
+
+SyntheticPlant::Params params(double dead, double tau) {
+  SyntheticPlant::Params p;
+  p.dead_time = dead;
+  p.tau = tau;
+  p.speed = [](const Condition& c) { return c.flow_m3s * 1000.0; };  // 6 L/min -> 0.1 m/s
+  return p;
+}
+
+LoopSettings loop() {
+  LoopSettings ls;
+  ls.stop_timeout = 1.0;
+  return ls;
+}
+
+TEST(Positioning, NaiveOvershootIsSpeedTimesEffectiveDelay) {
+  // 0.1 m/s, 10 ms dead time + 20 ms valve: 0.1 * 0.030 = 3.0 mm past the target
+  SyntheticPlant plant(params(0.010, 0.020));
+  for (double target : {0.050, 0.1234, 0.200}) {
+    const PositioningRun r = run_positioning(plant, cond(6.0), 1, target, naive_strategy(), loop());
+    ASSERT_TRUE(r.reached);
+    EXPECT_TRUE(r.stopped);
+    EXPECT_NEAR(r.error, 3.0e-3, 1e-7) << target;
+    EXPECT_NEAR(r.error_true, 3.0e-3, 1e-7);
+    EXPECT_NEAR(r.t_close, target / 0.1, 1e-9);  // closed between samples at the crossing
+  }
+  // half the speed, half the overshoot
+  const PositioningRun r = run_positioning(plant, cond(3.0), 1, 0.1, naive_strategy(), loop());
+  EXPECT_NEAR(r.error, 1.5e-3, 1e-7);
+}
+
+TEST(Positioning, WithoutInterpolationTheCloseWaitsForTheSample) {
+  // target crossed 0.4 ms before a sample: the close comes at the sample, 0.4 ms * 0.1 m/s later
+  SyntheticPlant plant(params(0.010, 0.020));
+  LoopSettings ls = loop();
+  ls.interpolate = false;
+  const PositioningRun r = run_positioning(plant, cond(6.0), 1, 0.10006, naive_strategy(), ls);
+  EXPECT_NEAR(r.t_close, 1.001, 1e-9);
+  EXPECT_NEAR(r.error, 3.0e-3 + 0.04e-3, 1e-7);
+}
+
+TEST(Positioning, KinematicWithTheRightDelayStopsOnTarget) {
+  SyntheticPlant plant(params(0.010, 0.020));
+  const PositioningRun r = run_positioning(plant, cond(6.0), 1, 0.150, kinematic_strategy(0.030, 41), loop());
+  EXPECT_NEAR(r.error, 0.0, 1e-7);
+  // a delay 10 ms short leaves 0.1 m/s * 10 ms = 1 mm of overshoot
+  const PositioningRun s = run_positioning(plant, cond(6.0), 1, 0.150, kinematic_strategy(0.020, 41), loop());
+  EXPECT_NEAR(s.error, 1.0e-3, 1e-7);
+}
+
+TEST(Positioning, PredictorLatencyCountsAsDelay) {
+  // a perfect predictor of the position 30 ms ahead, 2.5 ms late: 0.1 m/s * 2.5 ms = 0.25 mm over
+  SyntheticPlant plant(params(0.010, 0.020));
+  StrategySpec s;
+  s.kind = Strategy::model;
+  s.predict = [](const History& h) { return h.x.back() + 0.1 * 0.030; };
+  s.fixed_latency = 0.0025;
+  const PositioningRun r = run_positioning(plant, cond(6.0), 1, 0.100, s, loop());
+  EXPECT_NEAR(r.error, 0.25e-3, 1e-7);
+  EXPECT_DOUBLE_EQ(r.latency_max, 0.0025);
+}
+
+TEST(Positioning, MeasuredErrorAndTrueErrorDifferByTheSensorOffset) {
+  SyntheticPlant::Params p = params(0.010, 0.020);
+  p.offset = 0.2e-3;  // the sensor reads 0.2 mm high: naive stops 0.2 mm short in truth
+  SyntheticPlant plant(p);
+  const PositioningRun r = run_positioning(plant, cond(6.0), 1, 0.100, naive_strategy(), loop());
+  EXPECT_NEAR(r.error, 3.0e-3, 1e-7);
+  EXPECT_NEAR(r.error_true, 2.8e-3, 1e-7);
+}
+
+TEST(Positioning, CalibrationRecoversTheEffectiveDelay) {
+  SyntheticPlant plant(params(0.015, 0.025));
+  const Calibration c = calibrate_stopping_delay(plant, {cond(2.0), cond(4.0), cond(6.0)}, 1, 0.120, loop());
+  ASSERT_EQ(c.points.size(), 3u);
+  EXPECT_NEAR(c.delay, 0.040, 1e-6);
+  EXPECT_NEAR(c.delay_true, 0.040, 1e-6);
+  EXPECT_NEAR(c.points[0].speed, 2.0 / 6e4 * 1000.0, 1e-9);
+  EXPECT_LT(c.rms_residual, 1e-7);  // the valve's exponential tail still creeps at the stop criterion
+  EXPECT_NEAR(c.max_delay - c.min_delay, 0.0, 1e-5);
+}
+
+TEST(Positioning, QuantisedSensorStaysWithinItsResolution) {
+  SyntheticPlant::Params p = params(0.010, 0.020);
+  p.resolution = 0.01e-3;
+  SyntheticPlant plant(p);
+  const PositioningRun r = run_positioning(plant, cond(5.0), 1, 0.100, kinematic_strategy(0.030, 41), loop());
+  EXPECT_NEAR(r.error, 0.0, 0.01e-3);
+  EXPECT_NEAR(r.error_true, 0.0, 0.01e-3);
+}
+
+TEST(Positioning, AbsStatsByHand) {
+  // |v| sorted: 1 2 3 4 5; p95 rank 0.95 * 4 = 3.8 -> 4 + 0.8 * (5 - 4) = 4.8
+  const AbsStats s = abs_stats({-3.0, 1.0, 5.0, -2.0, 4.0, NAN});
+  EXPECT_EQ(s.n, 5u);
+  EXPECT_DOUBLE_EQ(s.mean, 3.0);
+  EXPECT_DOUBLE_EQ(s.max, 5.0);
+  EXPECT_NEAR(s.p95, 4.8, 1e-12);
+}
+
+TEST(Positioning, LoadTercilesSplitDistinctLoadsInThree) {
+  const LoadTerciles t = LoadTerciles::of({1.5e6, 2e6, 2.5e6, 3e6, 3.5e6, 4e6, 4e6});
+  EXPECT_EQ(t.regime(1.5e6), 0);
+  EXPECT_EQ(t.regime(2e6), 0);
+  EXPECT_EQ(t.regime(2.5e6), 1);
+  EXPECT_EQ(t.regime(3e6), 1);
+  EXPECT_EQ(t.regime(3.5e6), 2);
+  EXPECT_EQ(t.regime(4e6), 2);
+}
+
+TEST(Positioning, ExperimentSummaryByHand) {
+  // loads 2 / 5 / 8 MPa, one target, 0.05 m/s: naive 1.5 mm, kinematic with the
+  // right delay 0, model with a delay 5 ms short 0.25 mm
+  auto make = [] { return std::make_unique<SyntheticPlant>(params(0.010, 0.020)); };
+  StrategySpec m = kinematic_strategy(0.025, 41);
+  m.kind = Strategy::model;
+  ExperimentSettings es;
+  es.targets = {0.100};
+  es.loop = loop();
+  es.threads = 2;
+  const std::vector<Condition> cs = {cond(3.0, 2.0), cond(3.0, 5.0), cond(3.0, 8.0)};
+  const auto runs = run_experiment(make, cs, {naive_strategy(), kinematic_strategy(0.030, 41), m}, es);
+  ASSERT_EQ(runs.size(), 9u);
+  const nlohmann::json j = summarize(runs, LoadTerciles::of({2e6, 5e6, 8e6}));
+  EXPECT_NEAR(j["strategies"]["naive"]["mean_mm"].get<double>(), 1.5, 1e-4);
+  EXPECT_NEAR(j["strategies"]["kinematic"]["max_mm"].get<double>(), 0.0, 1e-4);
+  EXPECT_NEAR(j["strategies"]["model"]["p95_mm"].get<double>(), 0.25, 1e-4);
+  EXPECT_NEAR(j["regimes"]["high"]["naive"]["mean_mm"].get<double>(), 1.5, 1e-4);
+  EXPECT_EQ(j["regimes"]["low"]["model"]["n"].get<int>(), 1);
+  EXPECT_NEAR(j["true"]["strategies"]["naive"]["mean_mm"].get<double>(), 1.5, 1e-4);
+  ASSERT_EQ(j["conditions"].size(), 3u);
+  EXPECT_NEAR(j["conditions"][0]["model_minus_kinematic_mm"].get<double>(), 0.25, 1e-4);
+  EXPECT_TRUE(j["checks"]["model_never_worse_than_naive_per_condition"].get<bool>());
+  EXPECT_FALSE(j["checks"]["model_mean_le_0_05_mm"].get<bool>());
+  EXPECT_NEAR(j["checks"]["model_over_naive"].get<double>(), 0.25 / 1.5, 1e-4);
+}
+
+TEST(Positioning, TwinNaiveOvershootsByItsCalibratedDelay) {
+  // on the digital twin at one condition: the naive stop error is the
+  // calibrated overshoot (speed * delay) of the same condition, and the
+  // kinematic strategy with that delay removes most of it
+  TwinPlant plant(rig::default_rig());
+  Condition c;
+  c.index = 0;
+  c.load_pa = 4e6;
+  c.flow_m3s = 6.0 / 6e4;
+  c.temp_c = 30.0;
+  LoopSettings ls;
+  const Calibration cal = calibrate_stopping_delay(plant, {c}, 3, 0.080, ls);
+  ASSERT_GT(cal.delay, 0.0);
+  EXPECT_LT(cal.delay, 0.1);  // well under 100 ms for rig.md's valve
+  const PositioningRun n = run_positioning(plant, c, 5, 0.100, naive_strategy(), ls);
+  ASSERT_TRUE(n.reached);
+  EXPECT_TRUE(n.stopped);
+  EXPECT_NEAR(n.error, cal.points[0].overshoot, 0.1 * cal.points[0].overshoot);
+  const PositioningRun k = run_positioning(plant, c, 5, 0.100, kinematic_strategy(cal.delay, 41), ls);
+  EXPECT_LT(std::abs(k.error), 0.1 * n.error);
+  // measured and true stop positions differ by the sensor's error at rest
+  EXPECT_NEAR(n.error - n.error_true, n.x_rest - n.x_rest_true, 1e-12);
+}
+
+}  // namespace
+}  // namespace hydrocast::eval
