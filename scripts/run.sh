@@ -49,8 +49,8 @@ echo "== simulate: $STROKES strokes of the paper's protocol on the rig twin"
 "$BIN/hydrocast-cli" export-csv --campaign "$CAMPAIGN" --out "$OUT/demo.csv"
 echo "   samples as CSV: $OUT/demo.csv"
 if has train; then
-  echo "== train: the three-stage cascade, quick search"
-  "$BIN/hydrocast-cli" train --campaign "$CAMPAIGN" --search quick --out "$OUT/model.json"
+  echo "== train: the three-stage cascade and its baselines, quick search, Levenberg-Marquardt"
+  "$BIN/hydrocast-cli" train --campaign "$CAMPAIGN" --search quick --preset lm --out "$OUT/model.json"
   if has evaluate; then
     echo "== evaluate on the test strokes"
     "$BIN/hydrocast-cli" evaluate --campaign "$CAMPAIGN" --model "$OUT/model.json"
