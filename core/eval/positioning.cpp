@@ -38,35 +38,8 @@ TwinPlant::~TwinPlant() = default;
 void TwinPlant::prepare(const Condition& c, std::uint64_t seed) {
   auto& r = impl_->rig;
   r = std::make_unique<rig::SimulatedRig>(impl_->cfg, seed, c.temp_c, c.load_pa);
-  rig::RigInputs u = r->inputs();
-  u.relief25_set = c.load_pa;
-  u.valve17 = 1;
-  u.valve7 = -1;
-  u.heater_on = true;
-  u.heater_set = c.temp_c;
-  r->command(u);
   const double dt = 0.01;
-  const double t_ret = r->time();
-  double still_since = -1;
-  while (r->time() - t_ret < 20.0) {
-    const Sample s = r->next_sample(dt);
-    if (std::isfinite(s.measured.x) && s.measured.x < 0.5e-3 && std::abs(r->state()[rig::kV]) < 1e-3) {
-      if (still_since < 0) still_since = s.t;
-      if (s.t - still_since > 0.3) break;
-    } else {
-      still_since = -1;
-    }
-  }
-  u.valve17 = 0;
-  u.valve7 = 0;
-  if (c.valve8_only) {
-    u.throttle9_area = 0.0;
-    u.valve8_flow = c.flow_m3s;
-  } else {
-    u.throttle9_area = rig::throttle_area_for(impl_->cfg, c.load_pa, c.flow_m3s);
-    u.valve8_flow = 0.0;
-  }
-  r->command(u);
+  rig::retract_and_set_flow(*r, c, dt);
   const double t_rest = r->time();
   while (r->time() - t_rest < impl_->rest_time) r->next_sample(dt);
 }

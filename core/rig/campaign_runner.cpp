@@ -115,14 +115,9 @@ std::string validate_stroke(const Stroke& s, const Protocol& p) {
   return {};
 }
 
-RecordedStroke run_stroke(SimulatedRig& rig, const Condition& c, const Protocol& p) {
-  RecordedStroke out;
-  out.stroke.condition = c;
-  const double dt = 1.0 / p.sample_rate;
+RigInputs retract_and_set_flow(SimulatedRig& rig, const Condition& c, double dt, std::vector<Event>* events) {
   const double amb = rig.model().config().thermal.ambient;
-  auto& ev = out.events;
   RigInputs u = rig.inputs();
-
   // steps 4 and 6: relief valve 25 to the load, load cylinder 16 up against rod 12, cylinder 12 retracted
   u.relief25_set = c.load_pa;
   u.valve17 = 1;
@@ -130,8 +125,9 @@ RecordedStroke run_stroke(SimulatedRig& rig, const Condition& c, const Protocol&
   u.heater_on = true;
   u.heater_set = c.temp_c;
   rig.command(u);
-  ev.push_back(
-      make_event(rig.time(), "setpoint", "relief valve 25 set to " + fmt("%.1f MPa", c.load_pa / kMPa), amb));
+  if (events)
+    events->push_back(make_event(rig.time(), "setpoint",
+                                 "relief valve 25 set to " + fmt("%.1f MPa", c.load_pa / kMPa), amb));
   const double t_ret = rig.time();
   double still_since = -1;
   while (rig.time() - t_ret < 20.0) {
@@ -154,10 +150,23 @@ RecordedStroke run_stroke(SimulatedRig& rig, const Condition& c, const Protocol&
     u.valve8_flow = 0.0;
   }
   rig.command(u);
-  ev.push_back(make_event(rig.time(), "setpoint",
-                          std::string(c.valve8_only ? "speed-control valve 8" : "throttle valve 9") +
-                              " set to " + fmt("%.1f L/min", c.flow_m3s / kLmin),
-                          amb));
+  if (events)
+    events->push_back(make_event(rig.time(), "setpoint",
+                                 std::string(c.valve8_only ? "speed-control valve 8" : "throttle valve 9") +
+                                     " set to " + fmt("%.1f L/min", c.flow_m3s / kLmin),
+                                 amb));
+  return u;
+}
+
+RecordedStroke run_stroke(SimulatedRig& rig, const Condition& c, const Protocol& p) {
+  RecordedStroke out;
+  out.stroke.condition = c;
+  const double dt = 1.0 / p.sample_rate;
+  const double amb = rig.model().config().thermal.ambient;
+  auto& ev = out.events;
+
+  retract_and_set_flow(rig, c, dt, &ev);
+  RigInputs u = rig.inputs();
   const double t_rest = rig.time();
   double last_temp = c.temp_c;
   while (rig.time() - t_rest < p.rest_time) last_temp = rig.next_sample(dt).measured.temp;

@@ -49,6 +49,13 @@ std::string validate_stroke(const Stroke& s, const Protocol& p);
 /// steady force balance and the supply pressure), m^2.
 double throttle_area_for(const RigConfig& rig, double load_pa, double flow);
 
+/// Brings the rig to a stroke's start as the operator does (protocol steps 4 and 6): relief valve 25 to
+/// the load, load cylinder 16 up against rod 12 with cylinder 12 retracted, then both directional valves
+/// centred and the flow set (throttle 9, or valve 8 alone). Samples every dt; logs the set points when
+/// events is given; returns the settings now applied.
+RigInputs retract_and_set_flow(SimulatedRig& rig, const Condition& c, double dt,
+                               std::vector<Event>* events = nullptr);
+
 /// Runs one stroke of a condition on a rig at rest; appends to events.
 RecordedStroke run_stroke(SimulatedRig& rig, const Condition& c, const Protocol& p);
 
