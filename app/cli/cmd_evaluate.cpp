@@ -65,6 +65,7 @@ int cmd_evaluate(const std::vector<std::string>& args) {
                          {"fann_median", lat.fann_median}};
     }
   }
+  j["runtime"] = eval::runtime_tables_json(data, m);
   if (o.on("json")) {
     std::cout << j.dump() << '\n';
     return 0;
@@ -85,6 +86,23 @@ int cmd_evaluate(const std::vector<std::string>& args) {
         "latency of one prediction: median %.0f ns, p99 %.0f ns, chained median %.0f ns; FANN %.0f ns\n",
         j["latency_ns"]["median"].get<double>(), j["latency_ns"]["p99"].get<double>(),
         j["latency_ns"]["chained_median"].get<double>(), j["latency_ns"]["fann_median"].get<double>());
+  for (const char* which : {"cascade", "ensemble"}) {
+    if (!j["runtime"].contains(which)) continue;
+    const auto& rt = j["runtime"][which];
+    std::printf("runtime of one prediction, %s (%s exp), per group of test strokes (paper Table %s):\n",
+                which, j["runtime"]["mode"].get<std::string>().c_str(),
+                std::string(which) == "cascade" ? "3" : "5");
+    std::printf("  %-10s %11s %10s %12s %24s\n", "group", "predictions", "max ns", "median ns",
+                "lead = horizon-max ms");
+    for (const auto& r : rt["rows"])
+      std::printf("  %-10s %11ld %10.0f %12.0f %24.6f\n", r["group"].get<std::string>().c_str(),
+                  r["predictions"].get<long>(), r["max_ns"].get<double>(), r["median_ns"].get<double>(),
+                  r["lead_ms"].get<double>());
+    std::printf(
+        "  lead time left of the %.0f ms horizon: %.6f ms (safe, from the largest maximum); %.6f ms by "
+        "the paper's calculation (from the smallest)\n",
+        rt["horizon_ms"].get<double>(), rt["lead_safe_ms"].get<double>(), rt["lead_paper_ms"].get<double>());
+  }
   std::printf("best on validation: %s\nrobustness (mean |dx1| um): %s, log-log slope %.3f\n",
               j["best"].get<std::string>().c_str(), j["robustness"].dump().c_str(),
               j["robustness_slope"].get<double>());

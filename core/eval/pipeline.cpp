@@ -10,6 +10,8 @@
 #include "eval/metrics.hpp"
 #include "eval/split.hpp"
 #include "nn/random.hpp"
+#include "predict/latency.hpp"
+#include "predict/runtime_table.hpp"
 
 namespace hydrocast::eval {
 
@@ -530,12 +532,11 @@ TrainOutput train_model(const CampaignData& data, const TrainOptions& opt) {
   return {m, summary};
 }
 
-nlohmann::json evaluate_model(const CampaignData& data, const predict::Model& m,
-                              const RobustnessOptions& ro) {
-  if (std::abs(data.sample_period - m.sample_period) > 1e-6 * m.sample_period)
-    throw EvalError("the campaign's sample period differs from the model's");
-  const RowSettings rs = row_settings_of(m);
-  const auto sum = nlohmann::json::parse(m.summary_json.empty() ? "{}" : m.summary_json);
+namespace {
+
+/// Indices of the model's test strokes (the split in its summary; every
+/// stroke when the summary has none).
+std::vector<int> test_strokes_of(const CampaignData& data, const nlohmann::json& sum) {
   std::vector<int> test;
   if (sum.contains("split")) {
     std::map<std::int64_t, int> by_id;
@@ -548,6 +549,63 @@ nlohmann::json evaluate_model(const CampaignData& data, const predict::Model& m,
     test = all_strokes(data);
   }
   if (test.empty()) throw EvalError("none of the model's test strokes is in this campaign");
+  return test;
+}
+
+nlohmann::json runtime_json(const predict::RuntimeTable& t) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& r : t.rows)
+    rows.push_back({{"group", r.name},
+                    {"predictions", r.predictions},
+                    {"max_ns", r.max_ns},
+                    {"median_ns", r.median_ns},
+                    {"lead_ms", r.lead_ms}});
+  return {{"rows", rows},
+          {"lead_safe_ms", t.lead_safe_ms},
+          {"lead_paper_ms", t.lead_paper_ms},
+          {"horizon_ms", t.horizon_s * 1e3}};
+}
+
+}  // namespace
+
+nlohmann::json runtime_tables_json(const CampaignData& data, const predict::Model& m) {
+  const auto sum = nlohmann::json::parse(m.summary_json.empty() ? "{}" : m.summary_json);
+  const std::vector<int> test = test_strokes_of(data, sum);
+  const long w = std::max(1L, std::lround(m.window / data.sample_period));
+  const char* names[3] = {"low load", "mid load", "high load"};
+  std::vector<predict::StrokeGroup> groups(3);
+  for (int g = 0; g < 3; ++g) groups[static_cast<std::size_t>(g)].name = names[g];
+  for (int si : test) {
+    const StrokeSeries& s = data.strokes[static_cast<std::size_t>(si)];
+    std::vector<predict::Features> f;
+    int count[3] = {0, 0, 0};
+    for (std::size_t i = static_cast<std::size_t>(w); i < s.size(); ++i) {
+      f.push_back(
+          {s.pn[i], s.pr[i], s.qs[i], s.temp[i], s.x[i], s.x[i] - s.x[i - static_cast<std::size_t>(w)]});
+      ++count[std::clamp(m.ensemble.rule.regime(f.back()), 0, 2)];
+    }
+    if (f.empty()) continue;
+    const int g = static_cast<int>(std::max_element(count, count + 3) - count);
+    groups[static_cast<std::size_t>(g)].strokes.push_back(std::move(f));
+  }
+  std::erase_if(groups, [](const predict::StrokeGroup& g) { return g.strokes.empty(); });
+  if (groups.empty()) throw EvalError("the test strokes are too short for a runtime table");
+  nlohmann::json out;
+  predict::Model single = m;
+  single.has_ensemble = false;
+  out["cascade"] = runtime_json(predict::runtime_table(single, groups, predict::kAppExpMode));
+  if (m.has_ensemble) out["ensemble"] = runtime_json(predict::runtime_table(m, groups, predict::kAppExpMode));
+  out["mode"] = predict::kAppExpMode == predict::ExpMode::Fast ? "fast" : "exact";
+  return out;
+}
+
+nlohmann::json evaluate_model(const CampaignData& data, const predict::Model& m,
+                              const RobustnessOptions& ro) {
+  if (std::abs(data.sample_period - m.sample_period) > 1e-6 * m.sample_period)
+    throw EvalError("the campaign's sample period differs from the model's");
+  const RowSettings rs = row_settings_of(m);
+  const auto sum = nlohmann::json::parse(m.summary_json.empty() ? "{}" : m.summary_json);
+  const std::vector<int> test = test_strokes_of(data, sum);
   const std::vector<Row> rows = build_rows(data, test, rs);
   if (rows.empty()) throw EvalError("the test strokes give no rows");
   std::map<std::string, std::vector<double>> pred;

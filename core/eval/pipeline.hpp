@@ -90,6 +90,16 @@ std::vector<double> single_batch(const predict::ScaledNet& n, const std::vector<
 nlohmann::json evaluate_model(const CampaignData& data, const predict::Model& m,
                               const RobustnessOptions& ro = {});
 
+/// Runtime tables as the paper's Tables 3 and 5 (method.md section 3): every
+/// sample of every test stroke predicted by the real-time predictor in the
+/// app's mode, the test strokes grouped by load regime (the regime the model's
+/// rule gives most of a stroke's samples). "cascade" times the one cascade
+/// (Table 3, before the ensemble), "ensemble" the gated ensemble (Table 5)
+/// when the model has one. Each: {"rows": [{"group", "predictions",
+/// "max_ns", "median_ns", "lead_ms"}], "lead_safe_ms", "lead_paper_ms",
+/// "horizon_ms"}. Timings are measured afresh on every call.
+nlohmann::json runtime_tables_json(const CampaignData& data, const predict::Model& m);
+
 /// The row settings a model was trained with (from its summary).
 RowSettings row_settings_of(const predict::Model& m);
 

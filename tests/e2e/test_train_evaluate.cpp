@@ -5,6 +5,7 @@
 // strokes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -80,6 +81,34 @@ TEST(TrainEvaluate, QuickLmModelEvaluatesEveryModelOnTheTestStrokes) {
     EXPECT_GT(j["latency_ns"][k].get<double>(), 0.0) << "latency_ns." << k;
     EXPECT_LT(j["latency_ns"][k].get<double>(), 1e6) << "latency_ns." << k;
   }
+  // runtime tables (paper Tables 3 and 5): each row's lead time is the horizon
+  // minus its maximum; the safe figure is the smallest lead, the paper's the largest
+  ASSERT_TRUE(j.contains("runtime"));
+  long predictions[2] = {0, 0};
+  int which = 0;
+  for (const char* table : {"cascade", "ensemble"}) {
+    SCOPED_TRACE(table);
+    ASSERT_TRUE(j["runtime"].contains(table));
+    const auto& rt = j["runtime"][table];
+    const double horizon = rt["horizon_ms"].get<double>();
+    EXPECT_DOUBLE_EQ(horizon, 100.0);
+    ASSERT_FALSE(rt["rows"].empty());
+    double lo = 1e300, hi = -1e300;
+    for (const auto& r : rt["rows"]) {
+      EXPECT_GT(r["median_ns"].get<double>(), 0.0);
+      EXPECT_GE(r["max_ns"].get<double>(), r["median_ns"].get<double>());
+      EXPECT_NEAR(r["lead_ms"].get<double>(), horizon - r["max_ns"].get<double>() * 1e-6, 1e-9);
+      lo = std::min(lo, r["lead_ms"].get<double>());
+      hi = std::max(hi, r["lead_ms"].get<double>());
+      predictions[which] += r["predictions"].get<long>();
+    }
+    EXPECT_DOUBLE_EQ(rt["lead_safe_ms"].get<double>(), lo);
+    EXPECT_DOUBLE_EQ(rt["lead_paper_ms"].get<double>(), hi);
+    ++which;
+  }
+  // both tables time every sample of the same test strokes, more than the rows at the stride
+  EXPECT_EQ(predictions[0], predictions[1]);
+  EXPECT_GT(predictions[0], j["test_rows"].get<long>());
   ASSERT_TRUE(j["best"].is_string());
   const std::set<std::string> candidates = {"cascade", "ensemble", "single_bp", "kinematic", "eq17"};
   EXPECT_TRUE(candidates.count(j["best"].get<std::string>())) << j["best"];
