@@ -309,12 +309,21 @@ TrainOutput train_model(const CampaignData& data, const TrainOptions& opt) {
     std::vector<std::vector<int>> cand;
     int residual;
   };
-  std::vector<Job> jobs = {{"stage1", &se.s1, singles(grid), -1},
-                           {"stage2", &se.s2, pairs(grid), -1},
-                           {"stage3", &se.s3, singles(grid), 6}};
+  const auto grid_of = [&](const std::string& stage) -> const std::vector<int>& {
+    const auto it = opt.stage_grids.find(stage);
+    if (it == opt.stage_grids.end()) return grid;
+    if (it->second.empty()) throw EvalError("the node grid of " + stage + " is empty");
+    for (int h : it->second)
+      if (h < 1 || h > 200)
+        throw EvalError(stage + ": " + std::to_string(h) + " hidden nodes is out of 1..200");
+    return it->second;
+  };
+  std::vector<Job> jobs = {{"stage1", &se.s1, singles(grid_of("stage1")), -1},
+                           {"stage2", &se.s2, pairs(grid_of("stage2")), -1},
+                           {"stage3", &se.s3, singles(grid_of("stage3")), 6}};
   if (opt.search_single) {
-    auto c = singles(grid);
-    for (auto& p : pairs(grid)) c.push_back(p);
+    auto c = singles(grid_of("single_bp"));
+    for (auto& p : pairs(grid_of("single_bp"))) c.push_back(p);
     jobs.push_back({"single_bp", &se.single, c, 6});
   }
   double total_tasks = 0, done_tasks = 0;
@@ -325,8 +334,13 @@ TrainOutput train_model(const CampaignData& data, const TrainOptions& opt) {
   double three_stage_s = 0;
   for (const auto& j : jobs) {
     const double base = done_tasks;
+    SearchSettings sj = ss;
+    if (opt.cv_task)
+      sj.task_done = [&](int c, int k, double score) {
+        opt.cv_task(j.name, j.cand[static_cast<std::size_t>(c)], k, score);
+      };
     found[j.name] =
-        node_search(j.name, *j.d, rows_search, trainval, j.cand, j.residual, ss, [&](int d, int n) {
+        node_search(j.name, *j.d, rows_search, trainval, j.cand, j.residual, sj, [&](int d, int n) {
           if (!opt.progress) return true;
           (void)n;
           return opt.progress(0.85 * (base + d) / total_tasks, "search " + j.name);

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -49,8 +50,16 @@ struct TrainOptions {
   int rank = 0;
   int ranks = 1;
   std::function<void(std::vector<double>&)> combine;
+  /// Node grids of single stages ("stage1", "stage2", "stage3", "single_bp"),
+  /// overriding grid / quick_grid for that stage (stage 2 and single_bp take
+  /// pairs over the grid as well).
+  std::map<std::string, std::vector<int>> stage_grids;
   /// progress(fraction 0..1, what): return false to cancel.
   std::function<bool(double, const std::string&)> progress;
+  /// After each (candidate, fold) CV task: the stage, the candidate's hidden
+  /// layer sizes, the fold and its normalised CV MSE (serialised calls).
+  std::function<void(const std::string& stage, const std::vector<int>& hidden, int fold, double score)>
+      cv_task;
 };
 
 struct TrainOutput {

@@ -206,6 +206,19 @@ StageSearch node_search(const std::string& stage, const StageData& data, const s
   std::atomic<int> done{0};
   std::atomic<bool> cancelled{false};
   std::mutex pm;
+  const Eigen::MatrixXd y = targets_of(data, residual_input);
+  const auto fold_score = [&y](const std::vector<double>& r) {
+    // r: each output's SSE on the held-out fold, then its row count
+    const auto K = static_cast<std::size_t>(y.rows());
+    double score = 0;
+    for (std::size_t o = 0; o < K; ++o) {
+      const double range =
+          y.row(static_cast<Eigen::Index>(o)).maxCoeff() - y.row(static_cast<Eigen::Index>(o)).minCoeff();
+      const double rmse = std::sqrt(r[o] / std::max(r[K], 1.0));
+      score += (rmse / range) * (rmse / range) / static_cast<double>(K);
+    }
+    return score;
+  };
   parallel_for(nmine, s.threads, [&](int i) {
     if (cancelled) return;
     const int t = mine[static_cast<std::size_t>(i)];
@@ -215,13 +228,13 @@ StageSearch node_search(const std::string& stage, const StageData& data, const s
                 derive_seed(s.seed, std::hash<std::string>{}(stage), static_cast<std::uint64_t>(c),
                             static_cast<std::uint64_t>(k)));
     const int d = ++done;
-    if (progress) {
+    if (progress || s.task_done) {
       std::lock_guard<std::mutex> lk(pm);
-      if (!progress(d, nmine)) cancelled = true;
+      if (s.task_done) s.task_done(c, k, fold_score(res[static_cast<std::size_t>(t)]));
+      if (progress && !progress(d, nmine)) cancelled = true;
     }
   });
   if (cancelled) throw EvalError(stage + ": node search cancelled");
-  const Eigen::MatrixXd y = targets_of(data, residual_input);
   if (s.ranks > 1) {
     const std::size_t w = static_cast<std::size_t>(y.rows()) + 1;  // outputs' SSE + row count
     std::vector<double> flat(static_cast<std::size_t>(nt) * w, 0.0);

@@ -90,6 +90,10 @@ struct SearchSettings {
   int rank = 0;
   int ranks = 1;
   std::function<void(std::vector<double>&)> combine;
+  /// Called (serialised) after each (candidate, fold) task of this process
+  /// with the held-out fold's normalised MSE (the score of CvPoint, on one
+  /// fold), so that a view can draw the CV curves as they fill in.
+  std::function<void(int candidate, int fold, double fold_score)> task_done;
 };
 
 /// Runs the CV over every candidate. `data` holds the rows of `strokes`

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "eval/baselines.hpp"
@@ -406,6 +407,55 @@ TEST(Search, SamePicksAndErrorsForAnyThreadCount) {
   }
   EXPECT_EQ(a.pick_paper, b.pick_paper);
   EXPECT_EQ(a.pick_fewest, b.pick_fewest);
+}
+
+TEST(Search, TaskCallbackReportsEveryFoldScore) {
+  // each (candidate, fold) once, with the held-out fold's normalised MSE:
+  // (fold RMSE / target range)^2 for the one output of stage 1
+  const CampaignData d = make_campaign(synthetic_strokes(12, 3), rig::default_rig());
+  std::vector<int> all;
+  for (int i = 0; i < 12; ++i) all.push_back(i);
+  const RowSettings rs;
+  const auto rows = build_rows(d, all, rs);
+  const StageData s1 = stage1_data(rows, rs);
+  SearchSettings ss;
+  ss.folds = 3;
+  ss.trainer.trainer = "lm";
+  ss.trainer.lm.epochs = 10;
+  ss.threads = 2;
+  std::map<std::pair<int, int>, double> seen;
+  int calls = 0;
+  ss.task_done = [&](int c, int k, double score) {
+    ++calls;
+    seen[{c, k}] = score;
+  };
+  const auto r = node_search("stage1", s1, rows, all, {{2}, {3}}, -1, ss);
+  EXPECT_EQ(calls, 6);
+  ASSERT_EQ(seen.size(), 6u);
+  const double range = s1.y.row(0).maxCoeff() - s1.y.row(0).minCoeff();
+  for (int c = 0; c < 2; ++c)
+    for (int k = 0; k < 3; ++k) {
+      const double rmse = r.points[static_cast<std::size_t>(c)].fold_rmse[static_cast<std::size_t>(k)][0];
+      const double got = seen[std::make_pair(c, k)];
+      EXPECT_NEAR(got, (rmse / range) * (rmse / range), 1e-15) << c << "," << k;
+    }
+}
+
+TEST(Model, StageGridsOverrideTheGrid) {
+  TrainOptions t = tiny_options();
+  t.stage_grids["stage1"] = {4};
+  t.stage_grids["stage3"] = {2, 5};
+  std::map<std::string, std::set<std::vector<int>>> seen;
+  t.cv_task = [&](const std::string& stage, const std::vector<int>& h, int, double) {
+    seen[stage].insert(h);
+  };
+  const auto out = train_model(make_campaign(synthetic_strokes(12, 7), rig::default_rig()), t);
+  EXPECT_EQ(seen["stage1"], (std::set<std::vector<int>>{{4}}));
+  EXPECT_EQ(seen["stage2"], (std::set<std::vector<int>>{{3, 3}}));  // the quick grid, in pairs
+  EXPECT_EQ(seen["stage3"], (std::set<std::vector<int>>{{2}, {5}}));
+  EXPECT_EQ(out.summary["picks"]["stage1"]["used"], nlohmann::json::array({4}));
+  t.stage_grids["stage2"] = {};
+  EXPECT_THROW(train_model(make_campaign(synthetic_strokes(12, 7), rig::default_rig()), t), EvalError);
 }
 
 TEST(Model, TrueChannelsDoNotChangeTheModel) {
