@@ -60,12 +60,27 @@ Eq17Fit fit_eq17(const CampaignData& d, const std::vector<Row>& rows, const RowS
   }
   const Eigen::Vector3d th = a.colPivHouseholderQr().solve(y).cwiseQuotient(scale);
   Eq17Fit f;
-  f.k1 = th(0);
-  f.k2 = th(1);
-  if (!(th(2) > 0) || !std::isfinite(th(2)))
-    throw EvalError("eq. 17 fit: the identified 1/EB is not positive (" + std::to_string(th(2)) +
-                    "); the training rows do not excite the compressibility term");
-  f.eb = 1.0 / th(2);
+  if (std::isfinite(th(2)) && th(2) > 0 && std::isfinite(th(0)) && std::isfinite(th(1))) {
+    f.k1 = th(0);
+    f.k2 = th(1);
+    f.eb = 1.0 / th(2);
+    return f;
+  }
+  // The rows do not excite the compressibility term enough to identify it
+  // (noise gives 1/EB <= 0): EB from the rig file's oil model at the rows'
+  // mean cap pressure, and K1, K2 fitted with it held fixed.
+  double pn_mean = 0;
+  for (const Row& r : rows) pn_mean += r.f.pn / static_cast<double>(rows.size());
+  f.eb = rig::RigModel(d.rig).bulk_modulus(pn_mean);
+  f.eb_identified = false;
+  if (!(f.eb > 0) || !std::isfinite(f.eb))
+    throw EvalError("eq. 17 fit: the rig file's bulk modulus is not positive");
+  const Eigen::VectorXd y2 = y - a.col(2) * (scale(2) / f.eb);
+  const Eigen::Vector2d th2 = a.leftCols(2).colPivHouseholderQr().solve(y2).cwiseQuotient(scale.head(2));
+  if (!std::isfinite(th2(0)) || !std::isfinite(th2(1)))
+    throw EvalError("eq. 17 fit: K1 and K2 are not finite");
+  f.k1 = th2(0);
+  f.k2 = th2(1);
   return f;
 }
 

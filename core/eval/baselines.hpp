@@ -31,11 +31,15 @@ int fit_kinematic_n(const CampaignData& d, const std::vector<Row>& rows, const s
 
 struct Eq17Fit {
   double k1 = 0, k2 = 0, eb = 0;
+  bool eb_identified = true;  ///< false: EB from the rig file's oil model (see fit_eq17)
 };
 /// Least squares on rows, linear in (K1, K2, 1/EB):
 ///   S0 (x1 - x0) - h qs = -h K1 dp - h K2 pr - (S0 x1 + V0) (pn1 - pn0) / EB
 /// with measured signals (qs, dp, pr at t0; pn1, x1 measured at t1).
-/// Throws EvalError if the fit gives a non-positive EB.
+/// When the rows do not identify 1/EB (the fit gives it <= 0, as noise does
+/// on strokes without pressure transients), EB is taken from the rig file's
+/// oil model at the rows' mean cap pressure and K1, K2 are fitted with it
+/// fixed (eb_identified = false).
 Eq17Fit fit_eq17(const CampaignData& d, const std::vector<Row>& rows, const RowSettings& rs);
 double eq17_predict(const CampaignData& d, const Row& r, const predict::Baselines& b, const RowSettings& rs);
 

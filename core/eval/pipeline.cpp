@@ -442,6 +442,7 @@ TrainOutput train_model(const CampaignData& data, const TrainOptions& opt) {
   m.baselines.eq17_k1 = e17.k1;
   m.baselines.eq17_k2 = e17.k2;
   m.baselines.eq17_eb = e17.eb;
+  summary["eq17"] = {{"k1", e17.k1}, {"k2", e17.k2}, {"eb_pa", e17.eb}, {"eb_identified", e17.eb_identified}};
 
   // --- envelope -----------------------------------------------------------
   m.envelope.names = {"pn", "pr", "qs", "T", "x", "dx"};

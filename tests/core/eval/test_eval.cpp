@@ -367,6 +367,36 @@ TEST(Baselines, Eq17LeastSquaresRecoversParameters) {
   EXPECT_NEAR(f.k1 / k1, 1.0, 1e-6);
   EXPECT_NEAR(f.k2 / k2, 1.0, 1e-5);
   EXPECT_NEAR(f.eb / eb, 1.0, 1e-6);
+  EXPECT_TRUE(f.eb_identified);
+}
+
+TEST(Baselines, Eq17WithoutPressureChangeTakesEbFromTheRigFile) {
+  // pn1 == pn0 on every row: 1/EB cannot be identified; K1 and K2 still can
+  const rig::RigConfig rig = rig::default_rig();
+  CampaignData d;
+  d.rig = rig;
+  const double s0 = rig.piston_area(), v0 = rig.cylinder.dead_volume_cap;
+  const double k1 = 3e-13, k2 = 2e-14, h = 0.1;
+  nn::Rng rng(4);
+  std::vector<Row> rows;
+  double pn_mean = 0;
+  for (int k = 0; k < 100; ++k) {
+    Row r;
+    r.f.pn = nn::uniform(rng, 1e6, 1e7);
+    r.f.pr = nn::uniform(rng, 1e5, 5e5);
+    r.f.qs = nn::uniform(rng, 3e-5, 1e-4);
+    r.f.x = nn::uniform(rng, 0.01, 0.2);
+    r.pn1 = r.f.pn;
+    physics::Eq17Inputs in{h, r.f.qs, r.f.pn, r.pn1, r.f.pr, r.f.x, s0, v0, k1, k2, 1e9};
+    r.x1 = physics::one_step_displacement(in);
+    pn_mean += r.f.pn / 100.0;
+    rows.push_back(r);
+  }
+  const Eq17Fit f = fit_eq17(d, rows, RowSettings{});
+  EXPECT_FALSE(f.eb_identified);
+  EXPECT_DOUBLE_EQ(f.eb, rig::RigModel(rig).bulk_modulus(pn_mean));
+  EXPECT_NEAR(f.k1 / k1, 1.0, 1e-6);
+  EXPECT_NEAR(f.k2 / k2, 1.0, 1e-5);
 }
 
 TEST(Baselines, OracleWithoutLeakageIsFlowOverArea) {
