@@ -18,11 +18,17 @@ if(HC_CLI_SOURCES AND TARGET hc_rig AND TARGET hc_data)
     target_link_libraries(hydrocast-cli PRIVATE hc_io)
     target_compile_definitions(hydrocast-cli PRIVATE HC_HAVE_IO=1)
   endif()
+  # the report command (hydrocast-cli report) needs ui/report (Qt Gui, no Widgets)
+  if(TARGET hc_report)
+    target_link_libraries(hydrocast-cli PRIVATE hc_report)
+    target_compile_definitions(hydrocast-cli PRIVATE HC_HAVE_REPORT=1)
+  endif()
 endif()
 
 # hydrocast-rig: the digital twin as a DAQ device on a pseudo-terminal (POSIX).
 if(UNIX AND TARGET hc_rig AND TARGET hc_daq AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/rig/main.cpp)
-  add_executable(hydrocast-rig rig/main.cpp rig/link.cpp rig/rig_device.cpp rig/baud_mismatch.cpp)
+  add_executable(hydrocast-rig rig/main.cpp rig/link.cpp rig/rig_device.cpp rig/baud_mismatch.cpp
+    rig/modbus_slave.cpp)
   target_link_libraries(hydrocast-rig PRIVATE hc_rig hc_daq hc_data Threads::Threads)
   hc_target_defaults(hydrocast-rig)
 endif()

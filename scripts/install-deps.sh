@@ -13,10 +13,12 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libfann-dev libopenmpi-dev openmpi-bin libmodbus-dev
   # Qt 6
-  qt6-base-dev qt6-base-dev-tools qt6-charts-dev qt6-serialport-dev qt6-serialbus-dev
-  qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools qt6-svg-dev libgl-dev libqt6opengl6-dev
+  qt6-base-dev qt6-base-dev-tools qt6-serialport-dev qt6-serialbus-dev
+  qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools qt6-svg-dev libgl-dev
   # test peers and viewers
-  socat mbpoll xvfb xauth poppler-utils imagemagick lintian
+  socat mbpoll xvfb xauth poppler-utils imagemagick lintian desktop-file-utils
+  # qtbase's own German and Chinese strings, loaded by the desktop app when present
+  qt6-translations-l10n
   fonts-dejavu-core fonts-noto-cjk
 )
 

@@ -2,7 +2,8 @@
 # HydroCast main job: installs what is missing, builds into build/ and opens
 # the desktop app on the built-in simulated rig. Where there is no display it
 # says so and runs the headless demo instead: simulate a campaign on the
-# digital twin, train the cascade with the quick search, evaluate it.
+# digital twin, train the cascade with the quick search, evaluate it, and
+# write the report as build/demo/report.html and build/demo/report.pdf.
 #   scripts/run.sh              app, or the demo without a display
 #   scripts/run.sh --demo       the headless demo in any case
 #   scripts/run.sh --strokes N  demo campaign size (default 540; 2700 = the paper's full matrix)
@@ -14,7 +15,7 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --demo) DEMO=1 ;;
     --strokes) STROKES="$2"; shift ;;
-    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
     *) echo "run.sh: unknown option $1" >&2; exit 2 ;;
   esac
   shift
@@ -57,8 +58,9 @@ if has train; then
     "$BIN/hydrocast-cli" evaluate --campaign "$CAMPAIGN" --model "$OUT/model.json"
   fi
   if has report; then
+    echo "== report"
     "$BIN/hydrocast-cli" report --campaign "$CAMPAIGN" --model "$OUT/model.json" --out "$OUT/report.html"
-    echo "   report: $OUT/report.html"
+    "$BIN/hydrocast-cli" report --campaign "$CAMPAIGN" --model "$OUT/model.json" --out "$OUT/report.pdf"
   fi
 fi
 echo "== demo done; files in $OUT"

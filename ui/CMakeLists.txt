@@ -1,6 +1,8 @@
 # ui/: the desktop app's widgets, presenters and models (library hc_ui).
 # Presenters, models and sources need Qt Core only and are tested without
-# widgets; Qt Charts is included by plot/plot_panel.cpp alone.
+# widgets. The live view paints its plots with QPainter (plot/plot_panel.cpp).
+# ui/report: the report and exports (hc_report), Qt Gui only, shared with hydrocast-cli.
+add_subdirectory(report)
 qt_add_resources(HC_UI_RESOURCES ${PROJECT_SOURCE_DIR}/resources/hydrocast.qrc)
 add_library(hc_ui STATIC
   settings/app_settings.cpp
@@ -8,24 +10,43 @@ add_library(hc_ui STATIC
   sources/sim_rig_source.cpp
   sources/replay_source.cpp
   sources/replay_source.hpp
+  sources/io_source.cpp
   presenters/experiment_run.cpp
   presenters/safety_monitor.cpp
   presenters/matrix_text.cpp
   presenters/campaign.cpp
+  presenters/training_run.cpp
+  presenters/cv_curves.cpp
   models/stroke_list_model.cpp
   models/event_log_model.cpp
   plot/sample_ring.cpp
   plot/plot_panel.cpp
+  plot/chart_view.cpp
   widgets/live_view.cpp
+  widgets/training_view.cpp
+  widgets/results_view.cpp
+  presenters/background_job.hpp
   widgets/source_dialog.cpp
   widgets/experiment_wizard.cpp
   widgets/main_window.cpp
   widgets/resources.cpp
+  widgets/preferences_dialog.cpp
+  settings/units.cpp
+  settings/theme.cpp
+  settings/language.cpp
   ${HC_UI_RESOURCES})
 target_include_directories(hc_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(hc_ui PUBLIC Qt6::Widgets Qt6::Charts Qt6::SerialPort hc_rig hc_data)
-if(TARGET hc_io)
-  target_link_libraries(hc_ui PUBLIC hc_io)
-endif()
+target_link_libraries(hc_ui PUBLIC Qt6::Widgets Qt6::SerialPort hc_rig hc_data hc_eval hc_predict hc_report hc_io)
 target_compile_definitions(hc_ui PUBLIC HC_VERSION="${PROJECT_VERSION}")
 hc_target_defaults(hc_ui)
+
+# Translations (docs/gui.md, "Translations"): translations/hydrocast_<lang>.ts
+# hold every tr() string of ui/ and app/gui; `cmake --build B --target
+# update_translations` runs lupdate on them, the build compiles them with
+# lrelease into hc_ui's resources under :/i18n/.
+find_package(Qt6 6.4 REQUIRED COMPONENTS LinguistTools)
+file(GLOB_RECURSE HC_TR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp
+  ${PROJECT_SOURCE_DIR}/app/gui/*.cpp ${PROJECT_SOURCE_DIR}/app/gui/*.hpp)
+set(HC_TS_FILES ${PROJECT_SOURCE_DIR}/translations/hydrocast_de.ts ${PROJECT_SOURCE_DIR}/translations/hydrocast_zh_CN.ts)
+qt_add_translations(hc_ui TS_FILES ${HC_TS_FILES} RESOURCE_PREFIX /i18n SOURCES ${HC_TR_SOURCES}
+  LUPDATE_OPTIONS -locations none)

@@ -10,11 +10,14 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "cli.hpp"
 #include "data/campaign_store.hpp"
 #include "io/acquisition_session.hpp"
+#include "io/modbus_rtu_source.hpp"
 #include "io/serial_line_transport.hpp"
 #include "rig/rig_config.hpp"
 
@@ -25,7 +28,11 @@ int cmd_acquire(const std::vector<std::string>& args) {
   Options o("acquire", "Records from a DAQ device on a serial port into a campaign file.");
   o.value("port", "PATH", "serial port (COM3, /dev/ttyUSB0, or a hydrocast-rig link)", std::nullopt, true)
       .value("wire", "line|modbus", "wire protocol", "line")
-      .value("baud", "N", "baud rate", "921600")
+      .value("baud", "N", "baud rate (0: 921600 for line, the register map's for modbus)", "0")
+      .value("map", "FILE", "modbus: register map template (JSON), or hydrocast-rig / generic-daq",
+             "hydrocast-rig")
+      .value("slave-id", "N", "modbus: slave address (0: the register map's)", "0")
+      .value("poll-hz", "HZ", "modbus: polls per second (0: as fast as the link allows)", "0")
       .value("rate", "HZ", "ask the device for this sample rate (0: keep its rate)", "0")
       .value("seconds", "S", "stop after S seconds (0: until interrupted)", "0")
       .value("campaign", "FILE", "campaign file: created, or appended to when it exists", std::nullopt, true)
@@ -36,9 +43,19 @@ int cmd_acquire(const std::vector<std::string>& args) {
       .value("calibration", "FILE", "calibration (JSON, docs/acquisition.md) applied on input")
       .flag("json", "print one JSON object with the figures");
   if (!o.parse(args)) return 0;
-  if (o.str("wire") == "modbus")
-    throw UsageError("--wire modbus: Modbus RTU acquisition is not available in this build (docs/modbus.md)");
-  if (o.str("wire") != "line") throw UsageError("--wire must be line or modbus");
+  const bool modbus = o.str("wire") == "modbus";
+  if (!modbus && o.str("wire") != "line") throw UsageError("--wire must be line or modbus");
+  if (o.integer("baud") < 0) throw UsageError("--baud must be a positive number of bit/s");
+  if (o.num("poll-hz") < 0) throw UsageError("--poll-hz must be 0 or a positive rate in Hz");
+  if (o.integer("slave-id") < 0 || o.integer("slave-id") > 247) throw UsageError("--slave-id must be 1..247");
+  std::optional<io::ModbusMap> map;
+  if (modbus) {
+    try {
+      map = io::ModbusMap::load(o.str("map"));
+    } catch (const std::exception& e) {
+      throw UsageError(std::string("--map: ") + e.what());
+    }
+  }
 
   static int argc = 1;
   static char name[] = "hydrocast-cli";
@@ -47,7 +64,7 @@ int cmd_acquire(const std::vector<std::string>& args) {
 
   io::SerialLineOptions so;
   so.port = QString::fromStdString(o.str("port"));
-  so.baud = static_cast<qint32>(o.integer("baud"));
+  so.baud = o.integer("baud") > 0 ? static_cast<qint32>(o.integer("baud")) : 921600;
   so.rate_hz = static_cast<uint32_t>(o.integer("rate"));
   if (o.has("calibration")) {
     std::ifstream f(o.str("calibration"));
@@ -62,10 +79,24 @@ int cmd_acquire(const std::vector<std::string>& args) {
     store.set_sensors(so.calibration.annotate(rig::sensor_infos(rig::default_rig())));
   }
   store.set_meta("port", o.str("port"));
+  if (modbus) store.set_meta("modbus_map", map->name);
   store.set_meta("calibration", so.calibration.to_json());
   const int64_t before = store.sample_count();
 
-  io::SerialLineTransport link(so);
+  std::unique_ptr<io::Source> source;
+  if (modbus) {
+    io::ModbusOptions mo;
+    mo.port = so.port;
+    mo.map = *map;
+    mo.baud = static_cast<qint32>(o.integer("baud"));
+    mo.slave_id = static_cast<int>(o.integer("slave-id"));
+    mo.poll_hz = o.num("poll-hz");
+    mo.calibration = so.calibration;
+    source = std::make_unique<io::ModbusRtuSource>(mo);
+  } else {
+    source = std::make_unique<io::SerialLineTransport>(so);
+  }
+  io::Source& link = *source;
   io::AcquisitionSession session(store, link);
   io::LinkStats stats;
   QString fatal;
@@ -79,6 +110,13 @@ int cmd_acquire(const std::vector<std::string>& args) {
       QTimer::singleShot(0, &app, [&] { app.exit(1); });
     }
   });
+  if (modbus && so.rate_hz > 0) {
+    // the rig's sample rate is a holding register: set it once the device answers
+    QObject::connect(&link, &io::Source::stateChanged,
+                     [&link, r = so.rate_hz](io::LinkState s, const QString&) {
+                       if (s == io::LinkState::streaming) link.send(daq::SetRate{0, r});
+                     });
+  }
   const double flow = o.num("stroke-flow");
   if (flow > 0) {
     // once streaming: set the flow, and extend cylinder 12 half a second later
@@ -109,24 +147,31 @@ int cmd_acquire(const std::vector<std::string>& args) {
   const auto& c = session.counts();
   const auto received = static_cast<int64_t>(stats.frames);
   if (o.on("json")) {
-    nlohmann::json j = {{"received", received},
-                        {"stored", stored},
-                        {"lost", received - stored},
-                        {"bad", stats.bad_checksum + stats.malformed},
-                        {"bad_checksum", stats.bad_checksum},
-                        {"malformed", stats.malformed},
-                        {"gaps", stats.gaps},
-                        {"missing", stats.missing},
-                        {"resyncs", stats.resyncs},
-                        {"reconnects", stats.reconnects},
-                        {"resets", stats.resets},
-                        {"strokes", c.strokes},
-                        {"complete", c.complete},
-                        {"aborted", c.aborted},
-                        {"latency_ms", stats.latency_ms},
-                        {"wall_s", wall_s},
-                        {"cpu_pct", 100.0 * cpu_s / std::max(wall_s, 1e-9)},
-                        {"campaign", path.string()}};
+    nlohmann::json j = {
+        {"received", received},
+        {"stored", stored},
+        {"lost", received - stored},
+        {"bad", stats.bad_checksum + stats.malformed},
+        {"bad_checksum", stats.bad_checksum},
+        {"malformed", stats.malformed},
+        {"gaps", stats.gaps},
+        {"missing", stats.missing},
+        {"resyncs", stats.resyncs},
+        {"reconnects", stats.reconnects},
+        {"resets", stats.resets},
+        {"strokes", c.strokes},
+        {"complete", c.complete},
+        {"aborted", c.aborted},
+        {"latency_ms", stats.latency_ms},
+        {"wire", modbus ? "modbus" : "line"},
+        {"polls", stats.polls},
+        {"polls_per_s", modbus && wall_s > 0 ? static_cast<double>(stats.polls) / wall_s : 0.0},
+        {"samples_per_s", wall_s > 0 ? static_cast<double>(received) / wall_s : 0.0},
+        {"timeouts", stats.timeouts},
+        {"exceptions", stats.exceptions},
+        {"wall_s", wall_s},
+        {"cpu_pct", 100.0 * cpu_s / std::max(wall_s, 1e-9)},
+        {"campaign", path.string()}};
     std::cout << j.dump() << std::endl;
   } else {
     std::printf("%lld frames received, %lld stored, %llu bad, %llu gaps, %llu reconnects -> %s\n",

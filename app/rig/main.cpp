@@ -1,10 +1,13 @@
 // hydrocast-rig: HydroCast's digital twin as a DAQ device on a serial link
 // (docs/acquisition.md). Creates a pseudo-terminal with a symlink at --link
 // (or opens --device), runs the rig model in real time at --rate, streams
-// protocol v1 frames, obeys commands, and injects the faults asked for.
+// protocol v1 frames (or serves the Modbus RTU register map of
+// docs/modbus.md), obeys commands, and injects the faults asked for.
 #include <signal.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -16,6 +19,7 @@
 #include <vector>
 
 #include "link.hpp"
+#include "modbus_slave.hpp"
 #include "rig_device.hpp"
 
 namespace {
@@ -28,7 +32,9 @@ const char* kUsage =
     "  --link PATH            create a pseudo-terminal, symlink to it at PATH\n"
     "  --device PATH          open an existing serial device or pty end instead\n"
     "  --rate HZ              sample rate (default 1000)\n"
-    "  --wire line            wire protocol (line protocol v1; the only one this build serves)\n"
+    "  --wire line|modbus     line protocol v1 (default) or a Modbus RTU slave (docs/modbus.md)\n"
+    "  --baud N               Modbus: the line's baud rate for frame timing (default 115200)\n"
+    "  --slave-id N           Modbus: the slave address, 1..247 (default 1)\n"
     "  --log FILE             one line per frame written and per fault\n"
     "  --rig FILE             rig file (JSON); default: the paper's rig\n"
     "  --seed N               sensor noise seed (default 1)\n"
@@ -81,6 +87,8 @@ int main(int argc, char** argv) {
                                                  "--device",
                                                  "--rate",
                                                  "--wire",
+                                                 "--baud",
+                                                 "--slave-id",
                                                  "--log",
                                                  "--rig",
                                                  "--seed",
@@ -118,9 +126,19 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string wire = opt.count("--wire") ? opt["--wire"] : "line";
-  if (wire != "line") {
-    std::fprintf(stderr, "hydrocast-rig: --wire %s is not served by this build (only 'line')\n",
-                 wire.c_str());
+  if (wire != "line" && wire != "modbus") {
+    std::fprintf(stderr, "hydrocast-rig: --wire must be line or modbus, not '%s'\n", wire.c_str());
+    return 2;
+  }
+  const bool modbus = wire == "modbus";
+  const double baud = num("--baud", 115200);
+  const double slave_id = num("--slave-id", 1);
+  if (baud < 1200 || baud > 4000000 || slave_id < 1 || slave_id > 247 || slave_id != std::floor(slave_id)) {
+    std::fprintf(stderr, "hydrocast-rig: --baud must be 1200..4000000 and --slave-id 1..247\n");
+    return 2;
+  }
+  if (modbus && opt.count("--garbage-every")) {
+    std::fprintf(stderr, "hydrocast-rig: --garbage-every is not served with --wire modbus\n");
     return 2;
   }
   const auto rate = static_cast<uint32_t>(num("--rate", 1000));
@@ -164,8 +182,14 @@ int main(int argc, char** argv) {
     };
     rigdev::Link link = open_link();
     std::fprintf(stderr, "hydrocast-rig: %s -> %s, %u Hz\n", path.c_str(), link.name().c_str(), rate);
-    rigdev::RigDevice dev(cfg, static_cast<uint64_t>(num("--seed", 1)),
-                          static_cast<uint32_t>(num("--epoch", 1)), rate, faults, log);
+    const uint64_t seed = static_cast<uint64_t>(num("--seed", 1));
+    rigdev::RigDevice dev(cfg, seed, static_cast<uint32_t>(num("--epoch", 1)), rate, faults, log,
+                          modbus ? rigdev::Wire::modbus : rigdev::Wire::line);
+    rigdev::ModbusSlave slave(dev, static_cast<uint8_t>(slave_id), static_cast<uint32_t>(baud), faults, log,
+                              seed);
+    if (modbus)
+      std::fprintf(stderr, "hydrocast-rig: Modbus RTU slave %d at %.0f baud\n", static_cast<int>(slave_id),
+                   baud);
     const double t0 = now_s();
     bool disconnected = false, disconnect_done = false, reset_done = false, stall_done = false;
     double reconnect_at = -1;
@@ -180,6 +204,7 @@ int main(int argc, char** argv) {
         disconnected = true;
         dev.log_event("disconnect");
         dev.discard_pending();
+        slave.discard_pending();
         link.close();
         if (reconnect_after >= 0) reconnect_at = t + reconnect_after;
       }
@@ -202,6 +227,29 @@ int main(int argc, char** argv) {
       }
       // ---- link I/O and the model
       const bool present = !disconnected && link.peer_present();
+      if (modbus) {
+        // wake for the end of a request (3.5 characters of silence) or an answer due
+        const double d = slave.next_deadline(now_s() - t0);
+        const int wait_us = d < 0 ? 500 : std::clamp(static_cast<int>(d * 1e6), 20, 500);
+        const std::size_t n = link.read(buf, sizeof buf, wait_us);
+        if (n > 0) slave.receive(buf, n, now_s() - t0);
+        dev.advance(now_s() - t0, present);
+        slave.poll(now_s() - t0);
+        if (present) {
+          while (slave.pending_size() > 0) {
+            const std::size_t w = link.write(slave.pending_data(), slave.pending_size());
+            if (w == 0) break;
+            slave.consumed(w);
+          }
+        } else {
+          slave.discard_pending();
+        }
+        if (log && t >= next_flush) {
+          std::fflush(log);
+          next_flush = t + 0.1;
+        }
+        continue;
+      }
       const std::size_t n = link.read(buf, sizeof buf, 500);
       if (n > 0) dev.receive(buf, n, now_s() - t0);
       dev.advance(now_s() - t0, present);
@@ -220,8 +268,14 @@ int main(int argc, char** argv) {
         next_flush = t + 0.1;
       }
     }
-    std::fprintf(stderr, "hydrocast-rig: %llu frames written\n",
-                 static_cast<unsigned long long>(dev.frames_logged()));
+    if (modbus) {
+      std::fprintf(stderr, "hydrocast-rig: %llu requests answered, %llu samples taken\n",
+                   static_cast<unsigned long long>(slave.answered()),
+                   static_cast<unsigned long long>(dev.samples_taken()));
+    } else {
+      std::fprintf(stderr, "hydrocast-rig: %llu frames written\n",
+                   static_cast<unsigned long long>(dev.frames_logged()));
+    }
     link.close();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hydrocast-rig: %s\n", e.what());

@@ -17,15 +17,17 @@ int valve_sign(daq::ValvePosition p) {
 }  // namespace
 
 RigDevice::RigDevice(const rig::RigConfig& cfg, uint64_t seed, uint32_t epoch, uint32_t rate_hz,
-                     Faults faults, std::FILE* log)
+                     Faults faults, std::FILE* log, Wire wire)
     : cfg_(cfg),
       rig_(cfg, seed, 24.0, 1.5e6),
       rng_(seed ^ 0x9E3779B97F4A7C15ULL),
       faults_(faults),
       log_(log),
+      wire_(wire),
       epoch_(epoch),
       rate_hz_(rate_hz) {
-  if (faults_.wrong_baud) {
+  streaming_ = wire_ == Wire::modbus;  // the registers always follow the rig
+  if (faults_.wrong_baud && wire_ == Wire::line) {
     tx_garble_.emplace();
     rx_garble_.emplace();
   }
@@ -57,6 +59,7 @@ void RigDevice::apply_inputs() {
 }
 
 void RigDevice::emit_line(const std::string& line, Mark m, uint32_t seq, uint64_t t) {
+  if (wire_ == Wire::modbus) return;  // no line traffic: the registers carry the state
   if (tx_garble_) {
     tx_garble_->transform(line.data(), line.size(), out_);
     if (m == Mark::frame || m == Mark::corrupt) m = Mark::garbled;
@@ -133,7 +136,7 @@ void RigDevice::reset(const std::string& cause) {
   samples_in_epoch_ = 0;
   epoch_t0_ = rig_.time();
   anchor_s_ = -1.0;
-  streaming_ = false;
+  streaming_ = wire_ == Wire::modbus;  // the registers keep the last sample until the new epoch's first
   safe_ = false;
   wd_ = daq::WatchdogState::off;
   v7_ = v17_ = daq::ValvePosition::centre;
@@ -165,15 +168,30 @@ void RigDevice::advance(double now_s, bool can_send) {
     rig_.next_sample(dt * static_cast<double>(behind));
     samples_in_epoch_ += behind;
     if (streaming_) {
+      if (wire_ == Wire::modbus && log_)  // never in the registers
+        for (uint64_t k = 0; k < behind; ++k)
+          std::fprintf(log_, "stale %u %u %.6f\n", epoch_, static_cast<uint32_t>(seq_ + k), t_us() * 1e-6);
       seq_ += static_cast<uint32_t>(behind);
       overrun_ += behind;
     }
   }
+  bool replaced_here = false;  // Wire::modbus: latest_ was set in this call
   while (samples_in_epoch_ < due) {
     const Sample s = rig_.next_sample(dt);
     ++samples_in_epoch_;
     if (!streaming_) continue;
     const uint32_t seq = seq_++;
+    if (wire_ == Wire::modbus) {
+      // a sample replaced by the next one within this call was never in the
+      // registers while a request could be answered (the rig ran late): "stale"
+      if (log_ && latest_.valid && replaced_here)
+        std::fprintf(log_, "stale %u %u %.6f\n", latest_.epoch, latest_.seq, latest_.t_us * 1e-6);
+      latest_ = {true, epoch_, seq, t_us(), daq::from_reading(s.measured)};
+      logged_seq_ = seq - 1;
+      replaced_here = true;
+      ++samples_taken_;
+      continue;
+    }
     if (!can_send || pending_size() > kOutboxCap) {
       ++overrun_;
       continue;
@@ -198,6 +216,10 @@ void RigDevice::advance(double now_s, bool can_send) {
       m = Mark::corrupt;
     }
     emit_line(line, m, seq, f.t_us);
+  }
+  if (wire_ == Wire::modbus && log_ && latest_.valid && logged_seq_ != latest_.seq) {
+    std::fprintf(log_, "sample %u %u %.6f\n", latest_.epoch, latest_.seq, latest_.t_us * 1e-6);
+    logged_seq_ = latest_.seq;
   }
   if (!can_send) return;
   if (now_s >= next_status_s_) {
@@ -250,6 +272,13 @@ void RigDevice::receive(const char* data, std::size_t size, double now_s) {
       }
     }
   }
+}
+
+void RigDevice::apply(const daq::Frame& command, double now_s) {
+  if (!daq::is_command(command)) return;
+  last_cmd_s_ = now_s;
+  if (wd_ == daq::WatchdogState::off) wd_ = daq::WatchdogState::ok;
+  handle(command, now_s);
 }
 
 void RigDevice::handle(const daq::Frame& f, double now_s) {

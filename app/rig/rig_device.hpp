@@ -27,13 +27,26 @@ struct Faults {
   bool wrong_baud = false;       ///< every byte as a receiver at a mismatched baud rate sees it
 };
 
+/// The wire the device speaks: the line protocol v1 (frames and commands on
+/// the link), or Modbus RTU, where the device only holds the latest sample
+/// for a register map (modbus_slave.hpp) and takes commands from it.
+enum class Wire : uint8_t { line, modbus };
+
+/// The latest sample (Wire::modbus): what the input registers serve.
+struct LatestSample {
+  bool valid = false;
+  uint32_t epoch = 0, seq = 0;
+  uint64_t t_us = 0;
+  daq::ChannelCounts counts{};
+};
+
 /// One line of the device log (--log): what was written to the link and when.
 enum class Mark : uint8_t { frame, corrupt, garbled, other };
 
 class RigDevice {
  public:
   RigDevice(const rig::RigConfig& cfg, uint64_t seed, uint32_t epoch, uint32_t rate_hz, Faults faults,
-            std::FILE* log);
+            std::FILE* log, Wire wire = Wire::line);
 
   /// Runs the model up to monotonic time now_s, producing the due frames.
   /// `can_send` false: the link is down or nobody listens; data frames are
@@ -44,6 +57,9 @@ class RigDevice {
   /// Restarts the device: new epoch, seq and device time from 0, streaming off,
   /// actuators centred, watchdog off. Logs `event reset`.
   void reset(const std::string& cause);
+  /// Executes an operator command that did not come as a line (a Modbus
+  /// register write): feeds and arms the watchdog like any valid command.
+  void apply(const daq::Frame& command, double now_s);
   /// Logs `event KIND DEVICE_TIME`.
   void log_event(const char* kind);
 
@@ -60,6 +76,17 @@ class RigDevice {
   bool safe() const { return safe_; }
   uint32_t epoch() const { return epoch_; }
   uint64_t frames_logged() const { return frames_logged_; }
+  uint32_t rate_hz() const { return rate_hz_; }
+  daq::WatchdogState watchdog() const { return wd_; }
+  const LatestSample& latest() const { return latest_; }
+  uint64_t samples_taken() const { return samples_taken_; }
+  daq::ValvePosition valve7() const { return v7_; }
+  daq::ValvePosition valve17() const { return v17_; }
+  int32_t relief25_kpa() const { return rv25_kpa_; }
+  int32_t throttle9_ml_min() const { return th9_ml_; }
+  int32_t valve8_ml_min() const { return sc8_ml_; }
+  bool heater_on() const { return heater_; }
+  int32_t heater_setpoint_cdeg() const { return heat_sp_cdeg_; }
 
  private:
   void emit(const daq::Frame& f, Mark m = Mark::other, uint32_t seq = 0, uint64_t t_us = 0);
@@ -78,6 +105,10 @@ class RigDevice {
   std::mt19937_64 rng_;
   Faults faults_;
   std::FILE* log_;
+  Wire wire_;
+  LatestSample latest_;
+  uint32_t logged_seq_ = 0xFFFFFFFFu;  // the latest sample's log line is written
+  uint64_t samples_taken_ = 0;
   std::optional<BaudMismatch> tx_garble_, rx_garble_;
 
   uint32_t epoch_;

@@ -8,4 +8,5 @@ hc_core_library(hc_daq
     framer.cpp
     sequence.cpp
     link_budget.cpp
+    modbus_rtu.cpp
   DEPS)

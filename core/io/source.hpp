@@ -46,6 +46,11 @@ struct LinkStats {
   uint64_t resets = 0;        ///< device resets (new epochs)
   double frames_per_s = 0.0;  ///< over the last statistics period
   double latency_ms = 0.0;    ///< mean arrival delay over the last period, relative to the smallest seen
+  // polled links (Modbus): requests, and the ones that failed
+  uint64_t polls = 0;        ///< polls answered completely
+  uint64_t timeouts = 0;     ///< requests without an answer in time
+  uint64_t exceptions = 0;   ///< exception responses
+  double polls_per_s = 0.0;  ///< over the last statistics period
 };
 
 /// A sample source. Commands use the protocol's command frames (their id is

@@ -9,3 +9,14 @@ if(TARGET hydrocast-cli)
   set_tests_properties(e2e_train_evaluate PROPERTIES FIXTURES_REQUIRED default_campaign
     ENVIRONMENT "HC_BIN_DIR=${CMAKE_BINARY_DIR}/bin;HC_E2E_DIR=${CMAKE_BINARY_DIR}/e2e")
 endif()
+# The Debian package: cpack, lintian, dpkg-deb checks; as root also apt-get install, run, purge.
+if(TARGET hydrocast AND TARGET hc_package_inputs)
+  add_test(NAME e2e_package COMMAND ${PROJECT_SOURCE_DIR}/scripts/package-check.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(e2e_package PROPERTIES LABELS e2e TIMEOUT 900 RUN_SERIAL ON)
+endif()
+# hydrocast-cli report on a small campaign made in the test: HTML and PDF read back
+if(TARGET hydrocast-cli AND TARGET hc_report)
+  hc_gtest(e2e_report LABELS e2e SOURCES test_report.cpp DEPS nlohmann_json::nlohmann_json Qt6::Gui TIMEOUT 300)
+  set_tests_properties(e2e_report PROPERTIES
+    ENVIRONMENT "HC_SOURCE_DIR=${PROJECT_SOURCE_DIR};HC_BIN_DIR=${CMAKE_BINARY_DIR}/bin;HC_E2E_DIR=${CMAKE_BINARY_DIR}/e2e;HC_SCREENSHOT_DIR=${CMAKE_BINARY_DIR}/screenshots;QT_QPA_PLATFORM=offscreen")
+endif()

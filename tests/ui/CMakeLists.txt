@@ -28,9 +28,43 @@ hc_qtest(test_ui_experiment_run LABELS ui SOURCES test_experiment_run.cpp)
 hc_qtest(test_ui_models LABELS ui SOURCES test_models.cpp)
 hc_qtest(test_ui_main_window LABELS ui SOURCES test_main_window.cpp TIMEOUT 400)
 hc_qtest(test_ui_wizard_xvfb XVFB LABELS ui SOURCES test_wizard_xvfb.cpp)
-hc_qtest(bench_ui_live_view LABELS bench SOURCES bench_live_view.cpp)
+hc_qtest(bench_ui_live_view LABELS bench SOURCES bench_live_view.cpp TIMEOUT 900)
+if(TARGET hydrocast-cli)
+  add_dependencies(bench_ui_live_view hydrocast-cli)
+endif()
 if(TARGET hydrocast)
   add_test(NAME test_ui_app_start COMMAND hydrocast --quit-after-show)
   set_tests_properties(test_ui_app_start PROPERTIES LABELS ui TIMEOUT 60
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_LOGGING_RULES=qt.qpa.*=false" PASS_REGULAR_EXPRESSION "shown in [0-9]+ ms")
+endif()
+# ui/report: charts, writers and the GUI's exports, read back
+hc_qtest(test_ui_report LABELS ui SOURCES test_report.cpp)
+# Settings, themes and translations
+hc_qtest(test_ui_settings LABELS ui SOURCES test_settings.cpp)
+hc_qtest(test_ui_language LABELS ui SOURCES test_language.cpp)
+hc_qtest(test_ui_appearance LABELS ui SOURCES test_appearance.cpp)
+add_test(NAME test_ui_appearance_hidpi COMMAND test_ui_appearance)
+set_tests_properties(test_ui_appearance_hidpi PROPERTIES LABELS ui TIMEOUT 300
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_SCALE_FACTOR=2;HC_SCREENSHOT_DIR=${HC_SCREENSHOT_DIR};QT_LOGGING_RULES=qt.qpa.*=false")
+hc_qtest(test_ui_translations LABELS ui SOURCES test_translations.cpp)
+target_compile_definitions(test_ui_translations PRIVATE HC_LUPDATE="$<TARGET_FILE:Qt6::lupdate>")
+# the app's IoSource over the serial line protocol to hydrocast-rig on a pty
+if(TARGET hydrocast-rig)
+  hc_qtest(test_ui_io_source LABELS ui SOURCES test_io_source.cpp)
+  add_dependencies(test_ui_io_source hydrocast-rig)
+endif()
+if(TARGET hydrocast)
+  # the start options: a language and theme for one start; a bad value is refused with a message
+  add_test(NAME test_ui_app_start_options COMMAND hydrocast --language zh_CN --theme dark --quit-after-show)
+  add_test(NAME test_ui_app_bad_language COMMAND hydrocast --language fr --quit-after-show)
+  set_tests_properties(test_ui_app_start_options PROPERTIES LABELS ui TIMEOUT 60
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_LOGGING_RULES=qt.qpa.*=false" PASS_REGULAR_EXPRESSION "shown in [0-9]+ ms")
+  set_tests_properties(test_ui_app_bad_language PROPERTIES LABELS ui TIMEOUT 60
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_LOGGING_RULES=qt.qpa.*=false"
+    PASS_REGULAR_EXPRESSION "--language fr: not one of en, de, zh_CN")
+endif()
+# the training view on a small simulated campaign (needs hydrocast-cli simulate)
+if(TARGET hydrocast-cli)
+  hc_qtest(test_ui_training LABELS ui SOURCES test_training_view.cpp TIMEOUT 900)
+  add_dependencies(test_ui_training hydrocast-cli)
 endif()

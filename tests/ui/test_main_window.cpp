@@ -31,19 +31,6 @@ void save(QWidget* w, const QString& name) {
   QVERIFY2(w->grab().save(path), qPrintable(path));
 }
 
-// pixels within a small distance of a colour
-int colour_pixels(const QImage& img, const QColor& c) {
-  int n = 0;
-  for (int y = 0; y < img.height(); ++y)
-    for (int x = 0; x < img.width(); ++x) {
-      const QColor p = img.pixelColor(x, y);
-      if (std::abs(p.red() - c.red()) < 30 && std::abs(p.green() - c.green()) < 30 &&
-          std::abs(p.blue() - c.blue()) < 30)
-        ++n;
-    }
-  return n;
-}
-
 }  // namespace
 
 class TestMainWindow : public QObject {
@@ -106,11 +93,12 @@ class TestMainWindow : public QObject {
     for (int i = 0; i < 4; ++i) {
       PlotPanel* p = w.liveView()->panels()[static_cast<size_t>(i)];
       const QImage img = p->grab(p->plotArea()).toImage();
-      const int n = colour_pixels(img, LiveView::channelColor(in_panel[i]));
+      const int n = test::colour_pixels(img, LiveView::channelColor(in_panel[i]));
       QVERIFY2(n > 30, qPrintable(QString("panel %1: %2 series pixels").arg(i).arg(n)));
     }
-    QVERIFY(colour_pixels(w.liveView()->panels()[0]->grab(w.liveView()->panels()[0]->plotArea()).toImage(),
-                          LiveView::channelColor(Channel::pr)) > 30);
+    QVERIFY(
+        test::colour_pixels(w.liveView()->panels()[0]->grab(w.liveView()->panels()[0]->plotArea()).toImage(),
+                            LiveView::channelColor(Channel::pr)) > 30);
     QTRY_VERIFY_WITH_TIMEOUT(wiz->run()->finished(), 180000);
     save(wiz, "wizard-6-run-finished");
     // the store holds the three validated strokes

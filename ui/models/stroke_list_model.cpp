@@ -29,7 +29,7 @@ QVariant StrokeListModel::headerData(int section, Qt::Orientation o, int role) c
     case kFlow:
       return tr("Flow (L/min)");
     case kTemp:
-      return tr("Oil (\u00b0C)");
+      return tr("Oil (°C)");
     case kStatus:
       return tr("Status");
     case kReason:

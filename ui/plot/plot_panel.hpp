@@ -1,7 +1,8 @@
-// The thin plotting adapter: one plot with a value axis in one unit against
-// device time, a legend, and line series updated by replacing their points.
-// The only place that includes Qt Charts (deprecated in later Qt), so that
-// the rest of HydroCast does not depend on it.
+// The live view's plot: one value axis in one unit against device time, a
+// legend, and line series updated by replacing their points. Painted with
+// QPainter alone (grid, ticks, labels, polylines): at 1 kHz input and 40
+// redraws/s of four panels, Qt Charts' scene graph cost more than the frame
+// budget (docs/gui.md, "Live view"). Colours follow the widget's palette.
 #pragma once
 
 #include <QColor>
@@ -22,6 +23,9 @@ class PlotPanel : public QWidget {
   int addSeries(const QString& name, const QColor& color);
   /// Replaces all points of a series (one repaint, no per-point work).
   void setPoints(int series, const QList<QPointF>& points);
+  /// The value axis title (quantity and unit).
+  void setValueTitle(const QString& title);
+  QString valueTitle() const;
   void setXRange(double lo, double hi);
   void setYRange(double lo, double hi);
   double yMin() const;
@@ -30,6 +34,10 @@ class PlotPanel : public QWidget {
   QRect plotArea() const;
   /// The widget the plot paints on (to count repaints).
   QWidget* canvas() const;
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+  void changeEvent(QEvent* event) override;
 
  private:
   struct Impl;

@@ -157,7 +157,7 @@ QString ExperimentRun::instruction() const {
                  : tr("Centre valves 7 and 17; set throttle valve 9 to %1 L/min (valve 8 open).")
                        .arg(c->flow_m3s / kLmin, 0, 'f', 1);
     case Phase::heat:
-      return tr("Hold the oil at %1 \u00b0C (heater) and wait until the temperature is in tolerance.")
+      return tr("Hold the oil at %1 °C (heater) and wait until the temperature is in tolerance.")
           .arg(c->temp_c, 0, 'f', 1);
     case Phase::extend:
       return tr("Extend cylinder 12 through directional valve 7; the stroke is being recorded.");
@@ -179,7 +179,7 @@ void ExperimentRun::beginCondition() {
   u.heater_on = true;
   u.heater_set = c->temp_c;
   enter(Phase::retract);
-  log("setpoint", tr("condition %1: relief valve 25 set to %2 MPa, heater to %3 \u00b0C")
+  log("setpoint", tr("condition %1: relief valve 25 set to %2 MPa, heater to %3 °C")
                       .arg(c->index + 1)
                       .arg(c->load_pa / kMPa, 0, 'f', 1)
                       .arg(c->temp_c, 0, 'f', 1));
@@ -308,7 +308,7 @@ void ExperimentRun::onSamples(const SampleBatch& batch) {
     case Phase::settle:
     case Phase::heat:
       watch_ = {tr("Oil temperature T"),
-                tr("\u00b0C"),
+                tr("°C"),
                 last.measured.temp,
                 c ? c->temp_c : kNaN,
                 proto_.temp_tolerance,

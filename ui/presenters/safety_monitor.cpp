@@ -45,9 +45,7 @@ void SafetyMonitor::onSamples(const SampleBatch& batch) {
     }
     if (std::isfinite(T) && T > max_t_) {
       worst = Level::alarm;
-      msg = tr("oil temperature %1 \u00b0C above the limit of %2 \u00b0C")
-                .arg(T, 0, 'f', 1)
-                .arg(max_t_, 0, 'f', 1);
+      msg = tr("oil temperature %1 °C above the limit of %2 °C").arg(T, 0, 'f', 1).arg(max_t_, 0, 'f', 1);
       break;
     }
     if (worst == Level::normal && p > kWarnPressureFraction * max_p_) {
@@ -56,9 +54,7 @@ void SafetyMonitor::onSamples(const SampleBatch& batch) {
           tr("pressure %1 MPa near the limit of %2 MPa").arg(p / 1e6, 0, 'f', 2).arg(max_p_ / 1e6, 0, 'f', 1);
     } else if (worst == Level::normal && std::isfinite(T) && T > max_t_ - kWarnTemperatureMargin) {
       worst = Level::warning;
-      msg = tr("oil temperature %1 \u00b0C near the limit of %2 \u00b0C")
-                .arg(T, 0, 'f', 1)
-                .arg(max_t_, 0, 'f', 1);
+      msg = tr("oil temperature %1 °C near the limit of %2 °C").arg(T, 0, 'f', 1).arg(max_t_, 0, 'f', 1);
     }
   }
   if (worst == level_) return;
@@ -73,11 +69,7 @@ void SafetyMonitor::onSamples(const SampleBatch& batch) {
 void SafetyMonitor::emergencyStop(const QString& why) {
   stopped_ = true;
   if (src_ && src_->commandable()) {
-    rig::RigInputs u = src_->lastCommand();
-    u.valve7 = 0;
-    u.valve17 = 0;
-    u.heater_on = false;
-    src_->command(u);
+    src_->emergencyStop();
     log(QStringLiteral("command"), tr("emergency stop: valves 7 and 17 centred, heater off (%1)").arg(why),
         t_);
   } else {
@@ -90,6 +82,7 @@ void SafetyMonitor::emergencyStop(const QString& why) {
 void SafetyMonitor::reset() {
   if (!stopped_) return;
   stopped_ = false;
+  if (src_ && src_->commandable()) src_->clearEmergency();
   log(QStringLiteral("confirm"), tr("emergency stop acknowledged"), t_);
 }
 

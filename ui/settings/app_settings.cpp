@@ -2,18 +2,38 @@
 
 namespace hydrocast::ui {
 
-AppSettings::AppSettings() {
-  if (s_.value("schema_version", 0).toInt() != kSchemaVersion) s_.setValue("schema_version", kSchemaVersion);
+AppSettings::AppSettings() : s_(std::make_unique<QSettings>()) { migrate(); }
+
+AppSettings::AppSettings(const QString& ini_file)
+    : s_(std::make_unique<QSettings>(ini_file, QSettings::IniFormat)) {
+  migrate();
 }
 
-QStringList AppSettings::recentCampaigns() const { return s_.value("campaigns/recent").toStringList(); }
+void AppSettings::migrate() {
+  loaded_version_ = s_->value("schema_version", 0).toInt();
+  if (loaded_version_ > kSchemaVersion) return;  // a newer file: read what we know, change nothing
+  if (loaded_version_ == 1) {
+    // v1 -> v2: the window geometry moves to layout/main/, the display
+    // settings are written with the values v1 showed (MPa, L/min, mm, light)
+    if (s_->contains("window/geometry")) s_->setValue("layout/main/geometry", s_->value("window/geometry"));
+    s_->remove("window");
+    const DisplaySettings d;
+    setDisplay(d);
+  }
+  if (loaded_version_ != kSchemaVersion) s_->setValue("schema_version", kSchemaVersion);
+}
+
+QString AppSettings::lastModel() const { return s_->value("models/last").toString(); }
+void AppSettings::setLastModel(const QString& path) { s_->setValue("models/last", path); }
+
+QStringList AppSettings::recentCampaigns() const { return s_->value("campaigns/recent").toStringList(); }
 
 void AppSettings::addRecentCampaign(const QString& path) {
   QStringList l = recentCampaigns();
   l.removeAll(path);
   l.prepend(path);
   while (l.size() > kMaxRecent) l.removeLast();
-  s_.setValue("campaigns/recent", l);
+  s_->setValue("campaigns/recent", l);
 }
 
 QString AppSettings::lastCampaign() const {
@@ -24,29 +44,55 @@ QString AppSettings::lastCampaign() const {
 SourceSettings AppSettings::source() const {
   SourceSettings d;
   SourceSettings r;
-  r.kind = s_.value("source/kind", d.kind).toString();
-  r.sim_speed = s_.value("source/simulated/speed", d.sim_speed).toDouble();
-  r.serial_port = s_.value("source/serial/port", d.serial_port).toString();
-  r.serial_baud = s_.value("source/serial/baud", d.serial_baud).toInt();
-  r.modbus_port = s_.value("source/modbus-rtu/port", d.modbus_port).toString();
-  r.modbus_baud = s_.value("source/modbus-rtu/baud", d.modbus_baud).toInt();
-  r.modbus_unit = s_.value("source/modbus-rtu/unit", d.modbus_unit).toInt();
-  r.replay_file = s_.value("source/replay/file", d.replay_file).toString();
+  r.kind = s_->value("source/kind", d.kind).toString();
+  r.sim_speed = s_->value("source/simulated/speed", d.sim_speed).toDouble();
+  r.serial_port = s_->value("source/serial/port", d.serial_port).toString();
+  r.serial_baud = s_->value("source/serial/baud", d.serial_baud).toInt();
+  r.modbus_port = s_->value("source/modbus-rtu/port", d.modbus_port).toString();
+  r.modbus_baud = s_->value("source/modbus-rtu/baud", d.modbus_baud).toInt();
+  r.modbus_unit = s_->value("source/modbus-rtu/unit", d.modbus_unit).toInt();
+  r.replay_file = s_->value("source/replay/file", d.replay_file).toString();
   return r;
 }
 
 void AppSettings::setSource(const SourceSettings& r) {
-  s_.setValue("source/kind", r.kind);
-  s_.setValue("source/simulated/speed", r.sim_speed);
-  s_.setValue("source/serial/port", r.serial_port);
-  s_.setValue("source/serial/baud", r.serial_baud);
-  s_.setValue("source/modbus-rtu/port", r.modbus_port);
-  s_.setValue("source/modbus-rtu/baud", r.modbus_baud);
-  s_.setValue("source/modbus-rtu/unit", r.modbus_unit);
-  s_.setValue("source/replay/file", r.replay_file);
+  s_->setValue("source/kind", r.kind);
+  s_->setValue("source/simulated/speed", r.sim_speed);
+  s_->setValue("source/serial/port", r.serial_port);
+  s_->setValue("source/serial/baud", r.serial_baud);
+  s_->setValue("source/modbus-rtu/port", r.modbus_port);
+  s_->setValue("source/modbus-rtu/baud", r.modbus_baud);
+  s_->setValue("source/modbus-rtu/unit", r.modbus_unit);
+  s_->setValue("source/replay/file", r.replay_file);
 }
 
-QByteArray AppSettings::windowGeometry() const { return s_.value("window/geometry").toByteArray(); }
-void AppSettings::setWindowGeometry(const QByteArray& g) { s_.setValue("window/geometry", g); }
+DisplaySettings AppSettings::display() const {
+  DisplaySettings d;
+  d.pressure = pressure_unit_from_key(s_->value("units/pressure").toString()).value_or(d.pressure);
+  d.flow = flow_unit_from_key(s_->value("units/flow").toString()).value_or(d.flow);
+  d.displacement =
+      displacement_unit_from_key(s_->value("units/displacement").toString()).value_or(d.displacement);
+  const QString lang = s_->value("ui/language", d.language).toString();
+  if (lang == QLatin1String("system") || lang == QLatin1String("en") || lang == QLatin1String("de") ||
+      lang == QLatin1String("zh_CN"))
+    d.language = lang;
+  d.theme = theme_from_key(s_->value("ui/theme").toString()).value_or(d.theme);
+  return d;
+}
+
+void AppSettings::setDisplay(const DisplaySettings& d) {
+  s_->setValue("units/pressure", unit_key(d.pressure));
+  s_->setValue("units/flow", unit_key(d.flow));
+  s_->setValue("units/displacement", unit_key(d.displacement));
+  s_->setValue("ui/language", d.language);
+  s_->setValue("ui/theme", theme_key(d.theme));
+}
+
+QByteArray AppSettings::windowGeometry() const { return s_->value("layout/main/geometry").toByteArray(); }
+void AppSettings::setWindowGeometry(const QByteArray& g) { s_->setValue("layout/main/geometry", g); }
+QByteArray AppSettings::windowState() const { return s_->value("layout/main/state").toByteArray(); }
+void AppSettings::setWindowState(const QByteArray& st) { s_->setValue("layout/main/state", st); }
+QByteArray AppSettings::splitterState() const { return s_->value("layout/main/splitter").toByteArray(); }
+void AppSettings::setSplitterState(const QByteArray& st) { s_->setValue("layout/main/splitter", st); }
 
 }  // namespace hydrocast::ui

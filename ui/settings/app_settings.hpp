@@ -1,12 +1,18 @@
 // The one typed facade over QSettings for the desktop app. Stable strings in
-// the file (source kinds "simulated", "serial", "modbus-rtu", "replay"),
-// never Qt enum integers; a schema version for later migrations.
+// the file (source kinds "simulated", "serial", "modbus-rtu", "replay";
+// units "MPa", "bar", "L/min", "mm"; themes "light", "dark"; languages
+// "system", "en", "de", "zh_CN"), never Qt enum integers; a schema version
+// and the migrations from older files (docs/gui.md, "Settings").
 #pragma once
 
 #include <QByteArray>
 #include <QSettings>
 #include <QString>
 #include <QStringList>
+#include <memory>
+
+#include "settings/theme.hpp"
+#include "settings/units.hpp"
 
 namespace hydrocast::ui {
 
@@ -21,24 +27,62 @@ struct SourceSettings {
   QString replay_file;
 };
 
+/// What the user sees: units, language, theme.
+struct DisplaySettings {
+  PressureUnit pressure = PressureUnit::mpa;
+  FlowUnit flow = FlowUnit::l_per_min;
+  DisplacementUnit displacement = DisplacementUnit::mm;
+  QString language = QStringLiteral("system");  ///< "system", "en", "de", "zh_CN"
+  Theme theme = Theme::light;
+
+  Units units() const { return Units(pressure, flow, displacement); }
+};
+
 class AppSettings {
  public:
-  static constexpr int kSchemaVersion = 1;
+  /// 1: recent campaigns, source, window geometry under window/.
+  /// 2: adds units/, ui/language, ui/theme; the window layout (geometry,
+  ///    tool bar and dock state, splitter) under layout/main/.
+  static constexpr int kSchemaVersion = 2;
   static constexpr int kMaxRecent = 8;
+  /// The application's settings (organisation and application name).
   AppSettings();
+  /// Settings in an INI file (tests, a portable set-up).
+  explicit AppSettings(const QString& ini_file);
+
+  /// The schema version the file had before it was migrated (0: new file).
+  int loadedSchemaVersion() const { return loaded_version_; }
+  /// A file written by a newer HydroCast is read but left as it is.
+  bool newerThanThisVersion() const { return loaded_version_ > kSchemaVersion; }
 
   QStringList recentCampaigns() const;
   void addRecentCampaign(const QString& path);
   QString lastCampaign() const;
+  /// The model file last trained or evaluated (models/last).
+  QString lastModel() const;
+  void setLastModel(const QString& path);
 
   SourceSettings source() const;
   void setSource(const SourceSettings& s);
 
+  /// Values that are missing or not understood read as the defaults.
+  DisplaySettings display() const;
+  void setDisplay(const DisplaySettings& d);
+
   QByteArray windowGeometry() const;
   void setWindowGeometry(const QByteArray& g);
+  QByteArray windowState() const;
+  void setWindowState(const QByteArray& s);
+  QByteArray splitterState() const;
+  void setSplitterState(const QByteArray& s);
+
+  void sync() { s_->sync(); }
+  QString fileName() const { return s_->fileName(); }
 
  private:
-  mutable QSettings s_;
+  void migrate();
+  std::unique_ptr<QSettings> s_;
+  int loaded_version_ = 0;
 };
 
 }  // namespace hydrocast::ui

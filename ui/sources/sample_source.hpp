@@ -11,6 +11,7 @@
 #include <QString>
 
 #include "data/sample.hpp"
+#include "io/source.hpp"  // declares the Event meta type for every signal that carries one
 #include "rig/rig_model.hpp"
 
 namespace hydrocast::ui {
@@ -46,6 +47,16 @@ class SampleSource : public QObject {
   /// The settings last sent (or the rig's initial settings).
   virtual rig::RigInputs lastCommand() const = 0;
   virtual LinkHealth health() const = 0;
+  /// Emergency stop: valves 7 and 17 centred, heater off. A device with its
+  /// own emergency stop (the line protocol's ESTOP) is sent that instead.
+  virtual void emergencyStop() {
+    rig::RigInputs u = lastCommand();
+    u.valve7 = u.valve17 = 0;
+    u.heater_on = false;
+    command(u);
+  }
+  /// The operator acknowledged the emergency stop (the device may leave its safe state).
+  virtual void clearEmergency() {}
 
  signals:
   void samplesReady(const hydrocast::ui::SampleBatch& batch);

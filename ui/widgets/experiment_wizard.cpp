@@ -54,7 +54,7 @@ ChecklistPage::ChecklistPage(const QString& title, const QString& protocol_text,
   }
   lay->addStretch(1);
   auto* hint = new QLabel(tr("Tick every item when it is done on the rig."), this);
-  hint->setStyleSheet(QStringLiteral("color: #555;"));
+  hint->setForegroundRole(QPalette::PlaceholderText);  // grey in the light and the dark theme
   lay->addWidget(hint);
 }
 
@@ -70,7 +70,7 @@ MatrixPage::MatrixPage(const rig::Protocol& defaults, QWidget* parent)
     : QWizardPage(parent), defaults_(defaults) {
   setTitle(tr("Test matrix"));
   setSubTitle(
-      tr("Steps 4\u201310: relief valve 25 load pressures (inner loop), inlet flows, oil temperatures "
+      tr("Steps 4–10: relief valve 25 load pressures (inner loop), inlet flows, oil temperatures "
          "(outer loop). Lists and ranges start:step:end."));
   loads_ = new QLineEdit(this);
   flows_ = new QLineEdit(this);
@@ -89,7 +89,7 @@ MatrixPage::MatrixPage(const rig::Protocol& defaults, QWidget* parent)
   preview_ = new QTableWidget(this);
   preview_->setColumnCount(5);
   preview_->setHorizontalHeaderLabels(
-      {tr("#"), tr("Load (MPa)"), tr("Flow (L/min)"), tr("Set on"), tr("Oil (\u00b0C)")});
+      {tr("#"), tr("Load (MPa)"), tr("Flow (L/min)"), tr("Set on"), tr("Oil (°C)")});
   preview_->verticalHeader()->setVisible(false);
   preview_->horizontalHeader()->setStretchLastSection(true);
   preview_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -99,7 +99,7 @@ MatrixPage::MatrixPage(const rig::Protocol& defaults, QWidget* parent)
   form->addRow(tr("Load pressures (MPa):"), loads_);
   form->addRow(tr("Inlet flows (L/min):"), flows_);
   form->addRow(tr("Valve 8 alone below:"), v8_below_);
-  form->addRow(tr("Oil temperatures (\u00b0C):"), temps_);
+  form->addRow(tr("Oil temperatures (°C):"), temps_);
   auto* lay = new QVBoxLayout(this);
   lay->addLayout(form);
   auto* row = new QHBoxLayout();
@@ -159,7 +159,7 @@ void MatrixPage::update() {
   if (ok_) {
     for (double x : *l) ok_ = ok_ && x > 0 && x <= 25;
     for (double x : *f) ok_ = ok_ && x > 0 && x <= 20;
-    if (!ok_) err = tr("Load pressures must lie in 0\u201325 MPa and flows in 0\u201320 L/min.");
+    if (!ok_) err = tr("Load pressures must lie in 0–25 MPa and flows in 0–20 L/min.");
   }
   error_->setText(err);
   if (ok_) {
@@ -272,7 +272,7 @@ void RunPage::initializePage() {
 void RunPage::refresh() {
   if (!run_) return;
   const auto c = run_->current();
-  header_->setText(c ? tr("Condition %1 of %2: load %3 MPa, flow %4 L/min (%5), oil %6 \u00b0C")
+  header_->setText(c ? tr("Condition %1 of %2: load %3 MPa, flow %4 L/min (%5), oil %6 °C")
                            .arg(c->index + 1)
                            .arg(run_->matrix().size())
                            .arg(c->load_pa / 1e6, 0, 'f', 1)

@@ -1,5 +1,7 @@
 #include "widgets/live_view.hpp"
 
+#include <QCheckBox>
+#include <QDoubleSpinBox>
 #include <QEvent>
 #include <QGridLayout>
 #include <QGroupBox>
@@ -8,21 +10,17 @@
 #include <cmath>
 
 #include "plot/plot_panel.hpp"
+#include "predict/latency.hpp"
 
 namespace hydrocast::ui {
 
 namespace {
 struct ChannelInfo {
   Channel ch;
-  int panel;
-  double scale;  // SI -> display
-  int decimals;
+  int panel;  // units, scale and decimals: Units (settings/units.hpp)
 };
-constexpr ChannelInfo kChannels[kChannelCount] = {{Channel::pn, 0, 1e-6, 2},
-                                                  {Channel::pr, 0, 1e-6, 2},
-                                                  {Channel::qs, 1, 6e4, 2},
-                                                  {Channel::temp, 2, 1.0, 1},
-                                                  {Channel::x, 3, 1e3, 1}};
+constexpr ChannelInfo kChannels[kChannelCount] = {
+    {Channel::pn, 0}, {Channel::pr, 0}, {Channel::qs, 1}, {Channel::temp, 2}, {Channel::x, 3}};
 
 double nice_ceil(double v) {
   if (v <= 0) return 1.0;
@@ -49,10 +47,12 @@ QColor LiveView::channelColor(Channel c) {
   return Qt::black;
 }
 
-LiveView::LiveView(QWidget* parent) : QWidget(parent), ring_(60000) {
+LiveView::LiveView(QWidget* parent) : QWidget(parent), ring_(60000), pred_ring_(60000) {
   auto* plots = new QVBoxLayout();
   plots->setSpacing(2);
-  const QString titles[4] = {tr("MPa"), tr("L/min"), tr("\u00b0C"), tr("mm")};
+  const QString titles[4] = {units_.axisTitle(Quantity::pressure), units_.axisTitle(Quantity::flow),
+                             units_.axisTitle(Quantity::temperature),
+                             units_.axisTitle(Quantity::displacement)};
   for (const QString& t : titles) {
     auto* p = new PlotPanel(t, this);
     panels_.push_back(p);
@@ -64,6 +64,7 @@ LiveView::LiveView(QWidget* parent) : QWidget(parent), ring_(60000) {
   panels_[1]->addSeries(tr("Qs inlet flow"), channelColor(Channel::qs));
   panels_[2]->addSeries(tr("T oil temperature"), channelColor(Channel::temp));
   panels_[3]->addSeries(tr("x displacement"), channelColor(Channel::x));
+  panels_[3]->addSeries(tr("x predicted one horizon ahead"), QColor(0xe3, 0x77, 0xc2));
   panels_[0]->setYRange(0, 5);
   panels_[1]->setYRange(0, 8);
   panels_[2]->setYRange(20, 30);
@@ -86,13 +87,39 @@ LiveView::LiveView(QWidget* parent) : QWidget(parent), ring_(60000) {
     grid->addWidget(n, 2 * i, 0);
     grid->addWidget(readouts_[static_cast<size_t>(i)], 2 * i + 1, 0);
   }
-  grid->setRowStretch(2 * kChannelCount, 1);
+  // the model: envelope of its training data, and the "close now" indicator
+  envelope_ = new QLabel(tr("No model loaded"), box);
+  envelope_->setWordWrap(true);
+  envelope_->setObjectName(QStringLiteral("envelope-label"));
+  grid->addWidget(envelope_, 2 * kChannelCount, 0);
+  auto* trow = new QHBoxLayout();
+  target_on_ = new QCheckBox(tr("Target"), box);
+  target_box_ = new QDoubleSpinBox(box);
+  target_box_->setRange(0, 1000);
+  target_box_->setDecimals(1);
+  target_box_->setValue(150);
+  target_box_->setSuffix(tr(" mm"));
+  trow->addWidget(target_on_);
+  trow->addWidget(target_box_, 1);
+  grid->addLayout(trow, 2 * kChannelCount + 1, 0);
+  close_label_ = new QLabel(QStringLiteral("\u2013"), box);
+  close_label_->setObjectName(QStringLiteral("close-now-label"));
+  close_label_->setAlignment(Qt::AlignCenter);
+  close_label_->setMinimumHeight(big.pointSizeF() * 2.2);
+  close_label_->setFont(big);
+  grid->addWidget(close_label_, 2 * kChannelCount + 2, 0);
+  const auto apply_target = [this] {
+    setTarget(target_on_->isChecked() ? std::optional<double>(target_box_->value() * 1e-3) : std::nullopt);
+  };
+  connect(target_on_, &QCheckBox::toggled, this, apply_target);
+  connect(target_box_, &QDoubleSpinBox::valueChanged, this, apply_target);
+  grid->setRowStretch(2 * kChannelCount + 3, 1);
   auto* lay = new QHBoxLayout(this);
   lay->setContentsMargins(2, 2, 2, 2);
   lay->addLayout(plots, 1);
   lay->addWidget(box, 0);
 
-  timer_.setInterval(25);
+  timer_.setInterval(kRoundMs / 4);
   timer_.setTimerType(Qt::PreciseTimer);
   connect(&timer_, &QTimer::timeout, this, &LiveView::redraw);
   timer_.start();
@@ -107,13 +134,111 @@ void LiveView::setSource(SampleSource* source) {
   if (src_) connect(src_, &SampleSource::samplesReady, this, &LiveView::onSamples);
 }
 
+void LiveView::setModel(std::shared_ptr<const predict::Model> m) {
+  model_ = std::move(m);
+  predictor_.reset();
+  pred_ring_.clear();
+  last_pred_ = {};
+  if (model_) predictor_ = std::make_unique<predict::RealtimePredictor>(*model_, predict::kAppExpMode);
+  panels_[3]->setPoints(1, {});
+  updateModelReadouts();
+}
+
+void LiveView::setTarget(std::optional<double> x_m) {
+  target_ = x_m;
+  updateModelReadouts();
+}
+
+void LiveView::updateModelReadouts() {
+  if (!predictor_) {
+    envelope_->setText(tr("No model loaded: no prediction."));
+    envelope_->setStyleSheet(QString());
+    close_now_ = false;
+    close_label_->setText(QStringLiteral("\u2013"));
+    close_label_->setStyleSheet(QString());
+    return;
+  }
+  const predict::Prediction& p = last_pred_;
+  if (p.in_envelope()) {
+    envelope_->setText(tr("Prediction +%1 ms: %2; inputs inside the training envelope")
+                           .arg(model_->horizon * 1e3, 0, 'f', 0)
+                           .arg(units_.format(Channel::x, p.x1)));
+    envelope_->setStyleSheet(QStringLiteral("color: #2c7a2c;"));
+  } else {
+    QStringList out;
+    const Channel ch[5] = {Channel::pn, Channel::pr, Channel::qs, Channel::temp, Channel::x};
+    for (int i = 0; i < predict::kEnvelopeInputs; ++i) {
+      if (!(p.out_of_envelope & (1u << i))) continue;
+      const double e = p.excess[static_cast<std::size_t>(i)];
+      if (i < 5)
+        out << QStringLiteral("%1 %2%3").arg(
+            QLatin1String(predict::kEnvelopeNames[static_cast<std::size_t>(i)]),
+            e > 0 ? QStringLiteral("+") : QString(), units_.format(ch[i], e));
+      else
+        out << QStringLiteral("dx %1").arg(units_.format(Channel::x, e));
+    }
+    envelope_->setText(tr("Prediction +%1 ms: %2; outside the training envelope: %3")
+                           .arg(model_->horizon * 1e3, 0, 'f', 0)
+                           .arg(units_.format(Channel::x, p.x1), out.join(QStringLiteral(", "))));
+    envelope_->setStyleSheet(QStringLiteral("color: #b35900; font-weight: bold;"));
+  }
+  // close now: extending towards the target and the prediction has reached it
+  const bool was = close_now_;
+  close_now_ =
+      target_ && ring_.size() > 0 && last_features_.dx > 0 && last_features_.x < *target_ && p.x1 >= *target_;
+  if (close_now_ != was || close_label_->text().isEmpty()) {
+    close_label_->setText(close_now_ ? tr("CLOSE NOW") : QStringLiteral("\u2013"));
+    close_label_->setStyleSheet(close_now_ ? QStringLiteral("background: #c0141a; color: white;")
+                                           : QString());
+  }
+}
+
 void LiveView::clear() {
   ring_.clear();
+  pred_ring_.clear();
+  dirty_ = true;
+}
+
+void LiveView::setUnits(const Units& u) {
+  const double pressure_ratio = u.scale(Quantity::pressure) / units_.scale(Quantity::pressure);
+  units_ = u;
+  const Quantity q[4] = {Quantity::pressure, Quantity::flow, Quantity::temperature, Quantity::displacement};
+  for (size_t i = 0; i < panels_.size() && i < 4; ++i) panels_[i]->setValueTitle(units_.axisTitle(q[i]));
+  if (!panels_.empty())
+    panels_[0]->setYRange(panels_[0]->yMin() * pressure_ratio, panels_[0]->yMax() * pressure_ratio);
+  if (ring_.size() > 0) {
+    for (int c = 0; c < kChannelCount; ++c) {
+      const auto ch = static_cast<Channel>(c);
+      readouts_[static_cast<size_t>(c)]->setText(units_.format(ch, ring_.back().measured[ch]));
+    }
+  }
   dirty_ = true;
 }
 
 void LiveView::onSamples(const SampleBatch& batch) {
   ring_.push(std::span<const Sample>(batch.constData(), static_cast<size_t>(batch.size())));
+  if (predictor_ && ring_.size() >= 2 && !batch.isEmpty()) {
+    // every sample through the real-time predictor (about 0.15 us each)
+    const std::size_t n = std::min(ring_.size(), static_cast<std::size_t>(batch.size()));
+    const double dt = ring_.back().t - ring_.at(ring_.size() - 2).t;
+    const std::size_t w =
+        dt > 0 ? static_cast<std::size_t>(std::max(1L, std::lround(model_->window / dt))) : ring_.size();
+    std::vector<Sample> out;
+    out.reserve(n);
+    for (std::size_t i = ring_.size() - n; i < ring_.size(); ++i) {
+      if (i < w) continue;
+      const Sample& s = ring_.at(i);
+      const Reading& r = s.measured;
+      last_features_ = {r.pn, r.pr, r.qs, r.temp, r.x, r.x - ring_.at(i - w).measured.x};
+      last_pred_ = predictor_->predict(last_features_);
+      Sample ps;
+      ps.t = s.t + model_->horizon;
+      ps.measured.x = last_pred_.x1;
+      out.push_back(ps);
+    }
+    pred_ring_.push(out);
+    if (target_) updateModelReadouts();  // the indicator reacts within one batch
+  }
   dirty_ = true;
 }
 
@@ -123,46 +248,64 @@ bool LiveView::eventFilter(QObject* o, QEvent* e) {
 }
 
 void LiveView::redraw() {
-  if (!dirty_ || ring_.size() == 0) return;
-  dirty_ = false;
-  ++redraws_;
-  const double t1 = ring_.back().t;
+  // One panel per tick, in turn: each paint pass then costs a quarter of a
+  // whole frame, so the GUI thread never stalls for the four plots at once.
+  // A round starts on the first panel and fixes the time window for all four.
+  if (ring_.size() == 0 || panels_.empty()) return;
+  const std::size_t k = next_panel_;
+  if (k == 0) {
+    if (!dirty_) return;
+    dirty_ = false;
+    ++redraws_;
+    round_t1_ = ring_.back().t;
+  }
+  next_panel_ = (k + 1) % panels_.size();
+  const double t1 = round_t1_;
   const double t0 = t1 - window_s_;
-  double lo[4] = {1e300, 1e300, 1e300, 1e300}, hi[4] = {-1e300, -1e300, -1e300, -1e300};
-  int series_in_panel[4] = {0, 0, 0, 0};
+  double lo = 1e300, hi = -1e300;
+  int series = 0;
+  PlotPanel* p = panels_[k];
   for (const ChannelInfo& ci : kChannels) {
-    PlotPanel* p = panels_[static_cast<size_t>(ci.panel)];
+    if (static_cast<std::size_t>(ci.panel) != k) continue;
     const int buckets = std::max(50, p->plotArea().width());
-    ring_.decimate(ci.ch, t0, t1, buckets, ci.scale, scratch_);
+    ring_.decimate(ci.ch, t0, t1, buckets, units_.scale(ci.ch), scratch_);
     QList<QPointF> pts;
     pts.reserve(static_cast<qsizetype>(scratch_.size()));
     for (const PlotPoint& q : scratch_) {
       pts.append(QPointF(q.x, q.y));
-      lo[ci.panel] = std::min(lo[ci.panel], q.y);
-      hi[ci.panel] = std::max(hi[ci.panel], q.y);
+      lo = std::min(lo, q.y);
+      hi = std::max(hi, q.y);
     }
-    p->setPoints(series_in_panel[ci.panel]++, pts);
-    const double v = ring_.back().measured[ci.ch];
-    readouts_[static_cast<size_t>(ci.ch)]->setText(std::isfinite(v)
-                                                       ? QStringLiteral("%1 %2")
-                                                             .arg(v * ci.scale, 0, 'f', ci.decimals)
-                                                             .arg(ci.ch == Channel::qs     ? tr("L/min")
-                                                                  : ci.ch == Channel::temp ? tr("\u00b0C")
-                                                                  : ci.ch == Channel::x    ? tr("mm")
-                                                                                           : tr("MPa"))
-                                                       : tr("missing"));
+    p->setPoints(series++, pts);
   }
-  for (PlotPanel* p : panels_) p->setXRange(std::max(0.0, t0), std::max(t1, window_s_));
+  if (k == 3 && predictor_ && pred_ring_.size() > 0) {
+    pred_ring_.decimate(Channel::x, t0, t1 + model_->horizon, std::max(50, p->plotArea().width()),
+                        units_.scale(Channel::x), scratch_);
+    QList<QPointF> pts;
+    pts.reserve(static_cast<qsizetype>(scratch_.size()));
+    for (const PlotPoint& q : scratch_) pts.append(QPointF(q.x, q.y));
+    p->setPoints(1, pts);
+  }
+  // numbers change ten times a second (readable, and text layout is the dearest part of a frame)
+  const bool readouts_due = k == 0 && (!readout_clock_.isValid() || readout_clock_.elapsed() >= 100);
+  if (readouts_due) readout_clock_.start();
+  if (readouts_due && predictor_) updateModelReadouts();
+  if (readouts_due) {
+    for (const ChannelInfo& ci : kChannels)
+      readouts_[static_cast<size_t>(ci.ch)]->setText(units_.format(ci.ch, ring_.back().measured[ci.ch]));
+  }
+  // with a model the time axis runs one horizon past the last sample: the
+  // prediction's lead over the measured curve is what the overlay shows
+  const double lead = predictor_ ? model_->horizon : 0.0;
+  p->setXRange(std::max(0.0, t0), std::max(t1, window_s_) + lead);
   // value ranges: pressures and flow from zero, temperature around the data; grow at once, shrink slowly
-  for (int i = 0; i < 3; ++i) {
-    if (lo[i] > hi[i]) continue;
-    PlotPanel* p = panels_[static_cast<size_t>(i)];
-    if (i < 2) {
-      const double want = nice_ceil(std::max(hi[i] * 1.15, 1.0));
+  if (k < 3 && lo <= hi) {
+    if (k < 2) {
+      const double want = nice_ceil(std::max(hi * 1.15, 1.0));
       if (want > p->yMax() || want < 0.5 * p->yMax()) p->setYRange(0, want);
     } else {
-      const double a = std::floor(lo[i] - 1.0), b = std::ceil(hi[i] + 1.0);
-      if (lo[i] < p->yMin() || hi[i] > p->yMax() || (p->yMax() - p->yMin()) > 4 * (b - a)) p->setYRange(a, b);
+      const double a = std::floor(lo - 1.0), b = std::ceil(hi + 1.0);
+      if (lo < p->yMin() || hi > p->yMax() || (p->yMax() - p->yMin()) > 4 * (b - a)) p->setYRange(a, b);
     }
   }
 }

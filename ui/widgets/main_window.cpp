@@ -23,15 +23,24 @@
 #include <QToolBar>
 #include <QVBoxLayout>
 #include <fstream>
+#include <utility>
 
 #include "data/csv.hpp"
+#include "io/modbus_map.hpp"
+#include "io/modbus_rtu_source.hpp"
+#include "io/serial_line_transport.hpp"
+#include "predict/model_file.hpp"
 #include "presenters/experiment_run.hpp"
+#include "sources/io_source.hpp"
 #include "sources/replay_source.hpp"
 #include "sources/sim_rig_source.hpp"
 #include "widgets/experiment_wizard.hpp"
 #include "widgets/live_view.hpp"
+#include "widgets/preferences_dialog.hpp"
 #include "widgets/resources.hpp"
+#include "widgets/results_view.hpp"
 #include "widgets/source_dialog.hpp"
+#include "widgets/training_view.hpp"
 
 namespace hydrocast::ui {
 
@@ -55,11 +64,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), safety_(rig::defa
     }
   });
   applySource(settings_.source());
+  live_->setUnits(settings_.display().units());
   const QByteArray g = settings_.windowGeometry();
   if (!g.isEmpty())
     restoreGeometry(g);
   else
     resize(1400, 900);
+  restoreState(settings_.windowState());
+  if (auto* split = findChild<QSplitter*>(QStringLiteral("main-splitter")))
+    split->restoreState(settings_.splitterState());
   refreshTitle();
 }
 
@@ -87,6 +100,11 @@ void MainWindow::buildUi() {
   });
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+  auto* edit = menuBar()->addMenu(tr("&Edit"));
+  edit->addAction(tr("&Preferences\u2026"), QKeySequence::Preferences, this, [this] {
+    PreferencesDialog d(settings_.display(), this);
+    if (d.exec() == QDialog::Accepted) applyDisplay(d.settings());
+  });
   auto* src = menuBar()->addMenu(tr("&Source"));
   src->addAction(tr("Data &source and settings\u2026"), this, [this] {
     SourceDialog d(settings_.source(), this);
@@ -125,7 +143,8 @@ void MainWindow::buildUi() {
   auto* v = new QVBoxLayout(central);
   v->setContentsMargins(4, 4, 4, 4);
   banner_ = new QFrame(central);
-  banner_->setStyleSheet(QStringLiteral("QFrame { background: #fff4d0; border: 1px solid #d0a000; }"));
+  banner_->setStyleSheet(
+      QStringLiteral("QFrame { background: #fff4d0; border: 1px solid #d0a000; color: #3d2e00; }"));
   auto* bl = new QHBoxLayout(banner_);
   banner_text_ = new QLabel(banner_);
   auto* resume = new QPushButton(tr("Resume run"), banner_);
@@ -137,10 +156,13 @@ void MainWindow::buildUi() {
   v->addWidget(banner_);
 
   auto* split = new QSplitter(Qt::Vertical, central);
+  split->setObjectName(QStringLiteral("main-splitter"));
   live_ = new LiveView(split);
   tabs_ = new QTabWidget(split);
   stroke_view_ = new QTableView(tabs_);
   stroke_view_->setModel(&strokes_);
+  // columns as wide as their titles and values (the German titles are longer)
+  stroke_view_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   stroke_view_->horizontalHeader()->setStretchLastSection(true);
   stroke_view_->verticalHeader()->setVisible(false);
   stroke_view_->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -150,8 +172,11 @@ void MainWindow::buildUi() {
   auto* fl = new QHBoxLayout();
   kind_filter_ = new QComboBox(log_page_);
   kind_filter_->addItem(tr("All kinds"), QString());
-  for (const char* k : {"setpoint", "command", "confirm", "alarm", "link", "info"})
-    kind_filter_->addItem(QString::fromLatin1(k), QString::fromLatin1(k));
+  // the stable kind strings of the event log as data, translated names as labels
+  const std::pair<const char*, QString> kinds[] = {{"setpoint", tr("setpoint")}, {"command", tr("command")},
+                                                   {"confirm", tr("confirm")},   {"alarm", tr("alarm")},
+                                                   {"link", tr("link")},         {"info", tr("info")}};
+  for (const auto& [k, label] : kinds) kind_filter_->addItem(label, QString::fromLatin1(k));
   text_filter_ = new QLineEdit(log_page_);
   text_filter_->setPlaceholderText(tr("Filter messages\u2026"));
   text_filter_->setClearButtonEnabled(true);
@@ -177,7 +202,26 @@ void MainWindow::buildUi() {
   split->addWidget(tabs_);
   split->setStretchFactor(0, 3);
   split->setStretchFactor(1, 1);
-  v->addWidget(split, 1);
+  views_ = new QTabWidget(central);
+  views_->setObjectName(QStringLiteral("main-views"));
+  views_->setDocumentMode(true);
+  views_->addTab(split, tr("Rig"));
+  training_ = new TrainingView(views_);
+  views_->addTab(training_, tr("Training"));
+  results_ = new ResultsView(views_);
+  results_->setModel(settings_.lastModel());
+  if (QFileInfo::exists(settings_.lastModel())) loadLiveModel(settings_.lastModel());
+  views_->addTab(results_, tr("Results"));
+  connect(training_, &TrainingView::modelTrained, this, [this](const QString& path) {
+    results_->setModel(path);
+    settings_.setLastModel(path);
+    loadLiveModel(path);
+  });
+  connect(results_, &ResultsView::shownChanged, this, [this] {
+    settings_.setLastModel(results_->model());
+    loadLiveModel(results_->model());
+  });
+  v->addWidget(views_, 1);
   setCentralWidget(central);
 
   link_label_ = new QLabel(tr("No source"), this);
@@ -200,6 +244,8 @@ void MainWindow::rebuildRecent() {
 }
 
 void MainWindow::refreshTitle() {
+  training_->setCampaign(campaign_ ? campaign_->path() : QString());
+  results_->setCampaign(campaign_ ? campaign_->path() : QString());
   setWindowTitle(campaign_ ? tr("HydroCast \u2013 %1").arg(campaign_->title()) : tr("HydroCast"));
   if (!campaign_) {
     campaign_label_->setText(tr("No campaign open"));
@@ -279,14 +325,40 @@ void MainWindow::applySource(const SourceSettings& s) {
   live_->setSource(nullptr);
   safety_.setSource(nullptr);
   source_.reset();
+  const rig::RigConfig rig = campaign_ ? campaign_->rig() : rig::default_rig();
   if (s.kind == QLatin1String("replay") && !s.replay_file.isEmpty()) {
     source_ = std::make_unique<ReplaySource>(s.replay_file);
-  } else {
-    if (s.kind != QLatin1String("simulated"))
-      statusBar()->showMessage(
-          tr("The %1 transport is not available in this build; using the simulated rig.").arg(s.kind), 8000);
+  } else if (s.kind == QLatin1String("serial") && !s.serial_port.isEmpty()) {
+    // the DAQ line protocol (docs/daq-protocol.md); its devices take the operator's commands
+    io::SerialLineOptions o;
+    o.port = s.serial_port;
+    o.baud = s.serial_baud;
+    source_ =
+        std::make_unique<IoSource>(std::make_unique<io::SerialLineTransport>(o),
+                                   tr("Serial %1, %2 Bd").arg(s.serial_port).arg(s.serial_baud), rig, true);
+  } else if (s.kind == QLatin1String("modbus-rtu") && !s.modbus_port.isEmpty()) {
+    // Modbus RTU polling with the simulated rig's register map (docs/modbus.md)
+    try {
+      io::ModbusOptions o;
+      o.port = s.modbus_port;
+      o.map = io::ModbusMap::load("hydrocast-rig");
+      o.baud = s.modbus_baud;
+      o.slave_id = s.modbus_unit;
+      const bool commands = !o.map.commands.empty();
+      source_ = std::make_unique<IoSource>(
+          std::make_unique<io::ModbusRtuSource>(std::move(o)),
+          tr("Modbus RTU %1, %2 Bd, unit %3").arg(s.modbus_port).arg(s.modbus_baud).arg(s.modbus_unit), rig,
+          commands);
+    } catch (const std::exception& e) {
+      statusBar()->showMessage(tr("Modbus RTU not started: %1").arg(QString::fromUtf8(e.what())), 10000);
+    }
+  }
+  if (!source_) {
+    if (s.kind != QLatin1String("simulated") && s.kind != QLatin1String("replay"))
+      statusBar()->showMessage(tr("No port chosen for the %1 source; using the simulated rig.").arg(s.kind),
+                               8000);
     SimRigSource::Options o;
-    o.rig = campaign_ ? campaign_->rig() : rig::default_rig();
+    o.rig = rig;
     o.speed = s.sim_speed;
     source_ = std::make_unique<SimRigSource>(o);
   }
@@ -345,6 +417,15 @@ ExperimentWizard* MainWindow::openWizard(bool resume) {
   return wizard_;
 }
 
+void MainWindow::applyDisplay(const DisplaySettings& d) {
+  const DisplaySettings before = settings_.display();
+  settings_.setDisplay(d);
+  if (d.theme != before.theme) apply_theme(d.theme);
+  live_->setUnits(d.units());
+  if (d.language != before.language)
+    statusBar()->showMessage(tr("The new language applies when HydroCast is started again."), 8000);
+}
+
 void MainWindow::emergencyStop(const QString& why) { safety_.emergencyStop(why); }
 
 bool MainWindow::exportCampaign(const QString& dir) {
@@ -394,9 +475,29 @@ void MainWindow::onSamplesForRecording(const SampleBatch& b) {
 
 void MainWindow::closeEvent(QCloseEvent* e) {
   settings_.setWindowGeometry(saveGeometry());
+  settings_.setWindowState(saveState());
+  if (auto* split = findChild<QSplitter*>(QStringLiteral("main-splitter")))
+    settings_.setSplitterState(split->saveState());
   if (wizard_ && wizard_->run() && !wizard_->run()->finished())
     wizard_->run()->pause(tr("HydroCast was closed"));
   e->accept();
+}
+
+bool MainWindow::loadLiveModel(const QString& path) {
+  if (path.isEmpty()) {
+    live_->setModel(nullptr);
+    return false;
+  }
+  try {
+    auto m = std::make_shared<predict::Model>(predict::load_model(path.toStdString()));
+    live_->setModel(std::move(m));
+    statusBar()->showMessage(tr("Live view predicts with %1").arg(path), 6000);
+    return true;
+  } catch (const std::exception& e) {
+    live_->setModel(nullptr);
+    statusBar()->showMessage(tr("Model %1 not loaded: %2").arg(path, QString::fromUtf8(e.what())), 10000);
+    return false;
+  }
 }
 
 }  // namespace hydrocast::ui

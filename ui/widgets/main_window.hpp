@@ -30,6 +30,8 @@ class QAction;
 namespace hydrocast::ui {
 
 class LiveView;
+class TrainingView;
+class ResultsView;
 class ExperimentWizard;
 class ExperimentRun;
 
@@ -47,6 +49,10 @@ class MainWindow : public QMainWindow {
   ExperimentWizard* openWizard(bool resume);
   void emergencyStop(const QString& why);
   bool exportCampaign(const QString& dir);
+  /// Stores the display settings and applies units and theme at once (the
+  /// language when HydroCast next starts).
+  void applyDisplay(const DisplaySettings& d);
+  AppSettings& settings() { return settings_; }
 
   Campaign* campaign() const { return campaign_.get(); }
   SampleSource* source() const { return source_.get(); }
@@ -54,6 +60,13 @@ class MainWindow : public QMainWindow {
   LiveView* liveView() const { return live_; }
   ExperimentWizard* wizard() const;
   QTabWidget* tabs() const { return tabs_; }
+  /// The main views: the rig (live view, strokes, event log), training, results.
+  QTabWidget* views() const { return views_; }
+  TrainingView* trainingView() const { return training_; }
+  ResultsView* resultsView() const { return results_; }
+  /// Loads a model file for the live view's prediction overlay (false, with
+  /// the reason in the status bar, if it does not load).
+  bool loadLiveModel(const QString& path);
   QWidget* eventLogPage() const { return log_page_; }
   QWidget* resumeBanner() const;
   QPushButton* emergencyButton() const { return estop_; }
@@ -84,6 +97,9 @@ class MainWindow : public QMainWindow {
   EventFilterProxy proxy_;
   LiveView* live_ = nullptr;
   QTabWidget* tabs_ = nullptr;
+  QTabWidget* views_ = nullptr;
+  TrainingView* training_ = nullptr;
+  ResultsView* results_ = nullptr;
   QWidget* log_page_ = nullptr;
   QTableView* stroke_view_ = nullptr;
   QTableView* log_view_ = nullptr;

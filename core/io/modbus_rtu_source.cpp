@@ -1,0 +1,530 @@
+#include "io/modbus_rtu_source.hpp"
+
+#include <QDateTime>
+#include <QElapsedTimer>
+#include <QEventLoop>
+#include <QModbusDataUnit>
+#include <QModbusReply>
+#include <QModbusRtuSerialClient>
+#include <QSerialPort>
+#include <QTimer>
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "daq/modbus_rtu.hpp"
+#include "daq/sequence.hpp"
+
+namespace hydrocast::io {
+
+namespace {
+
+Event link_event(double t, const QString& kind, const QString& msg) {
+  Event e;
+  e.device_time = t;
+  e.wall_time = QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs).toStdString();
+  e.kind = kind.toStdString();
+  e.message = msg.toStdString();
+  return e;
+}
+
+QString exception_name(int code) {
+  if (code >= 1 && code <= 4) return daq::modbus::describe(static_cast<daq::modbus::Exception>(code));
+  return code == 6 ? "server device busy" : "exception";
+}
+
+QModbusDataUnit::RegisterType unit_type(RegisterTable t) {
+  return t == RegisterTable::input ? QModbusDataUnit::InputRegisters : QModbusDataUnit::HoldingRegisters;
+}
+
+}  // namespace
+
+/// Lives in the source's thread; owns the Modbus client and its port.
+class ModbusRtuWorker : public QObject {
+  Q_OBJECT
+ public:
+  explicit ModbusRtuWorker(ModbusOptions opt) : opt_(std::move(opt)) {
+    if (opt_.baud <= 0) opt_.baud = opt_.map.baud;
+    if (opt_.slave_id <= 0) opt_.slave_id = opt_.map.slave_id;
+    blocks_ = opt_.map.plan();
+    values_.resize(blocks_.size());
+    for (std::size_t i = 0; i < blocks_.size(); ++i) values_[i].assign(blocks_[i].count, 0);
+  }
+
+ signals:
+  void samplesReady(const hydrocast::io::SampleBatch& batch);
+  void stateChanged(hydrocast::io::LinkState state, const QString& detail);
+  void statsUpdated(const hydrocast::io::LinkStats& stats);
+  void eventOccurred(const hydrocast::Event& event);
+  void errorOccurred(const QString& message);
+  void drained();  ///< no request in flight any more (while stopping)
+
+ public slots:
+  void begin() {
+    clock_.start();
+    reconnect_ = new QTimer(this);
+    reconnect_->setSingleShot(true);
+    connect(reconnect_, &QTimer::timeout, this, &ModbusRtuWorker::open_client);
+    poll_timer_ = new QTimer(this);
+    poll_timer_->setSingleShot(true);
+    poll_timer_->setTimerType(Qt::PreciseTimer);
+    connect(poll_timer_, &QTimer::timeout, this, &ModbusRtuWorker::poll);
+    tick_ = new QTimer(this);
+    tick_->setTimerType(Qt::PreciseTimer);
+    connect(tick_, &QTimer::timeout, this, &ModbusRtuWorker::on_tick);
+    tick_->start(opt_.tick_ms);
+    hb_ = new QTimer(this);
+    connect(hb_, &QTimer::timeout, this, [this] {
+      const auto it = opt_.map.commands.find("heartbeat");
+      if (opt_.heartbeat && it != opt_.map.commands.end() && state_ == LinkState::streaming)
+        write_register("heartbeat", it->second, ++heartbeat_);
+    });
+    hb_->start(opt_.heartbeat_ms);
+    identify_ = new QTimer(this);
+    identify_->setSingleShot(true);
+    connect(identify_, &QTimer::timeout, this, &ModbusRtuWorker::on_identify_timeout);
+    open_client();
+  }
+
+  void end() {
+    // take the answers still on the way: the device counts them as served
+    stopping_ = true;
+    if (client_ && in_flight_ > 0) {
+      QEventLoop loop;
+      QTimer::singleShot(opt_.timeout_ms + 50, &loop, &QEventLoop::quit);
+      connect(this, &ModbusRtuWorker::drained, &loop, &QEventLoop::quit);
+      loop.exec();
+    }
+    flush_batch();
+    close_client();
+    for (QTimer* t : {tick_, hb_, reconnect_, identify_, poll_timer_})
+      if (t) t->stop();
+    set_state(LinkState::closed, {});
+    update_stats(clock_.nsecsElapsed() * 1e-9);
+  }
+
+  void send_command(const daq::Frame& f) {
+    const auto w = [&](const char* name, int value) {
+      const auto it = opt_.map.commands.find(name);
+      if (it == opt_.map.commands.end()) {
+        emit eventOccurred(link_event(
+            last_t_, "info", QString("command %1: the register map has no register for it").arg(name)));
+        return;
+      }
+      write_register(name, it->second, static_cast<uint16_t>(value));
+    };
+    const auto pos = [](daq::ValvePosition p) {
+      return p == daq::ValvePosition::extend ? 1 : p == daq::ValvePosition::retract ? 2 : 0;
+    };
+    std::visit(
+        [&](const auto& c) {
+          using T = std::decay_t<decltype(c)>;
+          if constexpr (std::is_same_v<T, daq::SetRate>) {
+            w("rate_hz", static_cast<int>(c.rate_hz));
+          } else if constexpr (std::is_same_v<T, daq::Heartbeat>) {
+            w("heartbeat", ++heartbeat_);
+          } else if constexpr (std::is_same_v<T, daq::SetDirectionalValve>) {
+            w(c.valve == 7 ? "valve7" : "valve17", pos(c.position));
+          } else if constexpr (std::is_same_v<T, daq::SetRelief25>) {
+            w("relief25_kpa", std::clamp(c.kpa, 0, 65535));
+          } else if constexpr (std::is_same_v<T, daq::SetThrottle9>) {
+            w("throttle9_ml_min", std::clamp(c.ml_min, 0, 65535));
+          } else if constexpr (std::is_same_v<T, daq::SetValve8>) {
+            w("valve8_ml_min", std::clamp(c.ml_min, 0, 65535));
+          } else if constexpr (std::is_same_v<T, daq::SetHeater>) {
+            w("heater", c.on ? 1 : 0);
+          } else if constexpr (std::is_same_v<T, daq::SetHeaterSetpoint>) {
+            w("heater_setpoint_cdeg",
+              static_cast<uint16_t>(static_cast<int16_t>(std::clamp(c.cdeg, -32768, 32767))));
+          } else if constexpr (std::is_same_v<T, daq::ClearSafeState>) {
+            w("command", 1);
+          } else if constexpr (std::is_same_v<T, daq::EmergencyStop>) {
+            w("command", 2);
+          }
+          // START, STOP, IDENT: a polled device has nothing to start
+        },
+        f);
+  }
+
+ private:
+  void set_state(LinkState s, const QString& detail) {
+    if (s == state_) return;
+    state_ = s;
+    emit stateChanged(s, detail);
+  }
+
+  double now() const { return clock_.nsecsElapsed() * 1e-9; }
+
+  QString where() const { return QString("%1 (Modbus slave %2)").arg(opt_.port).arg(opt_.slave_id); }
+
+  void open_client() {
+    if (state_ == LinkState::failed) return;
+    client_ = new QModbusRtuSerialClient(this);
+    client_->setConnectionParameter(QModbusDevice::SerialPortNameParameter, opt_.port);
+    client_->setConnectionParameter(QModbusDevice::SerialBaudRateParameter, opt_.baud);
+    client_->setConnectionParameter(QModbusDevice::SerialDataBitsParameter,
+                                    opt_.map.data_bits == 7 ? QSerialPort::Data7 : QSerialPort::Data8);
+    client_->setConnectionParameter(QModbusDevice::SerialParityParameter,
+                                    opt_.map.parity == 'E'   ? QSerialPort::EvenParity
+                                    : opt_.map.parity == 'O' ? QSerialPort::OddParity
+                                                             : QSerialPort::NoParity);
+    client_->setConnectionParameter(QModbusDevice::SerialStopBitsParameter,
+                                    opt_.map.stop_bits == 2 ? QSerialPort::TwoStop : QSerialPort::OneStop);
+    client_->setTimeout(opt_.timeout_ms);
+    client_->setNumberOfRetries(0);
+    connect(client_, &QModbusDevice::errorOccurred, this, &ModbusRtuWorker::on_device_error);
+    opening_ = true;
+    const bool ok = client_->connectDevice();
+    opening_ = false;
+    if (!ok || client_->state() != QModbusDevice::ConnectedState) {
+      const QString err = client_->errorString();
+      client_->disconnect(this);
+      client_->deleteLater();
+      client_ = nullptr;
+      if (!ever_open_ && !lost_) {
+        set_state(LinkState::failed, err);
+        emit errorOccurred(QString("cannot open %1: %2").arg(opt_.port, err));
+        return;
+      }
+      set_state(LinkState::lost, err);
+      reconnect_->start(opt_.reconnect_ms);
+      return;
+    }
+    ever_open_ = true;
+    answered_since_open_ = false;
+    consecutive_timeouts_ = 0;
+    in_flight_ = 0;
+    set_state(LinkState::identifying, where());
+    identify_->start(opt_.identify_timeout_ms);
+    next_poll_s_ = now();
+    poll();
+  }
+
+  void close_client() {
+    if (!client_) return;
+    poll_timer_->stop();
+    client_->disconnect(this);
+    client_->disconnectDevice();
+    client_->deleteLater();
+    client_ = nullptr;
+    in_flight_ = 0;
+    ++generation_;  // replies still pending belong to a closed client
+  }
+
+  void on_device_error(QModbusDevice::Error e) {
+    if (opening_ || !client_) return;
+    if (e == QModbusDevice::ConnectionError || e == QModbusDevice::ReadError ||
+        e == QModbusDevice::WriteError)
+      lose_link(client_->errorString());
+  }
+
+  void lose_link(const QString& why) {
+    flush_batch();
+    close_client();
+    identify_->stop();
+    if (!lost_) {  // one error per disconnect
+      lost_ = true;
+      const QString msg = QString("link to %1 lost: %2").arg(where(), why);
+      emit errorOccurred(msg);
+      emit eventOccurred(link_event(last_t_, "link", msg));
+    }
+    set_state(LinkState::lost, why);
+    reconnect_->start(opt_.reconnect_ms);
+  }
+
+  void fail(const QString& msg) {
+    close_client();
+    identify_->stop();
+    set_state(LinkState::failed, msg);
+    emit errorOccurred(msg);
+  }
+
+  void on_identify_timeout() {
+    if (answered_since_open_ || !client_) return;
+    if (ever_answered_) {  // the device came back but does not answer (yet): keep trying
+      lose_link(QString("no answer in %1 ms after reconnecting").arg(opt_.identify_timeout_ms));
+      return;
+    }
+    fail(QString("%1 does not answer: no valid Modbus RTU reply in %2 ms (%3 timeouts at %4 baud). Check the "
+                 "slave id, baud rate and parity of the register map, and that the device is powered")
+             .arg(where())
+             .arg(opt_.identify_timeout_ms)
+             .arg(stats_.timeouts)
+             .arg(opt_.baud));
+  }
+
+  void poll() {
+    if (!client_ || in_flight_ > 0) return;
+    const double t = now();
+    poll_host_t_ = t;
+    parts_ok_ = 0;
+    in_flight_ = static_cast<int>(blocks_.size());
+    const uint64_t gen = generation_;
+    for (std::size_t i = 0; i < blocks_.size(); ++i) {
+      const ReadBlock& b = blocks_[i];
+      QModbusReply* r =
+          client_->sendReadRequest(QModbusDataUnit(unit_type(b.table), b.address, b.count), opt_.slave_id);
+      if (!r) {
+        --in_flight_;
+        continue;
+      }
+      connect(r, &QModbusReply::finished, this, [this, r, i, gen] { on_read(r, i, gen); });
+    }
+    if (in_flight_ == 0) poll_timer_->start(opt_.reconnect_ms);  // the client took no request: try again
+  }
+
+  void schedule_next() {
+    if (stopping_) {
+      emit drained();
+      return;
+    }
+    if (!client_ || in_flight_ > 0) return;
+    if (opt_.poll_hz <= 0) {
+      poll();  // the client's own inter-frame delay paces back-to-back polls
+      return;
+    }
+    const double period = 1.0 / opt_.poll_hz;
+    next_poll_s_ += period;
+    const double t = now();
+    if (next_poll_s_ < t - period) next_poll_s_ = t;  // fell behind: do not catch up in a burst
+    poll_timer_->start(std::max(0, static_cast<int>(std::lround((next_poll_s_ - t) * 1e3))));
+  }
+
+  void on_read(QModbusReply* r, std::size_t i, uint64_t gen) {
+    r->deleteLater();
+    if (gen != generation_) return;
+    for (auto e : r->intermediateErrors())
+      if (e == QModbusDevice::ResponseCrcError) ++stats_.bad_checksum;
+    const QModbusDevice::Error e = r->error();
+    if (e == QModbusDevice::NoError) {
+      const QModbusDataUnit u = r->result();
+      auto& v = values_[i];
+      for (qsizetype k = 0; k < u.valueCount() && k < static_cast<qsizetype>(v.size()); ++k)
+        v[static_cast<std::size_t>(k)] = u.value(k);
+      ++parts_ok_;
+      consecutive_timeouts_ = 0;
+    } else if (e == QModbusDevice::ProtocolError) {
+      ++stats_.exceptions;
+      const int code = static_cast<int>(r->rawResult().exceptionCode());
+      const ReadBlock& b = blocks_[i];
+      const QString msg = QString(
+                              "%1 answers exception %2 (%3) to a read of %4 registers %5..%6: the register "
+                              "map does not fit this device")
+                              .arg(where())
+                              .arg(code)
+                              .arg(exception_name(code))
+                              .arg(b.table == RegisterTable::input ? "input" : "holding")
+                              .arg(b.address)
+                              .arg(b.address + b.count - 1);
+      if (!ever_answered_) {
+        fail(msg);
+        return;
+      }
+      consecutive_timeouts_ = 0;
+    } else if (e == QModbusDevice::TimeoutError) {
+      ++stats_.timeouts;
+      if (++consecutive_timeouts_ >= opt_.lost_after_timeouts && ever_answered_ && answered_since_open_) {
+        lose_link(QString("no answer to %1 requests in a row").arg(consecutive_timeouts_));
+        return;
+      }
+    } else if (e == QModbusDevice::ReplyAbortedError) {
+      return;
+    }
+    if (--in_flight_ > 0) return;
+    if (parts_ok_ == static_cast<int>(blocks_.size())) on_poll_complete();
+    if (state_ == LinkState::failed) {
+      if (stopping_) emit drained();
+      return;
+    }
+    schedule_next();
+  }
+
+  void on_poll_complete() {
+    const ModbusMap& m = opt_.map;
+    const auto field_regs = [&](const RegisterField& f) -> const uint16_t* {
+      for (std::size_t i = 0; i < blocks_.size(); ++i) {
+        const ReadBlock& b = blocks_[i];
+        if (b.table == f.table && f.address >= b.address && f.address + f.words() <= b.address + b.count)
+          return values_[i].data() + (f.address - b.address);
+      }
+      return nullptr;
+    };
+    if (!ever_answered_ && m.identity) {
+      const double v = m.identity->field.raw(field_regs(m.identity->field));
+      if (v != m.identity->value) {
+        fail(
+            QString("%1 is not a %2: register %3 reads %4, the map expects %5")
+                .arg(where(), QString::fromStdString(m.name.empty() ? "device of this register map" : m.name))
+                .arg(m.identity->field.address)
+                .arg(v)
+                .arg(m.identity->value));
+        return;
+      }
+    }
+    ++stats_.polls;
+    if (!answered_since_open_) {
+      answered_since_open_ = true;
+      identify_->stop();
+      if (lost_) {
+        lost_ = false;
+        ++stats_.reconnects;
+        emit eventOccurred(link_event(last_t_, "link", QString("link to %1 restored").arg(where())));
+      }
+      ever_answered_ = true;
+      set_state(LinkState::streaming, where());
+    }
+    Sample s;
+    s.epoch = m.epoch ? static_cast<uint32_t>(m.epoch->raw(field_regs(*m.epoch))) : 0;
+    if (m.counter) {
+      s.seq = static_cast<uint32_t>(m.counter->raw(field_regs(*m.counter)));
+      const daq::SeqObservation o = seq_.observe(s.epoch, s.seq);
+      if (o.status == daq::SeqStatus::duplicate || o.status == daq::SeqStatus::backwards)
+        return;  // no new sample
+      if (o.status == daq::SeqStatus::new_epoch && seq_started_) {
+        ++stats_.resets;
+        flush_batch();
+        emit eventOccurred(link_event(last_t_, "link", QString("device reset: epoch %1").arg(s.epoch)));
+      }
+      seq_started_ = true;
+    } else {
+      s.seq = own_seq_++;
+    }
+    const double host_t = poll_host_t_;
+    s.t = m.time ? m.time->engineering(field_regs(*m.time)) : host_t;
+    for (int c = 0; c < kChannelCount; ++c) {
+      const auto& f = m.channels[static_cast<std::size_t>(c)];
+      if (!f) continue;
+      const auto ch = static_cast<Channel>(c);
+      s.measured[ch] = to_si(ch, f->unit, f->engineering(field_regs(*f)));
+    }
+    opt_.calibration.apply(s);
+    last_t_ = s.t;
+    ++stats_.frames;
+    batch_.samples.push_back(s);
+    const double offset = host_t - s.t;
+    if (!std::isfinite(min_offset_) || offset < min_offset_ || s.epoch != offset_epoch_) {
+      min_offset_ = offset;
+      offset_epoch_ = s.epoch;
+    }
+    lat_sum_ += offset - min_offset_;
+    ++lat_n_;
+  }
+
+  void write_register(const char* name, uint16_t address, uint16_t value) {
+    if (!client_) return;
+    QModbusDataUnit u(QModbusDataUnit::HoldingRegisters, address, 1);
+    u.setValue(0, value);
+    QModbusReply* r = client_->sendWriteRequest(u, opt_.slave_id);
+    if (!r) return;
+    const QString what = QString("%1 = %2 (holding register %3)").arg(name).arg(value).arg(address);
+    connect(r, &QModbusReply::finished, this, [this, r, what] {
+      r->deleteLater();
+      if (r->error() == QModbusDevice::ProtocolError) {
+        ++stats_.exceptions;
+        const int code = static_cast<int>(r->rawResult().exceptionCode());
+        const QString why = code == 4 ? "refused (safe state?)" : exception_name(code);
+        emit eventOccurred(link_event(
+            last_t_, "alarm", QString("device refused %1: exception %2, %3").arg(what).arg(code).arg(why)));
+      } else if (r->error() == QModbusDevice::TimeoutError) {
+        ++stats_.timeouts;
+      }
+    });
+  }
+
+  void flush_batch() {
+    if (batch_.samples.empty()) return;
+    emit samplesReady(batch_);
+    batch_.samples.clear();
+    batch_.samples.reserve(256);
+  }
+
+  void on_tick() {
+    flush_batch();
+    const double t = now();
+    if (t - last_stats_t_ >= 0.5) update_stats(t);
+  }
+
+  void update_stats(double t) {
+    const auto& ss = seq_.stats();
+    stats_.gaps = ss.gaps;
+    stats_.missing = ss.missing;
+    stats_.duplicates = ss.duplicates;
+    const double dt = std::max(t - last_stats_t_, 1e-9);
+    stats_.frames_per_s = static_cast<double>(stats_.frames - frames_last_) / dt;
+    stats_.polls_per_s = static_cast<double>(stats_.polls - polls_last_) / dt;
+    stats_.latency_ms = lat_n_ > 0 ? lat_sum_ / static_cast<double>(lat_n_) * 1e3 : 0.0;
+    lat_sum_ = 0;
+    lat_n_ = 0;
+    frames_last_ = stats_.frames;
+    polls_last_ = stats_.polls;
+    last_stats_t_ = t;
+    emit statsUpdated(stats_);
+  }
+
+  ModbusOptions opt_;
+  std::vector<ReadBlock> blocks_;
+  std::vector<std::vector<uint16_t>> values_;
+  QModbusRtuSerialClient* client_ = nullptr;
+  QTimer *reconnect_ = nullptr, *tick_ = nullptr, *hb_ = nullptr, *identify_ = nullptr,
+         *poll_timer_ = nullptr;
+  QElapsedTimer clock_;
+  daq::SequenceTracker seq_;
+  SampleBatch batch_;
+  LinkStats stats_;
+  LinkState state_ = LinkState::closed;
+  bool opening_ = false, lost_ = false, ever_open_ = false, ever_answered_ = false,
+       answered_since_open_ = false;
+  bool seq_started_ = false, stopping_ = false;
+  int in_flight_ = 0, parts_ok_ = 0, consecutive_timeouts_ = 0;
+  uint64_t generation_ = 0;
+  uint16_t heartbeat_ = 0;
+  uint32_t own_seq_ = 0;
+  double next_poll_s_ = 0.0, poll_host_t_ = 0.0;
+  uint64_t frames_last_ = 0, polls_last_ = 0;
+  double last_t_ = kNaN, last_stats_t_ = 0.0;
+  double min_offset_ = kNaN, lat_sum_ = 0.0;
+  uint32_t offset_epoch_ = 0;
+  uint64_t lat_n_ = 0;
+};
+
+ModbusRtuSource::ModbusRtuSource(ModbusOptions opt, QObject* parent) : Source(parent), opt_(std::move(opt)) {}
+
+ModbusRtuSource::~ModbusRtuSource() { stop(); }
+
+void ModbusRtuSource::start() {
+  if (worker_) return;
+  worker_ = new ModbusRtuWorker(opt_);
+  worker_->moveToThread(&thread_);
+  connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
+  connect(worker_, &ModbusRtuWorker::samplesReady, this, &Source::samplesReady);
+  connect(worker_, &ModbusRtuWorker::stateChanged, this, [this](LinkState s, const QString& d) {
+    state_ = s;
+    emit stateChanged(s, d);
+  });
+  connect(worker_, &ModbusRtuWorker::statsUpdated, this, &Source::statsUpdated);
+  connect(worker_, &ModbusRtuWorker::eventOccurred, this, &Source::eventOccurred);
+  connect(worker_, &ModbusRtuWorker::errorOccurred, this, &Source::errorOccurred);
+  thread_.setObjectName("hc-modbus");
+  thread_.start(QThread::TimeCriticalPriority);
+  QMetaObject::invokeMethod(worker_, "begin", Qt::QueuedConnection);
+  state_ = LinkState::connecting;
+}
+
+void ModbusRtuSource::stop() {
+  if (!worker_) return;
+  QMetaObject::invokeMethod(worker_, "end", Qt::BlockingQueuedConnection);
+  thread_.quit();
+  thread_.wait();
+  worker_ = nullptr;
+  state_ = LinkState::closed;
+}
+
+void ModbusRtuSource::send(const daq::Frame& command) {
+  if (!worker_ || !daq::is_command(command)) return;
+  QMetaObject::invokeMethod(
+      worker_, [w = worker_, command] { w->send_command(command); }, Qt::QueuedConnection);
+}
+
+}  // namespace hydrocast::io
+
+#include "modbus_rtu_source.moc"

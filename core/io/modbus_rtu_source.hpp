@@ -1,0 +1,62 @@
+// Modbus RTU acquisition (docs/modbus.md, docs/acquisition.md): polls a
+// device through Qt SerialBus' QModbusRtuSerialClient, created and used in a
+// worker thread, reading the registers a ModbusMap names and scaling them to
+// engineering units and SI. A sample counter in the map gives gaps, repeats
+// and device resets (a new epoch); without one every poll is a sample. A
+// lost link (ConnectionError or ReadError from the port, or a device that
+// stops answering) closes the client and reconnects on a timer, with one
+// error per disconnect; a device that gives no valid answer within
+// `identify_timeout_ms` of the first opening, or answers but does not fit
+// the map, is reported and given up.
+#pragma once
+
+#include <QString>
+#include <QThread>
+#include <atomic>
+
+#include "io/calibration.hpp"
+#include "io/modbus_map.hpp"
+#include "io/source.hpp"
+
+namespace hydrocast::io {
+
+struct ModbusOptions {
+  QString port;                 ///< device name or path (COM3, /dev/ttyUSB0, a pty)
+  ModbusMap map;                ///< register map; its line settings unless overridden below
+  qint32 baud = 0;              ///< 0: the map's
+  int slave_id = 0;             ///< 0: the map's
+  double poll_hz = 0;           ///< 0: as fast as the link allows (the next poll as soon as an answer is in)
+  int timeout_ms = 100;         ///< answer timeout of one request
+  int lost_after_timeouts = 4;  ///< consecutive timeouts that count as a lost link
+  int identify_timeout_ms = 1500;  ///< no valid answer this long after opening: give up
+  int reconnect_ms = 200;
+  int tick_ms = 20;        ///< batch period towards the receiver
+  int heartbeat_ms = 250;  ///< heartbeat register write period (when the map has one)
+  bool heartbeat = true;
+  Calibration calibration;
+};
+
+class ModbusRtuWorker;
+
+class ModbusRtuSource : public Source {
+  Q_OBJECT
+ public:
+  explicit ModbusRtuSource(ModbusOptions opt, QObject* parent = nullptr);
+  ~ModbusRtuSource() override;
+  void start() override;
+  /// Closes the client and ends the worker thread; batches still pending are
+  /// delivered before stateChanged(closed).
+  void stop() override;
+  /// Operator commands become holding-register writes through the map's
+  /// `commands` (START, STOP and IDENT have no register: the device is polled).
+  void send(const daq::Frame& command) override;
+  LinkState state() const override { return state_.load(); }
+
+ private:
+  ModbusOptions opt_;
+  QThread thread_;
+  ModbusRtuWorker* worker_ = nullptr;
+  std::atomic<LinkState> state_{LinkState::closed};
+};
+
+}  // namespace hydrocast::io

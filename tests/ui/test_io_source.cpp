@@ -1,0 +1,204 @@
+// The app on a real serial link: IoSource over io::SerialLineTransport to
+// hydrocast-rig on a pseudo-terminal. The operator's settings reach the rig
+// as protocol commands (the piston moves at the speed the flow gives), the
+// emergency stop reaches it (the rig's own log records its safe state and
+// the piston stops), a pulled cable is reported and recovered, and the
+// throttle conversion inverts rig::throttle_area_for.
+#include <QApplication>
+#include <QFile>
+#include <QProcess>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <cmath>
+
+#include "io/modbus_map.hpp"
+#include "io/modbus_rtu_source.hpp"
+#include "io/serial_line_transport.hpp"
+#include "rig/campaign_runner.hpp"
+#include "rig/rig_config.hpp"
+#include "sources/io_source.hpp"
+#include "test_support.hpp"
+
+using namespace hydrocast;
+using namespace hydrocast::ui;
+
+namespace {
+
+QString rig_binary() { return qEnvironmentVariable("HC_BIN_DIR") + QStringLiteral("/hydrocast-rig"); }
+
+/// hydrocast-rig on a pty at `link`, logging to `log`.
+struct RigProcess {
+  QProcess p;
+  RigProcess(const QString& link, const QString& log, const QStringList& extra = {}) {
+    p.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+    p.start(rig_binary(), QStringList{"--link", link, "--log", log} + extra);
+  }
+  ~RigProcess() {
+    p.terminate();
+    if (!p.waitForFinished(5000)) p.kill();
+    p.waitForFinished(2000);
+  }
+};
+
+bool wait_for_file(const QString& path, int ms) {
+  QElapsedTimer t;
+  t.start();
+  while (!QFile::exists(path) && t.elapsed() < ms) QTest::qWait(20);
+  return QFile::exists(path);
+}
+
+std::unique_ptr<IoSource> serial_source(const QString& link) {
+  io::SerialLineOptions o;
+  o.port = link;
+  o.baud = 921600;
+  return std::make_unique<IoSource>(std::make_unique<io::SerialLineTransport>(o), QStringLiteral("test"),
+                                    rig::default_rig(), true);
+}
+
+}  // namespace
+
+class TestIoSource : public QObject {
+  Q_OBJECT
+  QTemporaryDir dir_;
+  double last_x_ = NAN;
+  qint64 samples_ = 0;
+
+  void track(IoSource& src) {
+    connect(&src, &SampleSource::samplesReady, this, [this](const SampleBatch& b) {
+      samples_ += b.size();
+      if (!b.isEmpty()) last_x_ = b.back().measured[Channel::x];
+    });
+  }
+
+ private slots:
+  void initTestCase() {
+    test::init_test_app();
+    QVERIFY(dir_.isValid());
+    QVERIFY2(QFile::exists(rig_binary()), qPrintable(rig_binary()));
+  }
+
+  void throttleFlowInvertsThrottleArea() {
+    const rig::RigConfig rig = rig::default_rig();
+    for (double load : {1e6, 4.5e6, 9e6}) {
+      for (double lpm : {0.5, 2.0, 6.0, 9.0}) {
+        const double q = lpm / 60000.0;
+        const double area = rig::throttle_area_for(rig, load, q);
+        const double back = IoSource::throttle_flow_for(rig, load, area);
+        QVERIFY2(std::abs(back - q) < 1e-6 * q, qPrintable(QString("load %1 Pa, %2 L/min -> %3 L/min")
+                                                               .arg(load)
+                                                               .arg(lpm)
+                                                               .arg(back * 60000.0, 0, 'g', 10)));
+      }
+    }
+    QCOMPARE(IoSource::throttle_flow_for(rig, 3e6, 0.0), 0.0);
+  }
+
+  void commandsAndEmergencyStopReachTheRig() {
+    const QString link = dir_.filePath("rig-a"), log = dir_.filePath("rig-a.log");
+    RigProcess rigp(link, log);
+    QVERIFY(wait_for_file(link, 5000));
+    auto src = serial_source(link);
+    track(*src);
+    QSignalSpy up(src.get(), &SampleSource::linkChanged);
+    src->start();
+    QTRY_VERIFY_WITH_TIMEOUT(samples_ > 200, 5000);
+    QVERIFY(src->health().up);
+    // extend at 6 L/min against 3 MPa: v = q / S0 on the rig file's bore
+    const rig::RigConfig rig = rig::default_rig();
+    rig::RigInputs u = src->lastCommand();
+    u.relief25_set = 3e6;
+    u.valve17 = 0;
+    u.throttle9_area = rig::throttle_area_for(rig, u.relief25_set, 6.0 / 60000.0);
+    u.valve7 = 1;
+    src->command(u);
+    QTRY_VERIFY_WITH_TIMEOUT(std::isfinite(last_x_) && last_x_ > 0.02, 8000);
+    const double x0 = last_x_;
+    QTest::qWait(1000);
+    const double v = (last_x_ - x0) / 1.0;  // m/s over about one second
+    const double s0 = M_PI / 4 * rig.cylinder.bore * rig.cylinder.bore;
+    const double v_expected = (6.0 / 60000.0) / s0;
+    QVERIFY2(v > 0.7 * v_expected && v < 1.2 * v_expected,
+             qPrintable(QString("speed %1 mm/s, expected about %2 mm/s").arg(v * 1e3).arg(v_expected * 1e3)));
+
+    src->emergencyStop();
+    QTest::qWait(400);  // valve 7's spool closes in about 40 ms
+    const double xs = last_x_;
+    QTest::qWait(600);
+    QVERIFY2(std::abs(last_x_ - xs) < 0.5e-3,
+             qPrintable(QString("moved %1 mm after the emergency stop").arg((last_x_ - xs) * 1e3)));
+    QCOMPARE(src->lastCommand().valve7, 0);
+    QCOMPARE(src->lastCommand().heater_on, false);
+    src->stop();
+    QFile f(log);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QByteArray text = f.readAll();
+    QVERIFY2(text.contains("event safe"), "the rig's log shows no safe state after the emergency stop");
+  }
+
+  void modbusCommandsAndEmergencyStopReachTheRig() {
+    // the same through Modbus RTU (register writes), at a rate Modbus polling keeps up with
+    const QString link = dir_.filePath("rig-m"), log = dir_.filePath("rig-m.log");
+    RigProcess rigp(link, log, {"--wire", "modbus", "--rate", "40"});
+    QVERIFY(wait_for_file(link, 5000));
+    io::ModbusOptions o;
+    o.port = link;
+    o.map = io::ModbusMap::load("hydrocast-rig");
+    QVERIFY(!o.map.commands.empty());
+    IoSource src(std::make_unique<io::ModbusRtuSource>(std::move(o)), QStringLiteral("modbus"),
+                 rig::default_rig(), true);
+    samples_ = 0;
+    last_x_ = NAN;
+    track(src);
+    src.start();
+    QTRY_VERIFY_WITH_TIMEOUT(samples_ > 20, 8000);
+    const rig::RigConfig rig = rig::default_rig();
+    rig::RigInputs u = src.lastCommand();
+    u.relief25_set = 3e6;
+    u.throttle9_area = rig::throttle_area_for(rig, u.relief25_set, 6.0 / 60000.0);
+    u.valve7 = 1;
+    src.command(u);
+    QTRY_VERIFY_WITH_TIMEOUT(std::isfinite(last_x_) && last_x_ > 0.02, 10000);
+    src.emergencyStop();
+    QTest::qWait(500);
+    const double xs = last_x_;
+    QTest::qWait(800);
+    QVERIFY2(std::abs(last_x_ - xs) < 0.5e-3,
+             qPrintable(QString("moved %1 mm after the emergency stop").arg((last_x_ - xs) * 1e3)));
+    src.stop();
+    QFile f(log);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QVERIFY2(f.readAll().contains("event safe"),
+             "the rig's log shows no safe state after the emergency stop");
+  }
+
+  void cablePullIsReportedAndRecovered() {
+    const QString link = dir_.filePath("rig-b"), log = dir_.filePath("rig-b.log");
+    RigProcess rigp(link, log, {"--disconnect-after", "1.5", "--reconnect-after", "1"});
+    QVERIFY(wait_for_file(link, 5000));
+    auto src = serial_source(link);
+    track(*src);
+    QList<bool> states;
+    connect(src.get(), &SampleSource::linkChanged, this,
+            [&](bool up, const QString&) { states.push_back(up); });
+    samples_ = 0;
+    src->start();
+    QTRY_VERIFY_WITH_TIMEOUT(states.size() >= 1, 5000);
+    QCOMPARE(states.front(), true);  // connecting is not a lost link
+    QTRY_VERIFY_WITH_TIMEOUT(states.size() >= 2, 6000);
+    QCOMPARE(states[1], false);  // the pull
+    const qint64 before = samples_;
+    QTRY_VERIFY_WITH_TIMEOUT(states.size() >= 3 && samples_ > before + 200, 8000);
+    QCOMPARE(states[2], true);  // back, and streaming
+    QTRY_VERIFY_WITH_TIMEOUT(src->health().reconnects >= 1, 2000);
+    src->stop();
+  }
+};
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  TestIoSource t;
+  return QTest::qExec(&t, argc, argv);
+}
+
+#include "test_io_source.moc"

@@ -1,0 +1,280 @@
+// The training view on a small simulated campaign (hydrocast-cli simulate):
+// cancel leaves no model file (nor a partial one); the quick search
+// completes, fills the CV curves and the stage-2 pair map while it runs, and
+// writes a model file that loads; the plots hold drawn series.
+#include <QApplication>
+#include <QComboBox>
+#include <QDir>
+#include <QFile>
+#include <QLabel>
+#include <QProcess>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <nlohmann/json.hpp>
+
+#include "plot/chart_view.hpp"
+#include "plot/plot_panel.hpp"
+#include "predict/model_file.hpp"
+#include "predict/realtime.hpp"
+#include "report/chart.hpp"
+#include "test_support.hpp"
+#include "widgets/live_view.hpp"
+#include "widgets/results_view.hpp"
+#include "widgets/training_view.hpp"
+
+using namespace hydrocast;
+using namespace hydrocast::ui;
+
+class TestTrainingView : public QObject {
+  Q_OBJECT
+  QTemporaryDir dir_;
+  QString campaign_;
+  QString model_;
+
+ private slots:
+  void initTestCase() {
+    test::init_test_app();
+    QVERIFY(dir_.isValid());
+    campaign_ = dir_.filePath("small.hcdb");
+    QProcess p;
+    p.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+    p.start(qEnvironmentVariable("HC_BIN_DIR") + "/hydrocast-cli",
+            {"simulate", "--strokes", "60", "--campaign", campaign_});
+    QVERIFY(p.waitForFinished(240000));
+    QCOMPARE(p.exitCode(), 0);
+  }
+
+  void cancelLeavesNoModel() {
+    TrainingView v;
+    v.setCampaign(campaign_);
+    const QString model = dir_.filePath("cancelled.json");
+    v.setModelPath(model);
+    QSignalSpy cancelled(&v.run(), &TrainingRun::cancelled);
+    QSignalSpy finished(&v.run(), &TrainingRun::finished);
+    v.trainButton()->click();
+    QVERIFY(v.run().running());
+    QVERIFY(v.cancelButton()->isEnabled());
+    // cancel once the node search is under way
+    QTRY_VERIFY_WITH_TIMEOUT(v.curves().tasks() > 0, 120000);
+    v.cancelButton()->click();
+    QTRY_COMPARE_WITH_TIMEOUT(cancelled.count(), 1, 60000);
+    QCOMPARE(finished.count(), 0);
+    QVERIFY(!QFile::exists(model));
+    QVERIFY(!QFile::exists(model + ".part"));
+    QVERIFY(v.trainButton()->isEnabled());
+    QVERIFY(v.statusLabel()->text().contains("cancel", Qt::CaseInsensitive));
+  }
+
+  void quickSearchFillsCurvesAndWritesModel() {
+    TrainingView v;
+    v.resize(1400, 900);
+    v.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&v));
+    v.setCampaign(campaign_);
+    const QString model = dir_.filePath("quick.json");
+    v.setModelPath(model);
+    QCOMPARE(v.searchBox()->currentData().toString(), QString("quick"));
+    QCOMPARE(v.presetBox()->currentData().toString(), QString("lm"));
+    QSignalSpy finished(&v.run(), &TrainingRun::finished);
+    QSignalSpy failed(&v.run(), &TrainingRun::failed);
+    v.trainButton()->click();
+    // the curves fill in while the search runs (before the model is written)
+    QTRY_VERIFY_WITH_TIMEOUT(
+        !v.curvePlot()->chart().series.empty() && !v.curvePlot()->chart().series[0].points.empty(), 120000);
+    QVERIFY(finished.isEmpty());
+    QTRY_VERIFY_WITH_TIMEOUT(finished.count() + failed.count() > 0, 600000);
+    QVERIFY2(failed.isEmpty(), failed.isEmpty() ? "" : qPrintable(failed.front().front().toString()));
+    QVERIFY(QFile::exists(model));
+    const predict::Model m = predict::load_model(model.toStdString());
+    QCOMPARE(m.horizon, 0.1);
+    // quick grid over 4..13: 4, 8, 13 per stage; stage 2 their 3 x 3 pairs, 3 folds each
+    for (int n : {4, 8, 13}) {
+      QCOMPARE(v.curves().folds("stage1", {n}), 3);
+      QCOMPARE(v.curves().folds("stage3", {n}), 3);
+      for (int k : {4, 8, 13}) QCOMPARE(v.curves().folds("stage2", {n, k}), 3);
+    }
+    const report::Chart& pm = v.pairPlot()->chart();
+    QCOMPARE(pm.cells.size(), std::size_t(3));
+    QVERIFY(pm.marked.has_value());  // the pair used is outlined
+    QTest::qWait(300);
+    const QImage curves = v.curvePlot()->grab().toImage();
+    QVERIFY2(test::colour_pixels(curves, report::series_palette()[0], 40) > 30, "no stage-1 curve drawn");
+    QVERIFY2(test::colour_pixels(curves, report::series_palette()[1], 40) > 30, "no stage-3 curve drawn");
+    v.grab().save(test::screenshot_dir() + "/training-view.png");
+    model_ = model;
+  }
+
+  void liveViewOverlaysThePrediction() {
+    QVERIFY(!model_.isEmpty());
+    auto m = std::make_shared<predict::Model>(predict::load_model(model_.toStdString()));
+    LiveView v;
+    v.resize(1400, 800);
+    v.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&v));
+    v.setModel(m);
+    // a steady extension at 40 mm/s, 1 kHz, with readings in the middle of the training envelope
+    const auto mid = [&](int i) {
+      return 0.5 *
+             (m->envelope.lo[static_cast<std::size_t>(i)] + m->envelope.hi[static_cast<std::size_t>(i)]);
+    };
+    const double speed = 0.04;
+    SampleBatch b;
+    for (int k = 0; k < 3000; ++k) {
+      Sample s;
+      s.t = k * 1e-3;
+      s.measured = {mid(0), mid(1), mid(2), mid(3), 0.02 + speed * s.t};
+      b.push_back(s);
+      if (b.size() == 50) {
+        v.onSamples(b);
+        b.clear();
+      }
+    }
+    QCOMPARE(v.predictions().size(), std::size_t(3000 - 50));  // every sample past the dx window
+    // the overlay is the real-time predictor on the same readings (exact mode beside the app's fast one)
+    const predict::RealtimePredictor exact(*m, predict::ExpMode::Exact);
+    const double x1 = exact.predict(v.lastFeatures()).x1;
+    QVERIFY(std::abs(v.lastPrediction().x1 - x1) <= 1e-6 * std::abs(x1));
+    QCOMPARE(v.lastFeatures().dx, speed * m->window);
+    QTest::qWait(200);
+    const QImage img = v.panels()[3]->grab(v.panels()[3]->plotArea()).toImage();
+    QVERIFY2(test::colour_pixels(img, QColor(0xe3, 0x77, 0xc2), 40) > 50, "no prediction drawn");
+    QVERIFY(v.envelopeLabel()->text().contains("inside"));
+    // the close-now indicator: on once the prediction passes the target, not before
+    const double x = v.lastFeatures().x, xp = v.lastPrediction().x1;
+    QVERIFY2(xp > x, "the model predicts no advance on a steady extension");
+    v.setTarget(0.5 * (x + xp));
+    QVERIFY(v.closeNow());
+    QCOMPARE(v.closeNowLabel()->text(), QString("CLOSE NOW"));
+    v.setTarget(xp + 0.01);
+    QVERIFY(!v.closeNow());
+    v.setTarget(std::nullopt);
+    QVERIFY(!v.closeNow());
+    // a reading far outside the training range is flagged, by input
+    Sample s = b.isEmpty() ? Sample{} : b.back();
+    s.t = 3.0;
+    s.measured = {m->envelope.hi[0] + 5e6, mid(1), mid(2), mid(3), 0.02 + speed * 3.0};
+    v.onSamples({s});
+    QVERIFY(v.lastPrediction().out_of_envelope & 1u);
+    QTest::qWait(200);
+    QVERIFY2(v.envelopeLabel()->text().contains("outside") && v.envelopeLabel()->text().contains("pn"),
+             qPrintable(v.envelopeLabel()->text()));
+    v.grab().save(test::screenshot_dir() + "/live-view-model.png");
+  }
+
+  void resultsViewShowsEvaluateNumbers() {
+    QVERIFY(!model_.isEmpty());
+    // the numbers of `hydrocast-cli evaluate --json` on the same model and campaign
+    QProcess p;
+    p.start(qEnvironmentVariable("HC_BIN_DIR") + "/hydrocast-cli",
+            {"evaluate", "--json", "--campaign", campaign_, "--model", model_});
+    QVERIFY(p.waitForFinished(300000));
+    QCOMPARE(p.exitCode(), 0);
+    const nlohmann::json ev = nlohmann::json::parse(p.readAllStandardOutput().toStdString());
+
+    ResultsView v;
+    v.resize(1400, 900);
+    v.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&v));
+    v.setCampaign(campaign_);
+    v.setModel(model_);
+    QSignalSpy shown(&v, &ResultsView::shownChanged);
+    v.evaluate();
+    QTRY_VERIFY_WITH_TIMEOUT(shown.count() == 1, 300000);
+    QVERIFY(v.shown() != nullptr);
+    int compared = 0;
+    for (QTableWidget* t : v.tables())
+      for (int r = 0; r < t->rowCount(); ++r)
+        for (int c = 0; c < t->columnCount(); ++c) {
+          const QTableWidgetItem* it = t->item(r, c);
+          if (!it || it->data(Qt::UserRole + 2).toString() != "evaluate") continue;
+          const QString key = it->data(Qt::UserRole).toString();
+          const QVariant val = it->data(Qt::UserRole + 1);
+          if (key.isEmpty() || !val.isValid()) continue;
+          if (key.contains("latency") || key.contains("runtime")) continue;  // measured afresh
+          const nlohmann::json::json_pointer ptr(key.toStdString());
+          QVERIFY2(ev.contains(ptr), qPrintable(key));
+          const double want = ev.at(ptr).get<double>();
+          QVERIFY2(std::abs(val.toDouble() - want) <= 1e-9 * std::max(1.0, std::abs(want)),
+                   qPrintable(QString("%1: view %2, evaluate %3").arg(key).arg(val.toDouble()).arg(want)));
+          ++compared;
+        }
+    QVERIFY2(compared >= 20, qPrintable(QString("only %1 numbers compared").arg(compared)));
+    std::printf("results view: %d table numbers equal evaluate --json\n", compared);
+    // every chart holds drawn data
+    QVERIFY(v.charts().size() >= 4);
+    QTest::qWait(200);
+    int drawn = 0;
+    for (ChartView* c : v.charts()) {
+      const report::Chart& ch = c->chart();
+      bool has = !ch.cells.empty();
+      for (const auto& s : ch.series) has = has || !s.points.empty();
+      QVERIFY2(has, qPrintable(ch.id));
+      if (ch.kind == report::Chart::Kind::xy && !ch.series.empty() &&
+          test::colour_pixels(c->grab().toImage(), report::series_palette()[0], 40) > 20)
+        ++drawn;
+    }
+    QVERIFY(drawn >= 2);
+    v.grab().save(test::screenshot_dir() + "/results-view.png");
+    // the characteristics against the flow balance: a steady stroke moves at about
+    // Qs / S0 (leakage a few per cent), and the unaccounted flow is a small part of Qs
+    const double s0 = M_PI / 4 * 0.05 * 0.05;
+    int checked = 0;
+    for (ChartView* c : v.charts()) {
+      const report::Chart& ch = c->chart();
+      if (ch.id != "speed-load" && ch.id != "leakage-dp") continue;
+      for (const auto& series : ch.series) {
+        const double lpm = series.name.section(' ', 0, 0).toDouble();  // "4.0 L/min, 25 degC"
+        QVERIFY2(lpm > 0, qPrintable(series.name));
+        for (const QPointF& pt : series.points) {
+          if (ch.id == "speed-load") {
+            const double v_expected = lpm / 60000.0 / s0 * 1e3;  // mm/s
+            QVERIFY2(pt.y() > 0.85 * v_expected && pt.y() < 1.05 * v_expected,
+                     qPrintable(
+                         QString("%1: %2 mm/s, Q/S0 %3 mm/s").arg(series.name).arg(pt.y()).arg(v_expected)));
+          } else {
+            QVERIFY2(std::abs(pt.y()) < 0.15 * lpm,
+                     qPrintable(QString("%1: %2 L/min").arg(series.name).arg(pt.y())));
+          }
+          ++checked;
+        }
+      }
+    }
+    QVERIFY(checked >= 40);
+
+    // exports, read back
+    const QString out = dir_.filePath("exports");
+    QDir().mkpath(out);
+    const auto json = v.exportWeights(out + "/json", "json");
+    QCOMPARE(json.size(), std::size_t(1));
+    const predict::Model a = predict::load_model(model_.toStdString());
+    const predict::Model b = predict::load_model(json.front().toStdString());
+    QVERIFY(b.cascade.stage3.net == a.cascade.stage3.net);
+    const auto csv = v.exportWeights(out + "/csv", "csv");
+    QVERIFY(csv.size() >= 1);
+    QFile wf(csv.front());
+    QVERIFY(wf.open(QIODevice::ReadOnly));
+    QVERIFY(wf.readLine().contains(","));
+    const auto c99 = v.exportWeights(out + "/c", "c");
+    QCOMPARE(c99.size(), std::size_t(2));
+    v.exportData(out + "/data.csv");
+    QFile df(out + "/data.csv");
+    QVERIFY(df.open(QIODevice::ReadOnly));
+    QVERIFY(df.readLine().contains("seq"));
+    QVERIFY(df.size() > 1000);
+    v.exportReport(out + "/report.pdf");
+    QFile pf(out + "/report.pdf");
+    QVERIFY(pf.open(QIODevice::ReadOnly));
+    QCOMPARE(pf.read(5), QByteArray("%PDF-"));
+  }
+};
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  TestTrainingView t;
+  return QTest::qExec(&t, argc, argv);
+}
+
+#include "test_training_view.moc"

@@ -1,0 +1,1459 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="de">
+<context>
+    <name>CvCurves</name>
+    <message>
+        <source>hidden nodes</source>
+        <translation>verdeckte Neuronen</translation>
+    </message>
+    <message>
+        <source>normalised CV MSE</source>
+        <translation>normierter CV-MSE</translation>
+    </message>
+    <message>
+        <source>Stage 2: normalised CV MSE over node pairs (log10)</source>
+        <translation>Stufe 2: normierter CV-MSE über Neuronenpaare (log10)</translation>
+    </message>
+    <message>
+        <source>nodes, second hidden layer</source>
+        <translation>Neuronen, zweite verdeckte Schicht</translation>
+    </message>
+    <message>
+        <source>nodes, first hidden layer</source>
+        <translation>Neuronen, erste verdeckte Schicht</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <source>%1: %2 %3 (target at most %4 %3)</source>
+        <translation>%1: %2 %3 (Ziel höchstens %4 %3)</translation>
+    </message>
+    <message>
+        <source>%1: %2 %3 (set %4 ± %5 %3)</source>
+        <translation>%1: %2 %3 (Soll %4 ± %5 %3)</translation>
+    </message>
+    <message>
+        <source>No frames from the DAQ: the link is down (cable pulled?)</source>
+        <translation>Keine Frames von der Messdatenerfassung: Verbindung unterbrochen (Kabel gezogen?)</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>unbekannt</translation>
+    </message>
+    <message>
+        <source>%1 h %2 min</source>
+        <translation>%1 h %2 min</translation>
+    </message>
+    <message>
+        <source>%1 min %2 s</source>
+        <translation>%1 min %2 s</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::ChecklistPage</name>
+    <message>
+        <source>Tick every item when it is done on the rig.</source>
+        <translation>Jeden Punkt abhaken, sobald er am Prüfstand erledigt ist.</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::EventLogModel</name>
+    <message>
+        <source>Device time (s)</source>
+        <translation>Gerätezeit (s)</translation>
+    </message>
+    <message>
+        <source>Time (UTC)</source>
+        <translation>Zeit (UTC)</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>Art</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>Meldung</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::ExperimentRun</name>
+    <message>
+        <source>run resumed at condition %1 of %2</source>
+        <translation>Versuchslauf bei Bedingung %1 von %2 fortgesetzt</translation>
+    </message>
+    <message>
+        <source>run started: %1 conditions</source>
+        <translation>Versuchslauf gestartet: %1 Bedingungen</translation>
+    </message>
+    <message>
+        <source>operator confirmed: %1</source>
+        <translation>vom Bediener bestätigt: %1</translation>
+    </message>
+    <message>
+        <source>Ready to run the test matrix.</source>
+        <translation>Bereit, die Versuchsmatrix abzufahren.</translation>
+    </message>
+    <message>
+        <source>The test matrix is done.</source>
+        <translation>Die Versuchsmatrix ist abgeschlossen.</translation>
+    </message>
+    <message>
+        <source>Paused: %1</source>
+        <translation>Angehalten: %1</translation>
+    </message>
+    <message>
+        <source>Set relief valve 25 to %1 MPa, extend load cylinder 16 against rod 12 (valve 17) and retract cylinder 12 (valve 7).</source>
+        <translation>Druckbegrenzungsventil 25 auf %1 MPa einstellen, Lastzylinder 16 gegen die Kolbenstange von Zylinder 12 ausfahren (Ventil 17) und Zylinder 12 einfahren (Ventil 7).</translation>
+    </message>
+    <message>
+        <source>Centre valves 7 and 17; close throttle valve 9 and set speed-control valve 8 to %1 L/min.</source>
+        <translation>Ventile 7 und 17 in Mittelstellung; Drosselventil 9 schließen und Stromregelventil 8 auf %1 L/min einstellen.</translation>
+    </message>
+    <message>
+        <source>Centre valves 7 and 17; set throttle valve 9 to %1 L/min (valve 8 open).</source>
+        <translation>Ventile 7 und 17 in Mittelstellung; Drosselventil 9 auf %1 L/min einstellen (Ventil 8 offen).</translation>
+    </message>
+    <message>
+        <source>Hold the oil at %1 °C (heater) and wait until the temperature is in tolerance.</source>
+        <translation>Öl auf %1 °C halten (Heizung) und warten, bis die Temperatur in der Toleranz liegt.</translation>
+    </message>
+    <message>
+        <source>Extend cylinder 12 through directional valve 7; the stroke is being recorded.</source>
+        <translation>Zylinder 12 über Wegeventil 7 ausfahren; der Hub wird aufgezeichnet.</translation>
+    </message>
+    <message>
+        <source>condition %1: relief valve 25 set to %2 MPa, heater to %3 °C</source>
+        <translation>Bedingung %1: Druckbegrenzungsventil 25 auf %2 MPa, Heizung auf %3 °C</translation>
+    </message>
+    <message>
+        <source>valve 17 extend load cylinder, valve 7 retract cylinder 12</source>
+        <translation>Ventil 17 Lastzylinder ausfahren, Ventil 7 Zylinder 12 einfahren</translation>
+    </message>
+    <message>
+        <source>run finished: %1 strokes</source>
+        <translation>Versuchslauf beendet: %1 Hübe</translation>
+    </message>
+    <message>
+        <source>aborted: %1</source>
+        <translation>abgebrochen: %1</translation>
+    </message>
+    <message>
+        <source>run paused: %1</source>
+        <translation>Versuchslauf angehalten: %1</translation>
+    </message>
+    <message>
+        <source>run resumed</source>
+        <translation>Versuchslauf fortgesetzt</translation>
+    </message>
+    <message>
+        <source>superseded</source>
+        <translation>ersetzt</translation>
+    </message>
+    <message>
+        <source>stroke %1 (condition %2) to be redone</source>
+        <translation>Hub %1 (Bedingung %2) wird wiederholt</translation>
+    </message>
+    <message>
+        <source>aborted: redone at the operator&apos;s request</source>
+        <translation>abgebrochen: auf Wunsch des Bedieners wiederholt</translation>
+    </message>
+    <message>
+        <source>condition restarted at the operator&apos;s request</source>
+        <translation>Bedingung auf Wunsch des Bedieners neu gestartet</translation>
+    </message>
+    <message>
+        <source>aborted: skipped at the operator&apos;s request</source>
+        <translation>abgebrochen: auf Wunsch des Bedieners übersprungen</translation>
+    </message>
+    <message>
+        <source>condition %1 skipped</source>
+        <translation>Bedingung %1 übersprungen</translation>
+    </message>
+    <message>
+        <source>link lost: %1</source>
+        <translation>Verbindung verloren: %1</translation>
+    </message>
+    <message>
+        <source>the link to the DAQ was lost (%1)</source>
+        <translation>die Verbindung zur Messdatenerfassung ist verloren (%1)</translation>
+    </message>
+    <message>
+        <source>link restored</source>
+        <translation>Verbindung wiederhergestellt</translation>
+    </message>
+    <message>
+        <source>emergency stop (%1)</source>
+        <translation>NOT-HALT (%1)</translation>
+    </message>
+    <message>
+        <source>Displacement x</source>
+        <translation>Weg x</translation>
+    </message>
+    <message>
+        <source>mm</source>
+        <translation>mm</translation>
+    </message>
+    <message>
+        <source>Oil temperature T</source>
+        <translation>Öltemperatur T</translation>
+    </message>
+    <message>
+        <source>°C</source>
+        <translation>°C</translation>
+    </message>
+    <message>
+        <source>Inlet flow Qs</source>
+        <translation>Zulaufvolumenstrom Qs</translation>
+    </message>
+    <message>
+        <source>L/min</source>
+        <translation>L/min</translation>
+    </message>
+    <message>
+        <source>cylinder 12 did not reach the retracted end in 20 s</source>
+        <translation>Zylinder 12 hat die eingefahrene Endlage nicht in 20 s erreicht</translation>
+    </message>
+    <message>
+        <source>speed-control valve 8 set to %1 L/min</source>
+        <translation>Stromregelventil 8 auf %1 L/min eingestellt</translation>
+    </message>
+    <message>
+        <source>throttle valve 9 set to %1 L/min</source>
+        <translation>Drosselventil 9 auf %1 L/min eingestellt</translation>
+    </message>
+    <message>
+        <source>directional valve 7 to extend</source>
+        <translation>Wegeventil 7 auf Ausfahren</translation>
+    </message>
+    <message>
+        <source>directional valve 7 to centre</source>
+        <translation>Wegeventil 7 in Mittelstellung</translation>
+    </message>
+    <message>
+        <source>Stroke %1 (condition %2): complete, %3 samples</source>
+        <translation>Hub %1 (Bedingung %2): vollständig, %3 Messwerte</translation>
+    </message>
+    <message>
+        <source>Stroke %1 (condition %2): rejected, %3</source>
+        <translation>Hub %1 (Bedingung %2): verworfen, %3</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::ExperimentWizard</name>
+    <message>
+        <source>Experiment – %1</source>
+        <translation>Versuch – %1</translation>
+    </message>
+    <message>
+        <source>Step 1: components</source>
+        <translation>Schritt 1: Komponenten</translation>
+    </message>
+    <message>
+        <source>Components and connectors checked</source>
+        <translation>Komponenten und Anschlüsse geprüft</translation>
+    </message>
+    <message>
+        <source>Valves 8 and 9 open</source>
+        <translation>Ventile 8 und 9 offen</translation>
+    </message>
+    <message>
+        <source>Cylinder 12 retracted</source>
+        <translation>Zylinder 12 eingefahren</translation>
+    </message>
+    <message>
+        <source>Step 2: filling</source>
+        <translation>Schritt 2: Befüllen</translation>
+    </message>
+    <message>
+        <source>Both relief valves released, pump 3 started</source>
+        <translation>Beide Druckbegrenzungsventile entlastet, Pumpe 3 gestartet</translation>
+    </message>
+    <message>
+        <source>Relief valves 23 and 25 set to 12 MPa</source>
+        <translation>Druckbegrenzungsventile 23 und 25 auf 12 MPa eingestellt</translation>
+    </message>
+    <message>
+        <source>Both cylinders extended and retracted several times (filled)</source>
+        <translation>Beide Zylinder mehrmals aus- und eingefahren (befüllt)</translation>
+    </message>
+    <message>
+        <source>Step 3: sensors and DAQ</source>
+        <translation>Schritt 3: Sensoren und Messdatenerfassung</translation>
+    </message>
+    <message>
+        <source>Sensors powered, DAQ connected</source>
+        <translation>Sensoren versorgt, Messdatenerfassung verbunden</translation>
+    </message>
+    <message>
+        <source>Relief valve 23 at 12 MPa</source>
+        <translation>Druckbegrenzungsventil 23 auf 12 MPa</translation>
+    </message>
+    <message>
+        <source>Every sensor answers (see the live view)</source>
+        <translation>Jeder Sensor antwortet (siehe Live-Ansicht)</translation>
+    </message>
+    <message>
+        <source>the experiment wizard was closed</source>
+        <translation>der Versuchsassistent wurde geschlossen</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::LiveView</name>
+    <message>
+        <source>pn cap-side pressure</source>
+        <translation>pn Druck Kolbenseite</translation>
+    </message>
+    <message>
+        <source>pr rod-side pressure</source>
+        <translation>pr Druck Stangenseite</translation>
+    </message>
+    <message>
+        <source>Qs inlet flow</source>
+        <translation>Qs Zulaufvolumenstrom</translation>
+    </message>
+    <message>
+        <source>T oil temperature</source>
+        <translation>T Öltemperatur</translation>
+    </message>
+    <message>
+        <source>x displacement</source>
+        <translation>x Weg</translation>
+    </message>
+    <message>
+        <source>Readings</source>
+        <translation>Messwerte</translation>
+    </message>
+    <message>
+        <source>Cap-side pressure pn</source>
+        <translation>Druck Kolbenseite pn</translation>
+    </message>
+    <message>
+        <source>Rod-side pressure pr</source>
+        <translation>Druck Stangenseite pr</translation>
+    </message>
+    <message>
+        <source>Inlet flow Qs</source>
+        <translation>Zulaufvolumenstrom Qs</translation>
+    </message>
+    <message>
+        <source>Oil temperature T</source>
+        <translation>Öltemperatur T</translation>
+    </message>
+    <message>
+        <source>Displacement x</source>
+        <translation>Weg x</translation>
+    </message>
+    <message>
+        <source>x predicted one horizon ahead</source>
+        <translation>x einen Horizont vorausgesagt</translation>
+    </message>
+    <message>
+        <source>No model loaded</source>
+        <translation>Kein Modell geladen</translation>
+    </message>
+    <message>
+        <source>Target</source>
+        <translation>Ziel</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>No model loaded: no prediction.</source>
+        <translation>Kein Modell geladen: keine Vorhersage.</translation>
+    </message>
+    <message>
+        <source>Prediction +%1 ms: %2; inputs inside the training envelope</source>
+        <translation>Vorhersage +%1 ms: %2; Eingänge innerhalb des Trainingsbereichs</translation>
+    </message>
+    <message>
+        <source>Prediction +%1 ms: %2; outside the training envelope: %3</source>
+        <translation>Vorhersage +%1 ms: %2; außerhalb des Trainingsbereichs: %3</translation>
+    </message>
+    <message>
+        <source>CLOSE NOW</source>
+        <translation>JETZT SCHLIESSEN</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::MainWindow</name>
+    <message>
+        <source>HydroCast</source>
+        <translation>HydroCast</translation>
+    </message>
+    <message>
+        <source>Limits OK</source>
+        <translation>Grenzwerte eingehalten</translation>
+    </message>
+    <message>
+        <source>ALARM: %1</source>
+        <translation>ALARM: %1</translation>
+    </message>
+    <message>
+        <source>Warning: %1</source>
+        <translation>Warnung: %1</translation>
+    </message>
+    <message>
+        <source>&amp;Campaign</source>
+        <translation>&amp;Kampagne</translation>
+    </message>
+    <message>
+        <source>&amp;New campaign…</source>
+        <translation>&amp;Neue Kampagne…</translation>
+    </message>
+    <message>
+        <source>New campaign</source>
+        <translation>Neue Kampagne</translation>
+    </message>
+    <message>
+        <source>HydroCast campaigns (*.hcdb)</source>
+        <translation>HydroCast-Kampagnen (*.hcdb)</translation>
+    </message>
+    <message>
+        <source>&amp;Open campaign…</source>
+        <translation>Kampagne ö&amp;ffnen…</translation>
+    </message>
+    <message>
+        <source>Open campaign</source>
+        <translation>Kampagne öffnen</translation>
+    </message>
+    <message>
+        <source>Open &amp;recent</source>
+        <translation>&amp;Zuletzt geöffnet</translation>
+    </message>
+    <message>
+        <source>&amp;Export data and event log…</source>
+        <translation>Daten und Ereignisprotokoll &amp;exportieren…</translation>
+    </message>
+    <message>
+        <source>Export to folder</source>
+        <translation>In Ordner exportieren</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Beenden</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Bearbeiten</translation>
+    </message>
+    <message>
+        <source>&amp;Preferences…</source>
+        <translation>&amp;Einstellungen…</translation>
+    </message>
+    <message>
+        <source>&amp;Source</source>
+        <translation>&amp;Quelle</translation>
+    </message>
+    <message>
+        <source>Data &amp;source and settings…</source>
+        <translation>Daten&amp;quelle und Einstellungen…</translation>
+    </message>
+    <message>
+        <source>&amp;Run</source>
+        <translation>&amp;Versuch</translation>
+    </message>
+    <message>
+        <source>&amp;Experiment wizard…</source>
+        <translation>Versuchs&amp;assistent…</translation>
+    </message>
+    <message>
+        <source>&amp;Manual recording</source>
+        <translation>&amp;Manuelle Aufzeichnung</translation>
+    </message>
+    <message>
+        <source>Emergency &amp;stop</source>
+        <translation>&amp;NOT-HALT</translation>
+    </message>
+    <message>
+        <source>emergency stop key</source>
+        <translation>NOT-HALT-Taste</translation>
+    </message>
+    <message>
+        <source>Main</source>
+        <translation>Hauptleiste</translation>
+    </message>
+    <message>
+        <source>Experiment wizard</source>
+        <translation>Versuchsassistent</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP (F12)</source>
+        <translation>NOT-HALT (F12)</translation>
+    </message>
+    <message>
+        <source>emergency stop button</source>
+        <translation>NOT-HALT-Schalter</translation>
+    </message>
+    <message>
+        <source>Resume run</source>
+        <translation>Versuchslauf fortsetzen</translation>
+    </message>
+    <message>
+        <source>Strokes</source>
+        <translation>Hübe</translation>
+    </message>
+    <message>
+        <source>All kinds</source>
+        <translation>Alle Arten</translation>
+    </message>
+    <message>
+        <source>Filter messages…</source>
+        <translation>Meldungen filtern…</translation>
+    </message>
+    <message>
+        <source>Show:</source>
+        <translation>Anzeigen:</translation>
+    </message>
+    <message>
+        <source>Event log</source>
+        <translation>Ereignisprotokoll</translation>
+    </message>
+    <message>
+        <source>No source</source>
+        <translation>Keine Quelle</translation>
+    </message>
+    <message>
+        <source>No campaign</source>
+        <translation>Keine Kampagne</translation>
+    </message>
+    <message>
+        <source>HydroCast – %1</source>
+        <translation>HydroCast – %1</translation>
+    </message>
+    <message>
+        <source>No campaign open</source>
+        <translation>Keine Kampagne geöffnet</translation>
+    </message>
+    <message>
+        <source>Campaign %1: %2 strokes stored, %3 complete, matrix of %4 conditions</source>
+        <translation>Kampagne %1: %2 Hübe gespeichert, %3 vollständig, Matrix mit %4 Bedingungen</translation>
+    </message>
+    <message>
+        <source>The run of this campaign was interrupted. It resumes at condition %1 of %2.</source>
+        <translation>Der Versuchslauf dieser Kampagne wurde unterbrochen. Er wird bei Bedingung %1 von %2 fortgesetzt.</translation>
+    </message>
+    <message>
+        <source>Cannot create %1: %2</source>
+        <translation>%1 kann nicht angelegt werden: %2</translation>
+    </message>
+    <message>
+        <source>Cannot open %1: %2</source>
+        <translation>%1 kann nicht geöffnet werden: %2</translation>
+    </message>
+    <message>
+        <source>the data source was changed</source>
+        <translation>die Datenquelle wurde gewechselt</translation>
+    </message>
+    <message>
+        <source>The %1 transport is not available in this build; using the simulated rig.</source>
+        <translation>Die Übertragung %1 ist in dieser Version nicht verfügbar; der simulierte Prüfstand wird verwendet.</translation>
+    </message>
+    <message>
+        <source>link up</source>
+        <translation>Verbindung hergestellt</translation>
+    </message>
+    <message>
+        <source>link lost: %1</source>
+        <translation>Verbindung verloren: %1</translation>
+    </message>
+    <message>
+        <source>Link up – %1 frames/s, %2 gaps (%3 lost), %4 reconnects</source>
+        <translation>Verbindung steht – %1 Frames/s, %2 Lücken (%3 verloren), %4 Neuverbindungen</translation>
+    </message>
+    <message>
+        <source>LINK DOWN: %1</source>
+        <translation>VERBINDUNG UNTERBROCHEN: %1</translation>
+    </message>
+    <message>
+        <source>New campaign for the experiment</source>
+        <translation>Neue Kampagne für den Versuch</translation>
+    </message>
+    <message>
+        <source>The new language applies when HydroCast is started again.</source>
+        <translation>Die neue Sprache gilt nach dem nächsten Start von HydroCast.</translation>
+    </message>
+    <message>
+        <source>Exported %1 and its event log to %2</source>
+        <translation>%1 und das Ereignisprotokoll nach %2 exportiert</translation>
+    </message>
+    <message>
+        <source>Open or create a campaign to record.</source>
+        <translation>Zum Aufzeichnen eine Kampagne öffnen oder anlegen.</translation>
+    </message>
+    <message>
+        <source>manual recording started (stroke %1)</source>
+        <translation>manuelle Aufzeichnung gestartet (Hub %1)</translation>
+    </message>
+    <message>
+        <source>manual recording stopped: %1 samples</source>
+        <translation>manuelle Aufzeichnung beendet: %1 Messwerte</translation>
+    </message>
+    <message>
+        <source>HydroCast was closed</source>
+        <translation>HydroCast wurde geschlossen</translation>
+    </message>
+    <message>
+        <source>setpoint</source>
+        <translation>Sollwert</translation>
+    </message>
+    <message>
+        <source>command</source>
+        <translation>Befehl</translation>
+    </message>
+    <message>
+        <source>confirm</source>
+        <translation>Bestätigung</translation>
+    </message>
+    <message>
+        <source>alarm</source>
+        <translation>Alarm</translation>
+    </message>
+    <message>
+        <source>link</source>
+        <translation>Verbindung</translation>
+    </message>
+    <message>
+        <source>info</source>
+        <translation>Info</translation>
+    </message>
+    <message>
+        <source>Serial %1, %2 Bd</source>
+        <translation>Seriell %1, %2 Bd</translation>
+    </message>
+    <message>
+        <source>Rig</source>
+        <translation>Prüfstand</translation>
+    </message>
+    <message>
+        <source>Training</source>
+        <translation>Training</translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation>Ergebnisse</translation>
+    </message>
+    <message>
+        <source>Live view predicts with %1</source>
+        <translation>Live-Ansicht sagt mit %1 voraus</translation>
+    </message>
+    <message>
+        <source>Model %1 not loaded: %2</source>
+        <translation>Modell %1 nicht geladen: %2</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::MatrixPage</name>
+    <message>
+        <source>Test matrix</source>
+        <translation>Versuchsmatrix</translation>
+    </message>
+    <message>
+        <source>Steps 4–10: relief valve 25 load pressures (inner loop), inlet flows, oil temperatures (outer loop). Lists and ranges start:step:end.</source>
+        <translation>Schritte 4–10: Lastdrücke am Druckbegrenzungsventil 25 (innere Schleife), Zulaufvolumenströme, Öltemperaturen (äußere Schleife). Listen und Bereiche als Anfang:Schritt:Ende.</translation>
+    </message>
+    <message>
+        <source> L/min</source>
+        <translation> L/min</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>#</translation>
+    </message>
+    <message>
+        <source>Load (MPa)</source>
+        <translation>Last (MPa)</translation>
+    </message>
+    <message>
+        <source>Flow (L/min)</source>
+        <translation>Volumenstrom (L/min)</translation>
+    </message>
+    <message>
+        <source>Set on</source>
+        <translation>Einstellung über</translation>
+    </message>
+    <message>
+        <source>Oil (°C)</source>
+        <translation>Öl (°C)</translation>
+    </message>
+    <message>
+        <source>Reset to protocol defaults</source>
+        <translation>Auf Protokollvorgaben zurücksetzen</translation>
+    </message>
+    <message>
+        <source>Load pressures (MPa):</source>
+        <translation>Lastdrücke (MPa):</translation>
+    </message>
+    <message>
+        <source>Inlet flows (L/min):</source>
+        <translation>Zulaufvolumenströme (L/min):</translation>
+    </message>
+    <message>
+        <source>Valve 8 alone below:</source>
+        <translation>Nur Ventil 8 unterhalb von:</translation>
+    </message>
+    <message>
+        <source>Oil temperatures (°C):</source>
+        <translation>Öltemperaturen (°C):</translation>
+    </message>
+    <message>
+        <source>Load pressures: %1</source>
+        <translation>Lastdrücke: %1</translation>
+    </message>
+    <message>
+        <source>Inlet flows: %1</source>
+        <translation>Zulaufvolumenströme: %1</translation>
+    </message>
+    <message>
+        <source>Oil temperatures: %1</source>
+        <translation>Öltemperaturen: %1</translation>
+    </message>
+    <message>
+        <source>Load pressures must lie in 0–25 MPa and flows in 0–20 L/min.</source>
+        <translation>Lastdrücke müssen zwischen 0 und 25 MPa, Volumenströme zwischen 0 und 20 L/min liegen.</translation>
+    </message>
+    <message>
+        <source>%1 conditions (%2 loads × %3 flows × %4 temperatures)</source>
+        <translation>%1 Bedingungen (%2 Lasten × %3 Volumenströme × %4 Temperaturen)</translation>
+    </message>
+    <message>
+        <source>valve 8</source>
+        <translation>Ventil 8</translation>
+    </message>
+    <message>
+        <source>throttle 9</source>
+        <translation>Drossel 9</translation>
+    </message>
+    <message>
+        <source>No valid matrix</source>
+        <translation>Keine gültige Matrix</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::PlotPanel</name>
+    <message>
+        <source>Device time (s)</source>
+        <translation>Gerätezeit (s)</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::PreferencesDialog</name>
+    <message>
+        <source>Preferences</source>
+        <translation>Einstellungen</translation>
+    </message>
+    <message>
+        <source>Units</source>
+        <translation>Einheiten</translation>
+    </message>
+    <message>
+        <source>MPa (megapascal)</source>
+        <translation>MPa (Megapascal)</translation>
+    </message>
+    <message>
+        <source>bar</source>
+        <translation>bar</translation>
+    </message>
+    <message>
+        <source>L/min (litres per minute)</source>
+        <translation>L/min (Liter pro Minute)</translation>
+    </message>
+    <message>
+        <source>mm (millimetres)</source>
+        <translation>mm (Millimeter)</translation>
+    </message>
+    <message>
+        <source>&amp;Pressure:</source>
+        <translation>&amp;Druck:</translation>
+    </message>
+    <message>
+        <source>&amp;Flow:</source>
+        <translation>&amp;Volumenstrom:</translation>
+    </message>
+    <message>
+        <source>&amp;Displacement:</source>
+        <translation>&amp;Weg:</translation>
+    </message>
+    <message>
+        <source>Appearance</source>
+        <translation>Darstellung</translation>
+    </message>
+    <message>
+        <source>System language</source>
+        <translation>Systemsprache</translation>
+    </message>
+    <message>
+        <source>Light</source>
+        <translation>Hell</translation>
+    </message>
+    <message>
+        <source>Dark</source>
+        <translation>Dunkel</translation>
+    </message>
+    <message>
+        <source>&amp;Language:</source>
+        <translation>&amp;Sprache:</translation>
+    </message>
+    <message>
+        <source>&amp;Theme:</source>
+        <translation>&amp;Farbschema:</translation>
+    </message>
+    <message>
+        <source>The new language applies to every window when HydroCast is started again.</source>
+        <translation>Die neue Sprache gilt für alle Fenster nach dem nächsten Start von HydroCast.</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::ReplaySource</name>
+    <message>
+        <source>Replay of %1</source>
+        <translation>Wiedergabe von %1</translation>
+    </message>
+    <message>
+        <source>cannot replay %1: %2</source>
+        <translation>%1 kann nicht wiedergegeben werden: %2</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::ResultsView</name>
+    <message>
+        <source>%1 rows to %2</source>
+        <translation>%1 Zeilen nach %2</translation>
+    </message>
+    <message>
+        <source>%1 (%2 pages, %3 kB)</source>
+        <translation>%1 (%2 Seiten, %3 kB)</translation>
+    </message>
+    <message>
+        <source>model file (.json)</source>
+        <translation>Modelldatei (.json)</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Durchsuchen…</translation>
+    </message>
+    <message>
+        <source>Model file</source>
+        <translation>Modelldatei</translation>
+    </message>
+    <message>
+        <source>HydroCast model (*.json)</source>
+        <translation>HydroCast-Modell (*.json)</translation>
+    </message>
+    <message>
+        <source>Evaluate</source>
+        <translation>Auswerten</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Export weights</source>
+        <translation>Gewichte exportieren</translation>
+    </message>
+    <message>
+        <source>JSON (model file)</source>
+        <translation>JSON (Modelldatei)</translation>
+    </message>
+    <message>
+        <source>CSV (weights, scalers)</source>
+        <translation>CSV (Gewichte, Skalierungen)</translation>
+    </message>
+    <message>
+        <source>C99 header and source</source>
+        <translation>C99-Header und -Quelltext</translation>
+    </message>
+    <message>
+        <source>Folder for the exported weights</source>
+        <translation>Ordner für die exportierten Gewichte</translation>
+    </message>
+    <message>
+        <source>weights</source>
+        <translation>Gewichte</translation>
+    </message>
+    <message>
+        <source>%1 files in %2</source>
+        <translation>%1 Dateien in %2</translation>
+    </message>
+    <message>
+        <source>Export data (CSV)…</source>
+        <translation>Daten exportieren (CSV)…</translation>
+    </message>
+    <message>
+        <source>Campaign data</source>
+        <translation>Kampagnendaten</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>data</source>
+        <translation>Daten</translation>
+    </message>
+    <message>
+        <source>Export report…</source>
+        <translation>Bericht exportieren…</translation>
+    </message>
+    <message>
+        <source>Report</source>
+        <translation>Bericht</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf);;HTML (*.html)</source>
+        <translation>PDF (*.pdf);;HTML (*.html)</translation>
+    </message>
+    <message>
+        <source>report</source>
+        <translation>Bericht</translation>
+    </message>
+    <message>
+        <source>Model:</source>
+        <translation>Modell:</translation>
+    </message>
+    <message>
+        <source>Choose a model and press Evaluate.</source>
+        <translation>Ein Modell wählen und „Auswerten“ drücken.</translation>
+    </message>
+    <message>
+        <source>Open a campaign and choose a model file first.</source>
+        <translation>Zuerst eine Kampagne öffnen und eine Modelldatei wählen.</translation>
+    </message>
+    <message>
+        <source>Evaluation failed: %1</source>
+        <translation>Auswertung fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Evaluating %1 on the test strokes of %2…</source>
+        <translation>%1 wird an den Testhüben von %2 ausgewertet…</translation>
+    </message>
+    <message>
+        <source>%1 – %2 sections, %3 tables, %4 charts (generated %5)</source>
+        <translation>%1 – %2 Abschnitte, %3 Tabellen, %4 Diagramme (erstellt %5)</translation>
+    </message>
+    <message>
+        <source>Exported %1: %2</source>
+        <translation>%1 exportiert: %2</translation>
+    </message>
+    <message>
+        <source>Export of %1 failed: %2</source>
+        <translation>Export von %1 fehlgeschlagen: %2</translation>
+    </message>
+    <message>
+        <source>Exporting %1…</source>
+        <translation>%1 wird exportiert…</translation>
+    </message>
+    <message>
+        <source>Wait for the running job to finish.</source>
+        <translation>Warten, bis der laufende Auftrag fertig ist.</translation>
+    </message>
+    <message>
+        <source>positioning results (hydrocast-cli position --json), optional</source>
+        <translation>Positionierergebnisse (hydrocast-cli position --json), optional</translation>
+    </message>
+    <message>
+        <source>With a positioning file the stop errors of the valve-closing strategies are shown per condition.</source>
+        <translation>Mit einer Positionierdatei werden die Haltefehler der Ventilschließstrategien je Bedingung angezeigt.</translation>
+    </message>
+    <message>
+        <source>Positioning:</source>
+        <translation>Positionierung:</translation>
+    </message>
+    <message>
+        <source>Positioning results</source>
+        <translation>Positionierergebnisse</translation>
+    </message>
+    <message>
+        <source>JSON (*.json)</source>
+        <translation>JSON (*.json)</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::RunPage</name>
+    <message>
+        <source>Run</source>
+        <translation>Versuchslauf</translation>
+    </message>
+    <message>
+        <source>Each condition: set, wait, extend and record, validate, retract, next.</source>
+        <translation>Je Bedingung: einstellen, warten, ausfahren und aufzeichnen, prüfen, einfahren, weiter.</translation>
+    </message>
+    <message>
+        <source>%v of %m strokes</source>
+        <translation>%v von %m Hüben</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Anhalten</translation>
+    </message>
+    <message>
+        <source>Redo stroke</source>
+        <translation>Hub wiederholen</translation>
+    </message>
+    <message>
+        <source>Skip condition</source>
+        <translation>Bedingung überspringen</translation>
+    </message>
+    <message>
+        <source>Done – confirm</source>
+        <translation>Erledigt – bestätigen</translation>
+    </message>
+    <message>
+        <source>paused by the operator</source>
+        <translation>vom Bediener angehalten</translation>
+    </message>
+    <message>
+        <source>Condition %1 of %2: load %3 MPa, flow %4 L/min (%5), oil %6 °C</source>
+        <translation>Bedingung %1 von %2: Last %3 MPa, Volumenstrom %4 L/min (%5), Öl %6 °C</translation>
+    </message>
+    <message>
+        <source>valve 8</source>
+        <translation>Ventil 8</translation>
+    </message>
+    <message>
+        <source>throttle 9</source>
+        <translation>Drossel 9</translation>
+    </message>
+    <message>
+        <source>✔ in tolerance</source>
+        <translation>✔ in der Toleranz</translation>
+    </message>
+    <message>
+        <source>✘ out of tolerance</source>
+        <translation>✘ außerhalb der Toleranz</translation>
+    </message>
+    <message>
+        <source>Paused: %1</source>
+        <translation>Angehalten: %1</translation>
+    </message>
+    <message>
+        <source>All conditions done.</source>
+        <translation>Alle Bedingungen erledigt.</translation>
+    </message>
+    <message>
+        <source>Estimated time to the end: %1</source>
+        <translation>Geschätzte Restdauer: %1</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>Fortsetzen</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::SafetyMonitor</name>
+    <message>
+        <source>pressure %1 MPa above the limit of %2 MPa</source>
+        <translation>Druck %1 MPa über dem Grenzwert von %2 MPa</translation>
+    </message>
+    <message>
+        <source>oil temperature %1 °C above the limit of %2 °C</source>
+        <translation>Öltemperatur %1 °C über dem Grenzwert von %2 °C</translation>
+    </message>
+    <message>
+        <source>pressure %1 MPa near the limit of %2 MPa</source>
+        <translation>Druck %1 MPa nahe am Grenzwert von %2 MPa</translation>
+    </message>
+    <message>
+        <source>oil temperature %1 °C near the limit of %2 °C</source>
+        <translation>Öltemperatur %1 °C nahe am Grenzwert von %2 °C</translation>
+    </message>
+    <message>
+        <source>warning: %1</source>
+        <translation>Warnung: %1</translation>
+    </message>
+    <message>
+        <source>alarm: %1</source>
+        <translation>Alarm: %1</translation>
+    </message>
+    <message>
+        <source>emergency stop: valves 7 and 17 centred, heater off (%1)</source>
+        <translation>NOT-HALT: Ventile 7 und 17 in Mittelstellung, Heizung aus (%1)</translation>
+    </message>
+    <message>
+        <source>emergency stop: centre valves 7 and 17 and switch the heater off now (%1)</source>
+        <translation>NOT-HALT: Ventile 7 und 17 jetzt in Mittelstellung bringen und die Heizung ausschalten (%1)</translation>
+    </message>
+    <message>
+        <source>emergency stop acknowledged</source>
+        <translation>NOT-HALT quittiert</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::SimRigSource</name>
+    <message>
+        <source>Simulated rig (%1, %2 Hz, %3x)</source>
+        <translation>Simulierter Prüfstand (%1, %2 Hz, %3×)</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::SourceDialog</name>
+    <message>
+        <source>Data source</source>
+        <translation>Datenquelle</translation>
+    </message>
+    <message>
+        <source>Built-in simulated rig</source>
+        <translation>Eingebauter simulierter Prüfstand</translation>
+    </message>
+    <message>
+        <source>Serial port (DAQ line protocol)</source>
+        <translation>Serielle Schnittstelle (DAQ-Zeilenprotokoll)</translation>
+    </message>
+    <message>
+        <source>Modbus RTU</source>
+        <translation>Modbus RTU</translation>
+    </message>
+    <message>
+        <source>File replay</source>
+        <translation>Dateiwiedergabe</translation>
+    </message>
+    <message>
+        <source> × real time</source>
+        <translation> × Echtzeit</translation>
+    </message>
+    <message>
+        <source>Speed:</source>
+        <translation>Geschwindigkeit:</translation>
+    </message>
+    <message>
+        <source>Port:</source>
+        <translation>Schnittstelle:</translation>
+    </message>
+    <message>
+        <source>Baud rate:</source>
+        <translation>Baudrate:</translation>
+    </message>
+    <message>
+        <source>Unit address:</source>
+        <translation>Geräteadresse:</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Durchsuchen…</translation>
+    </message>
+    <message>
+        <source>Campaign file to replay</source>
+        <translation>Wiederzugebende Kampagnendatei</translation>
+    </message>
+    <message>
+        <source>HydroCast campaigns (*.hcdb)</source>
+        <translation>HydroCast-Kampagnen (*.hcdb)</translation>
+    </message>
+    <message>
+        <source>Campaign file:</source>
+        <translation>Kampagnendatei:</translation>
+    </message>
+    <message>
+        <source>Source:</source>
+        <translation>Quelle:</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::StrokeListModel</name>
+    <message>
+        <source>Stroke</source>
+        <translation>Hub</translation>
+    </message>
+    <message>
+        <source>Condition</source>
+        <translation>Bedingung</translation>
+    </message>
+    <message>
+        <source>Load (MPa)</source>
+        <translation>Last (MPa)</translation>
+    </message>
+    <message>
+        <source>Flow (L/min)</source>
+        <translation>Volumenstrom (L/min)</translation>
+    </message>
+    <message>
+        <source>Oil (°C)</source>
+        <translation>Öl (°C)</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Zustand</translation>
+    </message>
+    <message>
+        <source>Reason</source>
+        <translation>Grund</translation>
+    </message>
+    <message>
+        <source>manual</source>
+        <translation>manuell</translation>
+    </message>
+    <message>
+        <source> (valve 8)</source>
+        <translation> (Ventil 8)</translation>
+    </message>
+    <message>
+        <source>complete</source>
+        <translation>vollständig</translation>
+    </message>
+    <message>
+        <source>rejected</source>
+        <translation>verworfen</translation>
+    </message>
+    <message>
+        <source>aborted</source>
+        <translation>abgebrochen</translation>
+    </message>
+    <message>
+        <source>recording</source>
+        <translation>Aufzeichnung läuft</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::TrainingRun</name>
+    <message>
+        <source>a training is running already</source>
+        <translation>es läuft bereits ein Training</translation>
+    </message>
+    <message>
+        <source>no campaign to train on: open or record one first</source>
+        <translation>keine Kampagne zum Trainieren: zuerst eine öffnen oder aufzeichnen</translation>
+    </message>
+    <message>
+        <source>no model file given</source>
+        <translation>keine Modelldatei angegeben</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::TrainingView</name>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>%1 min %2 s</source>
+        <translation>%1 min %2 s</translation>
+    </message>
+    <message>
+        <source>Data</source>
+        <translation>Daten</translation>
+    </message>
+    <message>
+        <source>no campaign open</source>
+        <translation>keine Kampagne geöffnet</translation>
+    </message>
+    <message>
+        <source>Campaign:</source>
+        <translation>Kampagne:</translation>
+    </message>
+    <message>
+        <source>model file (.json)</source>
+        <translation>Modelldatei (.json)</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Durchsuchen…</translation>
+    </message>
+    <message>
+        <source>Model file</source>
+        <translation>Modelldatei</translation>
+    </message>
+    <message>
+        <source>HydroCast model (*.json)</source>
+        <translation>HydroCast-Modell (*.json)</translation>
+    </message>
+    <message>
+        <source>Model file:</source>
+        <translation>Modelldatei:</translation>
+    </message>
+    <message>
+        <source>Split:</source>
+        <translation>Aufteilung:</translation>
+    </message>
+    <message>
+        <source>by stroke, 6 : 2 : 2 (training : validation : test)</source>
+        <translation>nach Hüben, 6 : 2 : 2 (Training : Validierung : Test)</translation>
+    </message>
+    <message>
+        <source>Seed:</source>
+        <translation>Startwert:</translation>
+    </message>
+    <message>
+        <source> ms</source>
+        <translation> ms</translation>
+    </message>
+    <message>
+        <source>Horizon:</source>
+        <translation>Vorhersagehorizont:</translation>
+    </message>
+    <message>
+        <source>Node search</source>
+        <translation>Neuronensuche</translation>
+    </message>
+    <message>
+        <source>Quick: 3 node counts, 3 folds</source>
+        <translation>Schnell: 3 Neuronenzahlen, 3 Folds</translation>
+    </message>
+    <message>
+        <source>Full: every node count</source>
+        <translation>Vollständig: jede Neuronenzahl</translation>
+    </message>
+    <message>
+        <source>Search:</source>
+        <translation>Suche:</translation>
+    </message>
+    <message>
+        <source>Folds (full search):</source>
+        <translation>Folds (vollständige Suche):</translation>
+    </message>
+    <message>
+        <source>Stage 1 (flow) nodes:</source>
+        <translation>Neuronen Stufe 1 (Volumenstrom):</translation>
+    </message>
+    <message>
+        <source>Stage 2 (next state) nodes, each layer:</source>
+        <translation>Neuronen Stufe 2 (nächster Zustand), je Schicht:</translation>
+    </message>
+    <message>
+        <source>Stage 3 (displacement) nodes:</source>
+        <translation>Neuronen Stufe 3 (Weg):</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>bis</translation>
+    </message>
+    <message>
+        <source>Paper&apos;s rule</source>
+        <translation>Regel des Artikels</translation>
+    </message>
+    <message>
+        <source>Fewest nodes within 5 %</source>
+        <translation>Wenigste Neuronen innerhalb 5 %</translation>
+    </message>
+    <message>
+        <source>Smallest CV error; for stage 2 the fewest nodes with every output within 10 % of its best</source>
+        <translation>Kleinster CV-Fehler; für Stufe 2 die wenigsten Neuronen, bei denen jeder Ausgang innerhalb 10 % seines Bestwerts liegt</translation>
+    </message>
+    <message>
+        <source>The fewest hidden nodes whose CV RMSE is within 5 % of the best</source>
+        <translation>Die wenigsten verdeckten Neuronen, deren CV-RMSE innerhalb 5 % des besten liegt</translation>
+    </message>
+    <message>
+        <source>Pick rule:</source>
+        <translation>Auswahlregel:</translation>
+    </message>
+    <message>
+        <source>Levenberg–Marquardt</source>
+        <translation>Levenberg-Marquardt</translation>
+    </message>
+    <message>
+        <source>Paper preset (batch BP, ω(t))</source>
+        <translation>Vorgabe des Artikels (Batch-BP, ω(t))</translation>
+    </message>
+    <message>
+        <source>MATLAB trainlm semantics, early stopping on the validation strokes</source>
+        <translation>Verhalten wie MATLAB trainlm, frühes Stoppen an den Validierungshüben</translation>
+    </message>
+    <message>
+        <source>Batch backpropagation, learning rate 0.03, at most 2000 iterations, the adaptive decreasing weight ω(t)</source>
+        <translation>Batch-Backpropagation, Lernrate 0,03, höchstens 2000 Iterationen, adaptiv abnehmendes Gewicht ω(t)</translation>
+    </message>
+    <message>
+        <source>Trainer:</source>
+        <translation>Trainingsverfahren:</translation>
+    </message>
+    <message>
+        <source>Train</source>
+        <translation>Trainieren</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Ready.</source>
+        <translation>Bereit.</translation>
+    </message>
+    <message>
+        <source>Cancelling…</source>
+        <translation>Wird abgebrochen…</translation>
+    </message>
+    <message>
+        <source>%1 – %2 % – about %3 left</source>
+        <translation>%1 – %2 % – noch etwa %3</translation>
+    </message>
+    <message>
+        <source>paper&apos;s rule</source>
+        <translation>Regel des Artikels</translation>
+    </message>
+    <message>
+        <source>fewest nodes</source>
+        <translation>wenigste Neuronen</translation>
+    </message>
+    <message>
+        <source>the paper reports</source>
+        <translation>laut Artikel</translation>
+    </message>
+    <message>
+        <source>Stage %1</source>
+        <translation>Stufe %1</translation>
+    </message>
+    <message>
+        <source>Model written to %1 in %2.</source>
+        <translation>Modell in %2 nach %1 geschrieben.</translation>
+    </message>
+    <message>
+        <source>Training failed: %1</source>
+        <translation>Training fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Training cancelled; no model was written.</source>
+        <translation>Training abgebrochen; es wurde kein Modell geschrieben.</translation>
+    </message>
+    <message>
+        <source>Loading the campaign…</source>
+        <translation>Kampagne wird geladen…</translation>
+    </message>
+    <message>
+        <source>CV error over hidden nodes (paper Figs. 8, 9, 13)</source>
+        <translation>CV-Fehler über verdeckte Neuronen (Artikel, Abb. 8, 9, 13)</translation>
+    </message>
+    <message>
+        <source>stage 1 (flow)</source>
+        <translation>Stufe 1 (Volumenstrom)</translation>
+    </message>
+    <message>
+        <source>stage 3 (displacement)</source>
+        <translation>Stufe 3 (Weg)</translation>
+    </message>
+    <message>
+        <source>single BP, one layer</source>
+        <translation>einfaches BP-Netz, eine Schicht</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::Units</name>
+    <message>
+        <source>missing</source>
+        <translation>fehlt</translation>
+    </message>
+    <message>
+        <source>Pressure (%1)</source>
+        <translation>Druck (%1)</translation>
+    </message>
+    <message>
+        <source>Flow (%1)</source>
+        <translation>Volumenstrom (%1)</translation>
+    </message>
+    <message>
+        <source>Temperature (%1)</source>
+        <translation>Temperatur (%1)</translation>
+    </message>
+    <message>
+        <source>Displacement (%1)</source>
+        <translation>Weg (%1)</translation>
+    </message>
+</context>
+</TS>

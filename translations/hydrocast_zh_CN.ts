@@ -1,0 +1,1459 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="zh_CN">
+<context>
+    <name>CvCurves</name>
+    <message>
+        <source>hidden nodes</source>
+        <translation>隐含层节点数</translation>
+    </message>
+    <message>
+        <source>normalised CV MSE</source>
+        <translation>归一化交叉验证 MSE</translation>
+    </message>
+    <message>
+        <source>Stage 2: normalised CV MSE over node pairs (log10)</source>
+        <translation>第 2 级：各节点数组合的归一化交叉验证 MSE（log10）</translation>
+    </message>
+    <message>
+        <source>nodes, second hidden layer</source>
+        <translation>节点数，第二隐含层</translation>
+    </message>
+    <message>
+        <source>nodes, first hidden layer</source>
+        <translation>节点数，第一隐含层</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <source>%1: %2 %3 (target at most %4 %3)</source>
+        <translation>%1：%2 %3（目标不超过 %4 %3）</translation>
+    </message>
+    <message>
+        <source>%1: %2 %3 (set %4 ± %5 %3)</source>
+        <translation>%1：%2 %3（设定值 %4 ± %5 %3）</translation>
+    </message>
+    <message>
+        <source>No frames from the DAQ: the link is down (cable pulled?)</source>
+        <translation>未收到数据采集器的数据帧：连接中断（电缆是否已拔出？）</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>未知</translation>
+    </message>
+    <message>
+        <source>%1 h %2 min</source>
+        <translation>%1 小时 %2 分钟</translation>
+    </message>
+    <message>
+        <source>%1 min %2 s</source>
+        <translation>%1 分 %2 秒</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 秒</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::ChecklistPage</name>
+    <message>
+        <source>Tick every item when it is done on the rig.</source>
+        <translation>在试验台上完成每一项后将其勾选。</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::EventLogModel</name>
+    <message>
+        <source>Device time (s)</source>
+        <translation>设备时间 (s)</translation>
+    </message>
+    <message>
+        <source>Time (UTC)</source>
+        <translation>时间 (UTC)</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>类型</translation>
+    </message>
+    <message>
+        <source>Message</source>
+        <translation>消息</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::ExperimentRun</name>
+    <message>
+        <source>run resumed at condition %1 of %2</source>
+        <translation>运行从第 %1 个工况（共 %2 个）继续</translation>
+    </message>
+    <message>
+        <source>run started: %1 conditions</source>
+        <translation>运行开始：共 %1 个工况</translation>
+    </message>
+    <message>
+        <source>operator confirmed: %1</source>
+        <translation>操作员已确认：%1</translation>
+    </message>
+    <message>
+        <source>Ready to run the test matrix.</source>
+        <translation>准备运行试验矩阵。</translation>
+    </message>
+    <message>
+        <source>The test matrix is done.</source>
+        <translation>试验矩阵已完成。</translation>
+    </message>
+    <message>
+        <source>Paused: %1</source>
+        <translation>已暂停：%1</translation>
+    </message>
+    <message>
+        <source>Set relief valve 25 to %1 MPa, extend load cylinder 16 against rod 12 (valve 17) and retract cylinder 12 (valve 7).</source>
+        <translation>将溢流阀 25 调至 %1 MPa，使加载缸 16 顶住缸 12 的活塞杆伸出（阀 17），并使缸 12 缩回（阀 7）。</translation>
+    </message>
+    <message>
+        <source>Centre valves 7 and 17; close throttle valve 9 and set speed-control valve 8 to %1 L/min.</source>
+        <translation>阀 7 和阀 17 回中位；关闭节流阀 9，将调速阀 8 调至 %1 L/min。</translation>
+    </message>
+    <message>
+        <source>Centre valves 7 and 17; set throttle valve 9 to %1 L/min (valve 8 open).</source>
+        <translation>阀 7 和阀 17 回中位；将节流阀 9 调至 %1 L/min（阀 8 全开）。</translation>
+    </message>
+    <message>
+        <source>Hold the oil at %1 °C (heater) and wait until the temperature is in tolerance.</source>
+        <translation>将油温保持在 %1 °C（加热器），等待温度进入允差范围。</translation>
+    </message>
+    <message>
+        <source>Extend cylinder 12 through directional valve 7; the stroke is being recorded.</source>
+        <translation>通过换向阀 7 使缸 12 伸出；正在记录该行程。</translation>
+    </message>
+    <message>
+        <source>condition %1: relief valve 25 set to %2 MPa, heater to %3 °C</source>
+        <translation>工况 %1：溢流阀 25 设为 %2 MPa，加热器设为 %3 °C</translation>
+    </message>
+    <message>
+        <source>valve 17 extend load cylinder, valve 7 retract cylinder 12</source>
+        <translation>阀 17 使加载缸伸出，阀 7 使缸 12 缩回</translation>
+    </message>
+    <message>
+        <source>run finished: %1 strokes</source>
+        <translation>运行结束：共 %1 个行程</translation>
+    </message>
+    <message>
+        <source>aborted: %1</source>
+        <translation>已中止：%1</translation>
+    </message>
+    <message>
+        <source>run paused: %1</source>
+        <translation>运行已暂停：%1</translation>
+    </message>
+    <message>
+        <source>run resumed</source>
+        <translation>运行已继续</translation>
+    </message>
+    <message>
+        <source>superseded</source>
+        <translation>已被取代</translation>
+    </message>
+    <message>
+        <source>stroke %1 (condition %2) to be redone</source>
+        <translation>行程 %1（工况 %2）待重做</translation>
+    </message>
+    <message>
+        <source>aborted: redone at the operator&apos;s request</source>
+        <translation>已中止：应操作员要求重做</translation>
+    </message>
+    <message>
+        <source>condition restarted at the operator&apos;s request</source>
+        <translation>应操作员要求重新开始该工况</translation>
+    </message>
+    <message>
+        <source>aborted: skipped at the operator&apos;s request</source>
+        <translation>已中止：应操作员要求跳过</translation>
+    </message>
+    <message>
+        <source>condition %1 skipped</source>
+        <translation>工况 %1 已跳过</translation>
+    </message>
+    <message>
+        <source>link lost: %1</source>
+        <translation>连接丢失：%1</translation>
+    </message>
+    <message>
+        <source>the link to the DAQ was lost (%1)</source>
+        <translation>与数据采集器的连接丢失（%1）</translation>
+    </message>
+    <message>
+        <source>link restored</source>
+        <translation>连接已恢复</translation>
+    </message>
+    <message>
+        <source>emergency stop (%1)</source>
+        <translation>急停（%1）</translation>
+    </message>
+    <message>
+        <source>Displacement x</source>
+        <translation>位移 x</translation>
+    </message>
+    <message>
+        <source>mm</source>
+        <translation>mm</translation>
+    </message>
+    <message>
+        <source>Oil temperature T</source>
+        <translation>油温 T</translation>
+    </message>
+    <message>
+        <source>°C</source>
+        <translation>°C</translation>
+    </message>
+    <message>
+        <source>Inlet flow Qs</source>
+        <translation>进口流量 Qs</translation>
+    </message>
+    <message>
+        <source>L/min</source>
+        <translation>L/min</translation>
+    </message>
+    <message>
+        <source>cylinder 12 did not reach the retracted end in 20 s</source>
+        <translation>缸 12 未在 20 s 内到达缩回终点</translation>
+    </message>
+    <message>
+        <source>speed-control valve 8 set to %1 L/min</source>
+        <translation>调速阀 8 设为 %1 L/min</translation>
+    </message>
+    <message>
+        <source>throttle valve 9 set to %1 L/min</source>
+        <translation>节流阀 9 设为 %1 L/min</translation>
+    </message>
+    <message>
+        <source>directional valve 7 to extend</source>
+        <translation>换向阀 7 切换到伸出</translation>
+    </message>
+    <message>
+        <source>directional valve 7 to centre</source>
+        <translation>换向阀 7 回中位</translation>
+    </message>
+    <message>
+        <source>Stroke %1 (condition %2): complete, %3 samples</source>
+        <translation>行程 %1（工况 %2）：完整，%3 个采样点</translation>
+    </message>
+    <message>
+        <source>Stroke %1 (condition %2): rejected, %3</source>
+        <translation>行程 %1（工况 %2）：已剔除，%3</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::ExperimentWizard</name>
+    <message>
+        <source>Experiment – %1</source>
+        <translation>试验 – %1</translation>
+    </message>
+    <message>
+        <source>Step 1: components</source>
+        <translation>步骤 1：元件</translation>
+    </message>
+    <message>
+        <source>Components and connectors checked</source>
+        <translation>元件和接头已检查</translation>
+    </message>
+    <message>
+        <source>Valves 8 and 9 open</source>
+        <translation>阀 8 和阀 9 已打开</translation>
+    </message>
+    <message>
+        <source>Cylinder 12 retracted</source>
+        <translation>缸 12 已缩回</translation>
+    </message>
+    <message>
+        <source>Step 2: filling</source>
+        <translation>步骤 2：充油</translation>
+    </message>
+    <message>
+        <source>Both relief valves released, pump 3 started</source>
+        <translation>两个溢流阀均已卸荷，泵 3 已启动</translation>
+    </message>
+    <message>
+        <source>Relief valves 23 and 25 set to 12 MPa</source>
+        <translation>溢流阀 23 和 25 已调至 12 MPa</translation>
+    </message>
+    <message>
+        <source>Both cylinders extended and retracted several times (filled)</source>
+        <translation>两缸已多次伸缩（已充满油）</translation>
+    </message>
+    <message>
+        <source>Step 3: sensors and DAQ</source>
+        <translation>步骤 3：传感器和数据采集</translation>
+    </message>
+    <message>
+        <source>Sensors powered, DAQ connected</source>
+        <translation>传感器已上电，数据采集器已连接</translation>
+    </message>
+    <message>
+        <source>Relief valve 23 at 12 MPa</source>
+        <translation>溢流阀 23 处于 12 MPa</translation>
+    </message>
+    <message>
+        <source>Every sensor answers (see the live view)</source>
+        <translation>每个传感器均有响应（见实时视图）</translation>
+    </message>
+    <message>
+        <source>the experiment wizard was closed</source>
+        <translation>试验向导已关闭</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::LiveView</name>
+    <message>
+        <source>pn cap-side pressure</source>
+        <translation>pn 无杆腔压力</translation>
+    </message>
+    <message>
+        <source>pr rod-side pressure</source>
+        <translation>pr 有杆腔压力</translation>
+    </message>
+    <message>
+        <source>Qs inlet flow</source>
+        <translation>Qs 进口流量</translation>
+    </message>
+    <message>
+        <source>T oil temperature</source>
+        <translation>T 油温</translation>
+    </message>
+    <message>
+        <source>x displacement</source>
+        <translation>x 位移</translation>
+    </message>
+    <message>
+        <source>Readings</source>
+        <translation>读数</translation>
+    </message>
+    <message>
+        <source>Cap-side pressure pn</source>
+        <translation>无杆腔压力 pn</translation>
+    </message>
+    <message>
+        <source>Rod-side pressure pr</source>
+        <translation>有杆腔压力 pr</translation>
+    </message>
+    <message>
+        <source>Inlet flow Qs</source>
+        <translation>进口流量 Qs</translation>
+    </message>
+    <message>
+        <source>Oil temperature T</source>
+        <translation>油温 T</translation>
+    </message>
+    <message>
+        <source>Displacement x</source>
+        <translation>位移 x</translation>
+    </message>
+    <message>
+        <source>x predicted one horizon ahead</source>
+        <translation>x 提前一个时域的预测值</translation>
+    </message>
+    <message>
+        <source>No model loaded</source>
+        <translation>未加载模型</translation>
+    </message>
+    <message>
+        <source>Target</source>
+        <translation>目标</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>No model loaded: no prediction.</source>
+        <translation>未加载模型：无预测。</translation>
+    </message>
+    <message>
+        <source>Prediction +%1 ms: %2; inputs inside the training envelope</source>
+        <translation>预测 +%1 ms：%2；输入在训练范围内</translation>
+    </message>
+    <message>
+        <source>Prediction +%1 ms: %2; outside the training envelope: %3</source>
+        <translation>预测 +%1 ms：%2；超出训练范围：%3</translation>
+    </message>
+    <message>
+        <source>CLOSE NOW</source>
+        <translation>立即关阀</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::MainWindow</name>
+    <message>
+        <source>HydroCast</source>
+        <translation>HydroCast</translation>
+    </message>
+    <message>
+        <source>Limits OK</source>
+        <translation>限值正常</translation>
+    </message>
+    <message>
+        <source>ALARM: %1</source>
+        <translation>报警：%1</translation>
+    </message>
+    <message>
+        <source>Warning: %1</source>
+        <translation>警告：%1</translation>
+    </message>
+    <message>
+        <source>&amp;Campaign</source>
+        <translation>试验批次(&amp;C)</translation>
+    </message>
+    <message>
+        <source>&amp;New campaign…</source>
+        <translation>新建试验批次(&amp;N)…</translation>
+    </message>
+    <message>
+        <source>New campaign</source>
+        <translation>新建试验批次</translation>
+    </message>
+    <message>
+        <source>HydroCast campaigns (*.hcdb)</source>
+        <translation>HydroCast 试验批次 (*.hcdb)</translation>
+    </message>
+    <message>
+        <source>&amp;Open campaign…</source>
+        <translation>打开试验批次(&amp;O)…</translation>
+    </message>
+    <message>
+        <source>Open campaign</source>
+        <translation>打开试验批次</translation>
+    </message>
+    <message>
+        <source>Open &amp;recent</source>
+        <translation>最近打开(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Export data and event log…</source>
+        <translation>导出数据和事件日志(&amp;E)…</translation>
+    </message>
+    <message>
+        <source>Export to folder</source>
+        <translation>导出到文件夹</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>退出(&amp;Q)</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>编辑(&amp;E)</translation>
+    </message>
+    <message>
+        <source>&amp;Preferences…</source>
+        <translation>首选项(&amp;P)…</translation>
+    </message>
+    <message>
+        <source>&amp;Source</source>
+        <translation>数据源(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Data &amp;source and settings…</source>
+        <translation>数据源及设置(&amp;S)…</translation>
+    </message>
+    <message>
+        <source>&amp;Run</source>
+        <translation>运行(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Experiment wizard…</source>
+        <translation>试验向导(&amp;E)…</translation>
+    </message>
+    <message>
+        <source>&amp;Manual recording</source>
+        <translation>手动记录(&amp;M)</translation>
+    </message>
+    <message>
+        <source>Emergency &amp;stop</source>
+        <translation>急停(&amp;S)</translation>
+    </message>
+    <message>
+        <source>emergency stop key</source>
+        <translation>急停键</translation>
+    </message>
+    <message>
+        <source>Main</source>
+        <translation>主工具栏</translation>
+    </message>
+    <message>
+        <source>Experiment wizard</source>
+        <translation>试验向导</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP (F12)</source>
+        <translation>急停 (F12)</translation>
+    </message>
+    <message>
+        <source>emergency stop button</source>
+        <translation>急停按钮</translation>
+    </message>
+    <message>
+        <source>Resume run</source>
+        <translation>继续运行</translation>
+    </message>
+    <message>
+        <source>Strokes</source>
+        <translation>行程</translation>
+    </message>
+    <message>
+        <source>All kinds</source>
+        <translation>全部类型</translation>
+    </message>
+    <message>
+        <source>Filter messages…</source>
+        <translation>筛选消息…</translation>
+    </message>
+    <message>
+        <source>Show:</source>
+        <translation>显示：</translation>
+    </message>
+    <message>
+        <source>Event log</source>
+        <translation>事件日志</translation>
+    </message>
+    <message>
+        <source>No source</source>
+        <translation>无数据源</translation>
+    </message>
+    <message>
+        <source>No campaign</source>
+        <translation>无试验批次</translation>
+    </message>
+    <message>
+        <source>HydroCast – %1</source>
+        <translation>HydroCast – %1</translation>
+    </message>
+    <message>
+        <source>No campaign open</source>
+        <translation>未打开试验批次</translation>
+    </message>
+    <message>
+        <source>Campaign %1: %2 strokes stored, %3 complete, matrix of %4 conditions</source>
+        <translation>试验批次 %1：已存储 %2 个行程，其中 %3 个完整，试验矩阵共 %4 个工况</translation>
+    </message>
+    <message>
+        <source>The run of this campaign was interrupted. It resumes at condition %1 of %2.</source>
+        <translation>该试验批次的运行已中断，将从第 %1 个工况（共 %2 个）继续。</translation>
+    </message>
+    <message>
+        <source>Cannot create %1: %2</source>
+        <translation>无法创建 %1：%2</translation>
+    </message>
+    <message>
+        <source>Cannot open %1: %2</source>
+        <translation>无法打开 %1：%2</translation>
+    </message>
+    <message>
+        <source>the data source was changed</source>
+        <translation>数据源已更改</translation>
+    </message>
+    <message>
+        <source>The %1 transport is not available in this build; using the simulated rig.</source>
+        <translation>此版本不支持 %1 传输方式，改用仿真试验台。</translation>
+    </message>
+    <message>
+        <source>link up</source>
+        <translation>连接已建立</translation>
+    </message>
+    <message>
+        <source>link lost: %1</source>
+        <translation>连接丢失：%1</translation>
+    </message>
+    <message>
+        <source>Link up – %1 frames/s, %2 gaps (%3 lost), %4 reconnects</source>
+        <translation>已连接 – %1 帧/s，%2 处间断（丢失 %3 帧），重连 %4 次</translation>
+    </message>
+    <message>
+        <source>LINK DOWN: %1</source>
+        <translation>连接中断：%1</translation>
+    </message>
+    <message>
+        <source>New campaign for the experiment</source>
+        <translation>为试验新建试验批次</translation>
+    </message>
+    <message>
+        <source>The new language applies when HydroCast is started again.</source>
+        <translation>新语言将在下次启动 HydroCast 时生效。</translation>
+    </message>
+    <message>
+        <source>Exported %1 and its event log to %2</source>
+        <translation>已将 %1 及其事件日志导出到 %2</translation>
+    </message>
+    <message>
+        <source>Open or create a campaign to record.</source>
+        <translation>请先打开或新建试验批次再记录。</translation>
+    </message>
+    <message>
+        <source>manual recording started (stroke %1)</source>
+        <translation>手动记录已开始（行程 %1）</translation>
+    </message>
+    <message>
+        <source>manual recording stopped: %1 samples</source>
+        <translation>手动记录已停止：%1 个采样点</translation>
+    </message>
+    <message>
+        <source>HydroCast was closed</source>
+        <translation>HydroCast 已关闭</translation>
+    </message>
+    <message>
+        <source>setpoint</source>
+        <translation>设定值</translation>
+    </message>
+    <message>
+        <source>command</source>
+        <translation>指令</translation>
+    </message>
+    <message>
+        <source>confirm</source>
+        <translation>确认</translation>
+    </message>
+    <message>
+        <source>alarm</source>
+        <translation>报警</translation>
+    </message>
+    <message>
+        <source>link</source>
+        <translation>连接</translation>
+    </message>
+    <message>
+        <source>info</source>
+        <translation>信息</translation>
+    </message>
+    <message>
+        <source>Serial %1, %2 Bd</source>
+        <translation>串口 %1，%2 Bd</translation>
+    </message>
+    <message>
+        <source>Rig</source>
+        <translation>试验台</translation>
+    </message>
+    <message>
+        <source>Training</source>
+        <translation>训练</translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <source>Live view predicts with %1</source>
+        <translation>实时视图使用 %1 进行预测</translation>
+    </message>
+    <message>
+        <source>Model %1 not loaded: %2</source>
+        <translation>模型 %1 未加载：%2</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::MatrixPage</name>
+    <message>
+        <source>Test matrix</source>
+        <translation>试验矩阵</translation>
+    </message>
+    <message>
+        <source>Steps 4–10: relief valve 25 load pressures (inner loop), inlet flows, oil temperatures (outer loop). Lists and ranges start:step:end.</source>
+        <translation>步骤 4–10：溢流阀 25 的负载压力（内层循环）、进口流量、油温（外层循环）。可输入列表或范围“起始:步长:终止”。</translation>
+    </message>
+    <message>
+        <source> L/min</source>
+        <translation> L/min</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>#</translation>
+    </message>
+    <message>
+        <source>Load (MPa)</source>
+        <translation>负载 (MPa)</translation>
+    </message>
+    <message>
+        <source>Flow (L/min)</source>
+        <translation>流量 (L/min)</translation>
+    </message>
+    <message>
+        <source>Set on</source>
+        <translation>调节元件</translation>
+    </message>
+    <message>
+        <source>Oil (°C)</source>
+        <translation>油温 (°C)</translation>
+    </message>
+    <message>
+        <source>Reset to protocol defaults</source>
+        <translation>恢复为规程默认值</translation>
+    </message>
+    <message>
+        <source>Load pressures (MPa):</source>
+        <translation>负载压力 (MPa)：</translation>
+    </message>
+    <message>
+        <source>Inlet flows (L/min):</source>
+        <translation>进口流量 (L/min)：</translation>
+    </message>
+    <message>
+        <source>Valve 8 alone below:</source>
+        <translation>低于此值仅用阀 8：</translation>
+    </message>
+    <message>
+        <source>Oil temperatures (°C):</source>
+        <translation>油温 (°C)：</translation>
+    </message>
+    <message>
+        <source>Load pressures: %1</source>
+        <translation>负载压力：%1</translation>
+    </message>
+    <message>
+        <source>Inlet flows: %1</source>
+        <translation>进口流量：%1</translation>
+    </message>
+    <message>
+        <source>Oil temperatures: %1</source>
+        <translation>油温：%1</translation>
+    </message>
+    <message>
+        <source>Load pressures must lie in 0–25 MPa and flows in 0–20 L/min.</source>
+        <translation>负载压力须在 0–25 MPa 之间，流量须在 0–20 L/min 之间。</translation>
+    </message>
+    <message>
+        <source>%1 conditions (%2 loads × %3 flows × %4 temperatures)</source>
+        <translation>%1 个工况（%2 个负载 × %3 个流量 × %4 个温度）</translation>
+    </message>
+    <message>
+        <source>valve 8</source>
+        <translation>阀 8</translation>
+    </message>
+    <message>
+        <source>throttle 9</source>
+        <translation>节流阀 9</translation>
+    </message>
+    <message>
+        <source>No valid matrix</source>
+        <translation>无有效矩阵</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::PlotPanel</name>
+    <message>
+        <source>Device time (s)</source>
+        <translation>设备时间 (s)</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::PreferencesDialog</name>
+    <message>
+        <source>Preferences</source>
+        <translation>首选项</translation>
+    </message>
+    <message>
+        <source>Units</source>
+        <translation>单位</translation>
+    </message>
+    <message>
+        <source>MPa (megapascal)</source>
+        <translation>MPa（兆帕）</translation>
+    </message>
+    <message>
+        <source>bar</source>
+        <translation>bar</translation>
+    </message>
+    <message>
+        <source>L/min (litres per minute)</source>
+        <translation>L/min（升每分钟）</translation>
+    </message>
+    <message>
+        <source>mm (millimetres)</source>
+        <translation>mm（毫米）</translation>
+    </message>
+    <message>
+        <source>&amp;Pressure:</source>
+        <translation>压力(&amp;P)：</translation>
+    </message>
+    <message>
+        <source>&amp;Flow:</source>
+        <translation>流量(&amp;F)：</translation>
+    </message>
+    <message>
+        <source>&amp;Displacement:</source>
+        <translation>位移(&amp;D)：</translation>
+    </message>
+    <message>
+        <source>Appearance</source>
+        <translation>外观</translation>
+    </message>
+    <message>
+        <source>System language</source>
+        <translation>系统语言</translation>
+    </message>
+    <message>
+        <source>Light</source>
+        <translation>浅色</translation>
+    </message>
+    <message>
+        <source>Dark</source>
+        <translation>深色</translation>
+    </message>
+    <message>
+        <source>&amp;Language:</source>
+        <translation>语言(&amp;L)：</translation>
+    </message>
+    <message>
+        <source>&amp;Theme:</source>
+        <translation>主题(&amp;T)：</translation>
+    </message>
+    <message>
+        <source>The new language applies to every window when HydroCast is started again.</source>
+        <translation>新语言将在下次启动 HydroCast 后应用于所有窗口。</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::ReplaySource</name>
+    <message>
+        <source>Replay of %1</source>
+        <translation>回放 %1</translation>
+    </message>
+    <message>
+        <source>cannot replay %1: %2</source>
+        <translation>无法回放 %1：%2</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::ResultsView</name>
+    <message>
+        <source>%1 rows to %2</source>
+        <translation>%1 行已写入 %2</translation>
+    </message>
+    <message>
+        <source>%1 (%2 pages, %3 kB)</source>
+        <translation>%1（%2 页，%3 kB）</translation>
+    </message>
+    <message>
+        <source>model file (.json)</source>
+        <translation>模型文件 (.json)</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>浏览…</translation>
+    </message>
+    <message>
+        <source>Model file</source>
+        <translation>模型文件</translation>
+    </message>
+    <message>
+        <source>HydroCast model (*.json)</source>
+        <translation>HydroCast 模型 (*.json)</translation>
+    </message>
+    <message>
+        <source>Evaluate</source>
+        <translation>评估</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>Export weights</source>
+        <translation>导出权重</translation>
+    </message>
+    <message>
+        <source>JSON (model file)</source>
+        <translation>JSON（模型文件）</translation>
+    </message>
+    <message>
+        <source>CSV (weights, scalers)</source>
+        <translation>CSV（权重、归一化参数）</translation>
+    </message>
+    <message>
+        <source>C99 header and source</source>
+        <translation>C99 头文件和源文件</translation>
+    </message>
+    <message>
+        <source>Folder for the exported weights</source>
+        <translation>导出权重的文件夹</translation>
+    </message>
+    <message>
+        <source>weights</source>
+        <translation>权重</translation>
+    </message>
+    <message>
+        <source>%1 files in %2</source>
+        <translation>%2 中的 %1 个文件</translation>
+    </message>
+    <message>
+        <source>Export data (CSV)…</source>
+        <translation>导出数据 (CSV)…</translation>
+    </message>
+    <message>
+        <source>Campaign data</source>
+        <translation>试验批次数据</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>data</source>
+        <translation>数据</translation>
+    </message>
+    <message>
+        <source>Export report…</source>
+        <translation>导出报告…</translation>
+    </message>
+    <message>
+        <source>Report</source>
+        <translation>报告</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf);;HTML (*.html)</source>
+        <translation>PDF (*.pdf);;HTML (*.html)</translation>
+    </message>
+    <message>
+        <source>report</source>
+        <translation>报告</translation>
+    </message>
+    <message>
+        <source>Model:</source>
+        <translation>模型：</translation>
+    </message>
+    <message>
+        <source>Choose a model and press Evaluate.</source>
+        <translation>请选择模型并点击“评估”。</translation>
+    </message>
+    <message>
+        <source>Open a campaign and choose a model file first.</source>
+        <translation>请先打开试验批次并选择模型文件。</translation>
+    </message>
+    <message>
+        <source>Evaluation failed: %1</source>
+        <translation>评估失败：%1</translation>
+    </message>
+    <message>
+        <source>Evaluating %1 on the test strokes of %2…</source>
+        <translation>正在用 %2 的测试行程评估 %1…</translation>
+    </message>
+    <message>
+        <source>%1 – %2 sections, %3 tables, %4 charts (generated %5)</source>
+        <translation>%1 – %2 节，%3 个表格，%4 个图表（生成于 %5）</translation>
+    </message>
+    <message>
+        <source>Exported %1: %2</source>
+        <translation>已导出%1：%2</translation>
+    </message>
+    <message>
+        <source>Export of %1 failed: %2</source>
+        <translation>%1导出失败：%2</translation>
+    </message>
+    <message>
+        <source>Exporting %1…</source>
+        <translation>正在导出%1…</translation>
+    </message>
+    <message>
+        <source>Wait for the running job to finish.</source>
+        <translation>请等待当前任务完成。</translation>
+    </message>
+    <message>
+        <source>positioning results (hydrocast-cli position --json), optional</source>
+        <translation>定位结果（hydrocast-cli position --json），可选</translation>
+    </message>
+    <message>
+        <source>With a positioning file the stop errors of the valve-closing strategies are shown per condition.</source>
+        <translation>提供定位文件时，按工况显示各关阀策略的停止误差。</translation>
+    </message>
+    <message>
+        <source>Positioning:</source>
+        <translation>定位：</translation>
+    </message>
+    <message>
+        <source>Positioning results</source>
+        <translation>定位结果</translation>
+    </message>
+    <message>
+        <source>JSON (*.json)</source>
+        <translation>JSON (*.json)</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::RunPage</name>
+    <message>
+        <source>Run</source>
+        <translation>运行</translation>
+    </message>
+    <message>
+        <source>Each condition: set, wait, extend and record, validate, retract, next.</source>
+        <translation>每个工况：设定、等待、伸出并记录、校验、缩回、下一个。</translation>
+    </message>
+    <message>
+        <source>%v of %m strokes</source>
+        <translation>%v / %m 个行程</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>暂停</translation>
+    </message>
+    <message>
+        <source>Redo stroke</source>
+        <translation>重做行程</translation>
+    </message>
+    <message>
+        <source>Skip condition</source>
+        <translation>跳过工况</translation>
+    </message>
+    <message>
+        <source>Done – confirm</source>
+        <translation>完成 – 确认</translation>
+    </message>
+    <message>
+        <source>paused by the operator</source>
+        <translation>已由操作员暂停</translation>
+    </message>
+    <message>
+        <source>Condition %1 of %2: load %3 MPa, flow %4 L/min (%5), oil %6 °C</source>
+        <translation>工况 %1 / %2：负载 %3 MPa，流量 %4 L/min（%5），油温 %6 °C</translation>
+    </message>
+    <message>
+        <source>valve 8</source>
+        <translation>阀 8</translation>
+    </message>
+    <message>
+        <source>throttle 9</source>
+        <translation>节流阀 9</translation>
+    </message>
+    <message>
+        <source>✔ in tolerance</source>
+        <translation>✔ 在允差内</translation>
+    </message>
+    <message>
+        <source>✘ out of tolerance</source>
+        <translation>✘ 超出允差</translation>
+    </message>
+    <message>
+        <source>Paused: %1</source>
+        <translation>已暂停：%1</translation>
+    </message>
+    <message>
+        <source>All conditions done.</source>
+        <translation>所有工况均已完成。</translation>
+    </message>
+    <message>
+        <source>Estimated time to the end: %1</source>
+        <translation>预计剩余时间：%1</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>继续</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::SafetyMonitor</name>
+    <message>
+        <source>pressure %1 MPa above the limit of %2 MPa</source>
+        <translation>压力 %1 MPa 超过限值 %2 MPa</translation>
+    </message>
+    <message>
+        <source>oil temperature %1 °C above the limit of %2 °C</source>
+        <translation>油温 %1 °C 超过限值 %2 °C</translation>
+    </message>
+    <message>
+        <source>pressure %1 MPa near the limit of %2 MPa</source>
+        <translation>压力 %1 MPa 接近限值 %2 MPa</translation>
+    </message>
+    <message>
+        <source>oil temperature %1 °C near the limit of %2 °C</source>
+        <translation>油温 %1 °C 接近限值 %2 °C</translation>
+    </message>
+    <message>
+        <source>warning: %1</source>
+        <translation>警告：%1</translation>
+    </message>
+    <message>
+        <source>alarm: %1</source>
+        <translation>报警：%1</translation>
+    </message>
+    <message>
+        <source>emergency stop: valves 7 and 17 centred, heater off (%1)</source>
+        <translation>急停：阀 7 和阀 17 已回中位，加热器已关闭（%1）</translation>
+    </message>
+    <message>
+        <source>emergency stop: centre valves 7 and 17 and switch the heater off now (%1)</source>
+        <translation>急停：请立即将阀 7 和阀 17 回中位并关闭加热器（%1）</translation>
+    </message>
+    <message>
+        <source>emergency stop acknowledged</source>
+        <translation>急停已确认</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::SimRigSource</name>
+    <message>
+        <source>Simulated rig (%1, %2 Hz, %3x)</source>
+        <translation>仿真试验台（%1，%2 Hz，%3 倍速）</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::SourceDialog</name>
+    <message>
+        <source>Data source</source>
+        <translation>数据源</translation>
+    </message>
+    <message>
+        <source>Built-in simulated rig</source>
+        <translation>内置仿真试验台</translation>
+    </message>
+    <message>
+        <source>Serial port (DAQ line protocol)</source>
+        <translation>串口（数据采集行协议）</translation>
+    </message>
+    <message>
+        <source>Modbus RTU</source>
+        <translation>Modbus RTU</translation>
+    </message>
+    <message>
+        <source>File replay</source>
+        <translation>文件回放</translation>
+    </message>
+    <message>
+        <source> × real time</source>
+        <translation> × 实时</translation>
+    </message>
+    <message>
+        <source>Speed:</source>
+        <translation>速度：</translation>
+    </message>
+    <message>
+        <source>Port:</source>
+        <translation>端口：</translation>
+    </message>
+    <message>
+        <source>Baud rate:</source>
+        <translation>波特率：</translation>
+    </message>
+    <message>
+        <source>Unit address:</source>
+        <translation>从站地址：</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>浏览…</translation>
+    </message>
+    <message>
+        <source>Campaign file to replay</source>
+        <translation>要回放的试验批次文件</translation>
+    </message>
+    <message>
+        <source>HydroCast campaigns (*.hcdb)</source>
+        <translation>HydroCast 试验批次 (*.hcdb)</translation>
+    </message>
+    <message>
+        <source>Campaign file:</source>
+        <translation>试验批次文件：</translation>
+    </message>
+    <message>
+        <source>Source:</source>
+        <translation>数据源：</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::StrokeListModel</name>
+    <message>
+        <source>Stroke</source>
+        <translation>行程</translation>
+    </message>
+    <message>
+        <source>Condition</source>
+        <translation>工况</translation>
+    </message>
+    <message>
+        <source>Load (MPa)</source>
+        <translation>负载 (MPa)</translation>
+    </message>
+    <message>
+        <source>Flow (L/min)</source>
+        <translation>流量 (L/min)</translation>
+    </message>
+    <message>
+        <source>Oil (°C)</source>
+        <translation>油温 (°C)</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>状态</translation>
+    </message>
+    <message>
+        <source>Reason</source>
+        <translation>原因</translation>
+    </message>
+    <message>
+        <source>manual</source>
+        <translation>手动</translation>
+    </message>
+    <message>
+        <source> (valve 8)</source>
+        <translation>（阀 8）</translation>
+    </message>
+    <message>
+        <source>complete</source>
+        <translation>完整</translation>
+    </message>
+    <message>
+        <source>rejected</source>
+        <translation>已剔除</translation>
+    </message>
+    <message>
+        <source>aborted</source>
+        <translation>已中止</translation>
+    </message>
+    <message>
+        <source>recording</source>
+        <translation>记录中</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::TrainingRun</name>
+    <message>
+        <source>a training is running already</source>
+        <translation>已有训练正在运行</translation>
+    </message>
+    <message>
+        <source>no campaign to train on: open or record one first</source>
+        <translation>没有可用于训练的试验批次：请先打开或记录一个</translation>
+    </message>
+    <message>
+        <source>no model file given</source>
+        <translation>未指定模型文件</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::TrainingView</name>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 秒</translation>
+    </message>
+    <message>
+        <source>%1 min %2 s</source>
+        <translation>%1 分 %2 秒</translation>
+    </message>
+    <message>
+        <source>Data</source>
+        <translation>数据</translation>
+    </message>
+    <message>
+        <source>no campaign open</source>
+        <translation>未打开试验批次</translation>
+    </message>
+    <message>
+        <source>Campaign:</source>
+        <translation>试验批次：</translation>
+    </message>
+    <message>
+        <source>model file (.json)</source>
+        <translation>模型文件 (.json)</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>浏览…</translation>
+    </message>
+    <message>
+        <source>Model file</source>
+        <translation>模型文件</translation>
+    </message>
+    <message>
+        <source>HydroCast model (*.json)</source>
+        <translation>HydroCast 模型 (*.json)</translation>
+    </message>
+    <message>
+        <source>Model file:</source>
+        <translation>模型文件：</translation>
+    </message>
+    <message>
+        <source>Split:</source>
+        <translation>数据划分：</translation>
+    </message>
+    <message>
+        <source>by stroke, 6 : 2 : 2 (training : validation : test)</source>
+        <translation>按行程划分，6 : 2 : 2（训练 : 验证 : 测试）</translation>
+    </message>
+    <message>
+        <source>Seed:</source>
+        <translation>随机种子：</translation>
+    </message>
+    <message>
+        <source> ms</source>
+        <translation> ms</translation>
+    </message>
+    <message>
+        <source>Horizon:</source>
+        <translation>预测时域：</translation>
+    </message>
+    <message>
+        <source>Node search</source>
+        <translation>节点数搜索</translation>
+    </message>
+    <message>
+        <source>Quick: 3 node counts, 3 folds</source>
+        <translation>快速：3 个节点数，3 折</translation>
+    </message>
+    <message>
+        <source>Full: every node count</source>
+        <translation>完整：每个节点数</translation>
+    </message>
+    <message>
+        <source>Search:</source>
+        <translation>搜索：</translation>
+    </message>
+    <message>
+        <source>Folds (full search):</source>
+        <translation>折数（完整搜索）：</translation>
+    </message>
+    <message>
+        <source>Stage 1 (flow) nodes:</source>
+        <translation>第 1 级（流量）节点数：</translation>
+    </message>
+    <message>
+        <source>Stage 2 (next state) nodes, each layer:</source>
+        <translation>第 2 级（下一状态）每层节点数：</translation>
+    </message>
+    <message>
+        <source>Stage 3 (displacement) nodes:</source>
+        <translation>第 3 级（位移）节点数：</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>至</translation>
+    </message>
+    <message>
+        <source>Paper&apos;s rule</source>
+        <translation>论文规则</translation>
+    </message>
+    <message>
+        <source>Fewest nodes within 5 %</source>
+        <translation>5 % 以内取最少节点</translation>
+    </message>
+    <message>
+        <source>Smallest CV error; for stage 2 the fewest nodes with every output within 10 % of its best</source>
+        <translation>交叉验证误差最小；第 2 级取使每个输出都在其最佳值 10 % 以内的最少节点</translation>
+    </message>
+    <message>
+        <source>The fewest hidden nodes whose CV RMSE is within 5 % of the best</source>
+        <translation>交叉验证 RMSE 在最佳值 5 % 以内的最少隐含层节点</translation>
+    </message>
+    <message>
+        <source>Pick rule:</source>
+        <translation>选择规则：</translation>
+    </message>
+    <message>
+        <source>Levenberg–Marquardt</source>
+        <translation>Levenberg–Marquardt 算法</translation>
+    </message>
+    <message>
+        <source>Paper preset (batch BP, ω(t))</source>
+        <translation>论文预设（批量 BP，ω(t)）</translation>
+    </message>
+    <message>
+        <source>MATLAB trainlm semantics, early stopping on the validation strokes</source>
+        <translation>与 MATLAB trainlm 一致，依据验证行程提前停止</translation>
+    </message>
+    <message>
+        <source>Batch backpropagation, learning rate 0.03, at most 2000 iterations, the adaptive decreasing weight ω(t)</source>
+        <translation>批量反向传播，学习率 0.03，最多 2000 次迭代，自适应递减权重 ω(t)</translation>
+    </message>
+    <message>
+        <source>Trainer:</source>
+        <translation>训练算法：</translation>
+    </message>
+    <message>
+        <source>Train</source>
+        <translation>训练</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>Ready.</source>
+        <translation>就绪。</translation>
+    </message>
+    <message>
+        <source>Cancelling…</source>
+        <translation>正在取消…</translation>
+    </message>
+    <message>
+        <source>%1 – %2 % – about %3 left</source>
+        <translation>%1 – %2 % – 约剩 %3</translation>
+    </message>
+    <message>
+        <source>paper&apos;s rule</source>
+        <translation>论文规则</translation>
+    </message>
+    <message>
+        <source>fewest nodes</source>
+        <translation>最少节点</translation>
+    </message>
+    <message>
+        <source>the paper reports</source>
+        <translation>论文报告值</translation>
+    </message>
+    <message>
+        <source>Stage %1</source>
+        <translation>第 %1 级</translation>
+    </message>
+    <message>
+        <source>Model written to %1 in %2.</source>
+        <translation>模型已写入 %1，用时 %2。</translation>
+    </message>
+    <message>
+        <source>Training failed: %1</source>
+        <translation>训练失败：%1</translation>
+    </message>
+    <message>
+        <source>Training cancelled; no model was written.</source>
+        <translation>训练已取消；未写入模型。</translation>
+    </message>
+    <message>
+        <source>Loading the campaign…</source>
+        <translation>正在加载试验批次…</translation>
+    </message>
+    <message>
+        <source>CV error over hidden nodes (paper Figs. 8, 9, 13)</source>
+        <translation>交叉验证误差随隐含层节点数的变化（论文图 8、9、13）</translation>
+    </message>
+    <message>
+        <source>stage 1 (flow)</source>
+        <translation>第 1 级（流量）</translation>
+    </message>
+    <message>
+        <source>stage 3 (displacement)</source>
+        <translation>第 3 级（位移）</translation>
+    </message>
+    <message>
+        <source>single BP, one layer</source>
+        <translation>单 BP 网络，单隐含层</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::Units</name>
+    <message>
+        <source>missing</source>
+        <translation>缺失</translation>
+    </message>
+    <message>
+        <source>Pressure (%1)</source>
+        <translation>压力 (%1)</translation>
+    </message>
+    <message>
+        <source>Flow (%1)</source>
+        <translation>流量 (%1)</translation>
+    </message>
+    <message>
+        <source>Temperature (%1)</source>
+        <translation>温度 (%1)</translation>
+    </message>
+    <message>
+        <source>Displacement (%1)</source>
+        <translation>位移 (%1)</translation>
+    </message>
+</context>
+</TS>

@@ -1,0 +1,102 @@
+// The HydroCast report: a campaign and a model file turned into one document
+// (rig and sensors, the campaign's conditions, the model and its node
+// search, metrics against every baseline, per-regime errors, predicted
+// against measured displacement, error scatter, robustness, runtime table,
+// positioning) and written as a self-contained HTML file or an A4 PDF.
+// Needs Qt Gui (and Qt Svg), no Widgets: a QGuiApplication must exist (the
+// offscreen platform will do). The numbers come from eval::evaluate_model,
+// the function behind `hydrocast-cli evaluate`. See docs/report.md.
+#pragma once
+
+#include <QString>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "report/chart.hpp"
+
+namespace hydrocast::report {
+
+/// A report cannot be made or written; the message says what and where.
+struct ReportError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// One table cell: the text shown and, for a number, its full value and the
+/// JSON pointer into `hydrocast-cli evaluate --json` it was taken from.
+struct Cell {
+  QString text;
+  std::optional<double> value;
+  QString key;  ///< JSON pointer into the source, e.g. "/models/cascade/rmse_um"; empty when none
+  bool strong = false;
+  /// The document `key` points into: "evaluate" (`hydrocast-cli evaluate --json`) or
+  /// "position" (the positioning file, `hydrocast-cli position --json`).
+  QString source = QStringLiteral("evaluate");
+};
+
+struct Table {
+  QString id;
+  QString caption;
+  std::vector<QString> header;
+  std::vector<std::vector<Cell>> rows;
+};
+
+struct Block {
+  enum class Kind { paragraph, table, chart };
+  Kind kind = Kind::paragraph;
+  QString text;  ///< paragraph
+  Table table;
+  Chart chart;
+  double chart_height = 0.42;  ///< chart height / width
+};
+
+struct Section {
+  QString id;
+  QString title;
+  std::vector<Block> blocks;
+};
+
+struct Report {
+  QString title;
+  QString created_utc;                             ///< ISO 8601
+  QString version;                                 ///< HydroCast version
+  std::vector<std::pair<QString, QString>> facts;  ///< key/value lines under the title
+  std::vector<Section> sections;
+};
+
+struct ReportInputs {
+  std::filesystem::path campaign;                    ///< .hcdb
+  std::filesystem::path model;                       ///< model file (.json)
+  std::optional<std::filesystem::path> positioning;  ///< `hydrocast-cli position --json` output
+  int robustness_repetitions = 100;                  ///< as `evaluate --repetitions`
+  int plotted_strokes = 3;                           ///< test strokes drawn as curves
+  int max_scatter_points = 2500;                     ///< per series of the error scatter
+  /// progress(fraction 0..1, what); return false to cancel (ReportError "cancelled").
+  std::function<bool(double, const std::string&)> progress;
+};
+
+/// Loads, evaluates and lays out the report. Throws ReportError (unreadable
+/// file, model and campaign that do not belong together, bad positioning file).
+Report build_report(const ReportInputs& in);
+
+enum class Format { html, pdf };
+/// Format from the file's extension (.html, .htm, .pdf, any case); throws
+/// ReportError naming the extension otherwise.
+Format format_of(const std::filesystem::path& out);
+
+/// Writes the report (to a temporary file next to `out`, renamed when
+/// complete, so a failure leaves no partial file).
+void write_html(const Report& r, const std::filesystem::path& out);
+/// A4 portrait, page numbers "page N of M", charts as vectors, text as text.
+/// Returns the number of pages.
+int write_pdf(const Report& r, const std::filesystem::path& out);
+/// By extension; returns the number of pages (1 for HTML).
+int write_report(const Report& r, const std::filesystem::path& out);
+
+/// The HTML text itself (what write_html writes).
+QByteArray html_text(const Report& r);
+
+}  // namespace hydrocast::report

@@ -1,0 +1,118 @@
+#include "sources/io_source.hpp"
+
+#include <cmath>
+
+#include "rig/campaign_runner.hpp"
+
+namespace hydrocast::ui {
+
+namespace {
+daq::ValvePosition position_of(int v) {
+  return v > 0   ? daq::ValvePosition::extend
+         : v < 0 ? daq::ValvePosition::retract
+                 : daq::ValvePosition::centre;
+}
+int32_t milli_l_per_min(double m3s) { return static_cast<int32_t>(std::lround(m3s * 60000.0 * 1000.0)); }
+}  // namespace
+
+IoSource::IoSource(std::unique_ptr<io::Source> source, QString name, rig::RigConfig rig, bool commandable,
+                   QObject* parent)
+    : SampleSource(parent),
+      src_(std::move(source)),
+      name_(std::move(name)),
+      rig_(std::move(rig)),
+      commandable_(commandable) {
+  src_->setParent(nullptr);
+  connect(src_.get(), &io::Source::samplesReady, this, &IoSource::onBatch);
+  connect(src_.get(), &io::Source::statsUpdated, this, &IoSource::onStats);
+  connect(src_.get(), &io::Source::stateChanged, this, &IoSource::onState);
+  connect(src_.get(), &io::Source::errorOccurred, this, [this](const QString& msg) {
+    // one error per disconnect, and one when the transport gives up
+    const bool was_up = health_.up;
+    health_.up = false;
+    health_.reason = msg;
+    if (was_up || src_->state() == io::LinkState::failed) emit linkChanged(false, msg);
+    emit healthChanged(health_);
+  });
+}
+
+IoSource::~IoSource() {
+  if (src_) src_->stop();
+}
+
+void IoSource::start() { src_->start(); }
+void IoSource::stop() { src_->stop(); }
+
+void IoSource::onBatch(const io::SampleBatch& b) {
+  SampleBatch out;
+  out.reserve(static_cast<qsizetype>(b.samples.size()));
+  for (const Sample& s : b.samples) out.push_back(s);
+  health_.frames += static_cast<qint64>(b.samples.size());
+  emit samplesReady(out);
+}
+
+void IoSource::onStats(const io::LinkStats& s) {
+  health_.frames_per_s = s.frames_per_s;
+  health_.gaps = static_cast<qint64>(s.gaps);
+  health_.lost = static_cast<qint64>(s.missing);
+  health_.reconnects = static_cast<int>(s.reconnects);
+  emit healthChanged(health_);
+}
+
+void IoSource::onState(io::LinkState s, const QString& detail) {
+  // linkChanged marks the transitions of a link that was up: lost, and back
+  const bool up = s == io::LinkState::streaming;
+  const bool was_up = health_.up;
+  health_.up = up;
+  if (!up) health_.reason = detail.isEmpty() ? QString::fromLatin1(io::to_string(s)) : detail;
+  if (up) health_.reason.clear();
+  if (up != was_up && (up || s != io::LinkState::closed)) emit linkChanged(up, health_.reason);
+  emit healthChanged(health_);
+  // a device that comes back (or was reset) gets the operator's settings again
+  if (up && !was_up && commandable_ && sent_any_) {
+    const rig::RigInputs u = last_;
+    sent_any_ = false;
+    command(u);
+  }
+}
+
+double IoSource::throttle_flow_for(const rig::RigConfig& rig, double load_pa, double area) {
+  if (!(area > 0)) return 0.0;
+  const double p = std::max(load_pa, 1e5);
+  double lo = 0.0, hi = 1e-4;  // 6 L/min is 1e-4 m^3/s; widen until the area is covered
+  for (int i = 0; i < 20 && rig::throttle_area_for(rig, p, hi) < area; ++i) hi *= 2;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (rig::throttle_area_for(rig, p, mid) < area ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+void IoSource::command(const rig::RigInputs& u) {
+  if (!commandable_) return;
+  const bool all = !sent_any_;
+  if (all || u.relief25_set != last_.relief25_set)
+    src_->send(daq::SetRelief25{0, static_cast<int32_t>(std::lround(u.relief25_set / 1000.0))});
+  if (all || u.throttle9_area != last_.throttle9_area || u.relief25_set != last_.relief25_set)
+    src_->send(
+        daq::SetThrottle9{0, milli_l_per_min(throttle_flow_for(rig_, u.relief25_set, u.throttle9_area))});
+  if (all || u.valve8_flow != last_.valve8_flow)
+    src_->send(daq::SetValve8{0, milli_l_per_min(u.valve8_flow)});
+  if (all || u.heater_set != last_.heater_set)
+    src_->send(daq::SetHeaterSetpoint{0, static_cast<int32_t>(std::lround(u.heater_set * 100.0))});
+  if (all || u.heater_on != last_.heater_on) src_->send(daq::SetHeater{0, u.heater_on});
+  if (all || u.valve17 != last_.valve17) src_->send(daq::SetDirectionalValve{0, 17, position_of(u.valve17)});
+  if (all || u.valve7 != last_.valve7) src_->send(daq::SetDirectionalValve{0, 7, position_of(u.valve7)});
+  last_ = u;
+  sent_any_ = true;
+}
+
+void IoSource::emergencyStop() {
+  src_->send(daq::EmergencyStop{});
+  last_.valve7 = last_.valve17 = 0;
+  last_.heater_on = false;
+}
+
+void IoSource::clearEmergency() { src_->send(daq::ClearSafeState{}); }
+
+}  // namespace hydrocast::ui
