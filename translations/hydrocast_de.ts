@@ -553,10 +553,6 @@
         <translation>die Datenquelle wurde gewechselt</translation>
     </message>
     <message>
-        <source>The %1 transport is not available in this build; using the simulated rig.</source>
-        <translation>Die Übertragung %1 ist in dieser Version nicht verfügbar; der simulierte Prüfstand wird verwendet.</translation>
-    </message>
-    <message>
         <source>link up</source>
         <translation>Verbindung hergestellt</translation>
     </message>
@@ -647,6 +643,18 @@
     <message>
         <source>Model %1 not loaded: %2</source>
         <translation>Modell %1 nicht geladen: %2</translation>
+    </message>
+    <message>
+        <source>Modbus RTU %1, %2 Bd, unit %3</source>
+        <translation>Modbus RTU %1, %2 Bd, Gerät %3</translation>
+    </message>
+    <message>
+        <source>Modbus RTU not started: %1</source>
+        <translation>Modbus RTU nicht gestartet: %1</translation>
+    </message>
+    <message>
+        <source>No port chosen for the %1 source; using the simulated rig.</source>
+        <translation>Für die Quelle %1 ist keine Schnittstelle gewählt; der simulierte Prüfstand wird verwendet.</translation>
     </message>
 </context>
 <context>

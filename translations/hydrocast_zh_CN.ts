@@ -553,10 +553,6 @@
         <translation>数据源已更改</translation>
     </message>
     <message>
-        <source>The %1 transport is not available in this build; using the simulated rig.</source>
-        <translation>此版本不支持 %1 传输方式，改用仿真试验台。</translation>
-    </message>
-    <message>
         <source>link up</source>
         <translation>连接已建立</translation>
     </message>
@@ -647,6 +643,18 @@
     <message>
         <source>Model %1 not loaded: %2</source>
         <translation>模型 %1 未加载：%2</translation>
+    </message>
+    <message>
+        <source>Modbus RTU %1, %2 Bd, unit %3</source>
+        <translation>Modbus RTU %1，%2 Bd，从站 %3</translation>
+    </message>
+    <message>
+        <source>Modbus RTU not started: %1</source>
+        <translation>Modbus RTU 未启动：%1</translation>
+    </message>
+    <message>
+        <source>No port chosen for the %1 source; using the simulated rig.</source>
+        <translation>未为 %1 数据源选择端口，改用仿真试验台。</translation>
     </message>
 </context>
 <context>
