@@ -2,10 +2,26 @@
 
 #include <QBrush>
 #include <QColor>
+#include <QCoreApplication>
 #include <cmath>
 #include <cstdio>
 
 namespace hydrocast::ui {
+
+namespace {
+/// An event kind as the main window's filter names it (translated there);
+/// the stable English kind stays in Qt::UserRole and in the exports.
+QString kind_label(const std::string& k) {
+  const char* ctx = "hydrocast::ui::MainWindow";
+  if (k == "setpoint") return QCoreApplication::translate(ctx, "setpoint");
+  if (k == "command") return QCoreApplication::translate(ctx, "command");
+  if (k == "confirm") return QCoreApplication::translate(ctx, "confirm");
+  if (k == "alarm") return QCoreApplication::translate(ctx, "alarm");
+  if (k == "link") return QCoreApplication::translate(ctx, "link");
+  if (k == "info") return QCoreApplication::translate(ctx, "info");
+  return QString::fromStdString(k);
+}
+}  // namespace
 
 void EventLogModel::setEvents(std::vector<Event> events) {
   beginResetModel();
@@ -54,7 +70,7 @@ QVariant EventLogModel::data(const QModelIndex& index, int role) const {
     case kWallTime:
       return QString::fromStdString(e.wall_time);
     case kKind:
-      return QString::fromStdString(e.kind);
+      return kind_label(e.kind);
     case kMessage:
       return QString::fromStdString(e.message);
     default:
@@ -77,7 +93,7 @@ void EventFilterProxy::setText(const QString& text) {
 bool EventFilterProxy::filterAcceptsRow(int row, const QModelIndex& parent) const {
   const auto* m = sourceModel();
   if (!m) return false;
-  const QString kind = m->index(row, EventLogModel::kKind, parent).data().toString();
+  const QString kind = m->index(row, EventLogModel::kKind, parent).data(Qt::UserRole).toString();
   if (!kinds_.isEmpty() && !kinds_.contains(kind)) return false;
   if (text_.isEmpty()) return true;
   return m->index(row, EventLogModel::kMessage, parent)
