@@ -42,6 +42,10 @@ int cmd_train(const std::vector<std::string>& args) {
       .value("regime", "VAR", "ensemble gating variable: pn, T, qs (terciles on the training set)", "pn")
       .value("seed", "S", "random seed (split, folds, initial weights)", "1")
       .value("threads", "N", "worker threads (0: all cores)", "0")
+      .value("grid1", "LIST", "stage-1 node counts: A-B or A,B,... (auto: the search's grid)", "auto")
+      .value("grid2", "LIST", "stage-2 node counts per layer, in pairs (auto: the search's grid)", "auto")
+      .value("grid3", "LIST", "stage-3 node counts, also the single network's (auto: the search's grid)",
+             "auto")
       .flag("no-single-search", "train the single BP network with the stage-3 pick instead of its own search")
       .flag("studies", "also run the optimiser ablation and the LM-vs-preset comparison")
       .flag("skip-nonfinite", "drop rows that touch a missing (NaN) sample instead of failing")
@@ -85,6 +89,37 @@ int cmd_train(const std::vector<std::string>& args) {
   t.seed = static_cast<std::uint64_t>(o.integer("seed"));
   t.threads = static_cast<int>(o.integer("threads"));
   t.search_single = !o.on("no-single-search");
+  const auto grid = [&](const char* name) {
+    const std::string v = o.str(name);
+    std::vector<int> g;
+    const auto bad = [&] {
+      return UsageError(std::string("--") + name + " must be auto, A-B or A,B,... with counts 1..200");
+    };
+    const auto dash = v.find('-');
+    const auto parse = [&](const std::string& x) {
+      char* end = nullptr;
+      const long n = std::strtol(x.c_str(), &end, 10);
+      if (x.empty() || *end != '\0' || n < 1 || n > 200) throw bad();
+      return static_cast<int>(n);
+    };
+    if (dash != std::string::npos) {
+      const int a = parse(v.substr(0, dash)), b = parse(v.substr(dash + 1));
+      if (b < a) throw bad();
+      for (int n = a; n <= b; ++n) g.push_back(n);
+    } else {
+      std::size_t at = 0;
+      while (at <= v.size()) {
+        const auto comma = v.find(',', at);
+        g.push_back(parse(v.substr(at, comma == std::string::npos ? std::string::npos : comma - at)));
+        if (comma == std::string::npos) break;
+        at = comma + 1;
+      }
+    }
+    return g;
+  };
+  if (o.str("grid1") != "auto") t.stage_grids["stage1"] = grid("grid1");
+  if (o.str("grid2") != "auto") t.stage_grids["stage2"] = grid("grid2");
+  if (o.str("grid3") != "auto") t.stage_grids["stage3"] = t.stage_grids["single_bp"] = grid("grid3");
   t.studies = o.on("studies");
   int rank = 0;
 #ifdef HC_HAVE_MPI
