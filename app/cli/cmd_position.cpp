@@ -62,10 +62,27 @@ nlohmann::json calibration_json(const eval::Calibration& c, int n_train) {
                    {"flow_lmin", p.condition.flow_m3s * 6e4},
                    {"temp_c", p.condition.temp_c},
                    {"speed_mm_s", p.speed * 1e3},
+                   {"pn_mpa", p.state.pn * 1e-6},
+                   {"qs_lmin", p.state.qs * 6e4},
+                   {"temp_meas_c", p.state.temp},
                    {"overshoot_mm", p.overshoot * 1e3},
                    {"overshoot_true_mm", p.overshoot_true * 1e3},
                    {"delay_ms", p.delay() * 1e3}});
+  nlohmann::json map = {{"fitted", c.map.fitted()}};
+  if (c.map.fitted()) {
+    nlohmann::json f = nlohmann::json::array(), w = nlohmann::json::array();
+    for (std::size_t i = 0; i < c.map.w.size(); ++i) {
+      f.push_back(eval::DelayMap::feature_names()[i]);
+      w.push_back(c.map.w[i] * 1e3);
+    }
+    map["features"] = f;
+    map["coefficients_ms"] = w;
+    map["clamp_ms"] = {c.map.lo * 1e3, c.map.hi * 1e3};
+    map["rms_residual_mm"] = c.map_rms_residual * 1e3;
+    map["cv_rms_residual_mm"] = c.map_cv_rms_residual * 1e3;
+  }
   return {{"stopping_delay_ms", c.delay * 1e3},
+          {"delay_map", map},
           {"stopping_delay_true_ms", c.delay_true * 1e3},
           {"rms_residual_mm", c.rms_residual * 1e3},
           {"delay_min_ms", c.min_delay * 1e3},
@@ -100,7 +117,12 @@ int cmd_position(const std::vector<std::string>& args) {
       .value("targets", "MM,...", "target positions [mm]", "50,100,150,200")
       .value("conditions", "N", "at most N conditions of the test strokes, spread evenly (0: all)", "24")
       .value("calibrate-conditions", "N", "at most N conditions of the training strokes for the calibration",
-             "12")
+             "90")
+      .value("delay", "MODE",
+             "stopping delay of the kinematic and model strategies: map (a function of the measured "
+             "pressure, flow and temperature, fitted in the calibration) or constant (one delay; the model "
+             "closes at its own horizon)",
+             "map")
       .value("calibrate-at", "MM", "position at which the calibration commands centre [mm]", "125")
       .value("seed", "S", "random seed of the split (without a model) and the sensors' noise", "1")
       .value("threads", "N", "worker threads", "2")
@@ -132,8 +154,12 @@ int cmd_position(const std::vector<std::string>& args) {
   }
   auto make_plant = [&] { return std::make_unique<eval::TwinPlant>(data.rig); };
 
+  const std::string delay_mode = o.str("delay");
+  if (delay_mode != "map" && delay_mode != "constant")
+    throw UsageError("--delay: '" + delay_mode + "' is neither map nor constant");
   nlohmann::json out;
   double delay = 0.0;
+  eval::DelayMap map;
   if (o.has("delay-ms") && !o.on("calibrate")) {
     delay = o.num("delay-ms") * 1e-3;
     out["stopping_delay_ms"] = delay * 1e3;
@@ -145,6 +171,7 @@ int cmd_position(const std::vector<std::string>& args) {
     const eval::Calibration cal =
         eval::calibrate_stopping_delay(*plant, cc, seed, o.num("calibrate-at") * 1e-3, ls);
     delay = cal.delay;
+    map = cal.map;
     out = calibration_json(cal, static_cast<int>(train.size()));
     out["stopping_delay_source"] = "calibrated on training strokes";
     if (!o.on("json")) {
@@ -153,6 +180,14 @@ int cmd_position(const std::vector<std::string>& args) {
           "of %zu training strokes; per condition %.2f..%.2f ms (sd %.2f), rms residual %.4f mm\n",
           cal.delay * 1e3, cal.delay_true * 1e3, cal.points.size(), train.size(), cal.min_delay * 1e3,
           cal.max_delay * 1e3, cal.sd_delay * 1e3, cal.rms_residual * 1e3);
+      if (cal.map.fitted())
+        std::printf(
+            "stopping-delay map (delay against measured pressure, flow, temperature): rms residual %.4f mm, "
+            "%.4f mm in 5-fold cross-validation\n",
+            cal.map_rms_residual * 1e3, cal.map_cv_rms_residual * 1e3);
+      else
+        std::printf("stopping-delay map: not fitted (fewer than %d conditions)\n",
+                    3 * eval::DelayMap::kFeatures);
     }
   }
   if (o.on("calibrate")) {
@@ -160,12 +195,26 @@ int cmd_position(const std::vector<std::string>& args) {
     return 0;
   }
 
+  bool use_map = delay_mode == "map";
+  std::string mode_note;
+  if (use_map && !map.fitted()) {
+    mode_note = o.has("delay-ms") ? "--delay-ms gives one constant delay: the delay map is not used"
+                                  : "the calibration's " + std::to_string(out.value("conditions", 0)) +
+                                        " conditions are too few for the delay map (" +
+                                        std::to_string(3 * eval::DelayMap::kFeatures) +
+                                        " at least, --calibrate-conditions): one constant delay is used";
+    std::fprintf(stderr, "hydrocast-cli position: warning: %s\n", mode_note.c_str());
+    use_map = false;
+  }
+  const std::string mode_used = use_map ? "map" : "constant";
   std::vector<eval::StrategySpec> strategies = {eval::naive_strategy(),
-                                                eval::kinematic_strategy(delay, ls.speed_samples)};
+                                                use_map ? eval::kinematic_strategy(map, ls.speed_samples)
+                                                        : eval::kinematic_strategy(delay, ls.speed_samples)};
   std::string warning;
   if (model) {
     const std::string which = eval::learned_predictor_of(*model, o.str("predictor"));
-    strategies.push_back(eval::model_strategy(*model, which));
+    strategies.push_back(use_map ? eval::model_strategy(*model, which, -1.0, &map, ls.speed_samples)
+                                 : eval::model_strategy(*model, which));
     out["model"] = {{"file", o.str("model")}, {"predictor", which}, {"horizon_ms", model->horizon * 1e3}};
     const double diff = model->horizon - delay;
     out["model"]["horizon_minus_delay_ms"] = diff * 1e3;
@@ -185,6 +234,11 @@ int cmd_position(const std::vector<std::string>& args) {
                                 .c_str(),
                   std::abs(diff) * 1e3, diff > 0 ? "early" : "late");
     warning = b;
+    if (use_map)
+      warning +=
+          " at the constant delay; with the delay map (--delay map) its predicted travel over the horizon is "
+          "scaled to the "
+          "delay of the measured state";
     out["model"]["horizon_note"] = warning;
     if (!closest) std::fprintf(stderr, "hydrocast-cli position: warning: %s\n", warning.c_str());
   }
@@ -210,6 +264,8 @@ int cmd_position(const std::vector<std::string>& args) {
     if (r.strategy == eval::Strategy::model) lat = std::max(lat, r.latency_max);
   sum["model_runtime_max_ms"] = lat * 1e3;
   sum["stopping_delay_ms"] = delay * 1e3;
+  sum["delay_mode"] = mode_used;
+  if (!mode_note.empty()) sum["delay_mode_note"] = mode_note;
   if (out.contains("model")) sum["model"] = out["model"];
   out.erase("model");
   sum["calibration"] = out;
@@ -225,8 +281,10 @@ int cmd_position(const std::vector<std::string>& args) {
     std::cout << sum.dump(2) << '\n';
     return 0;
   }
-  std::printf("%zu conditions of %zu test strokes x %zu targets; stopping delay %.2f ms\n", conds.size(),
-              test.size(), es.targets.size(), delay * 1e3);
+  std::printf("%zu conditions of %zu test strokes x %zu targets; stopping delay %s\n", conds.size(),
+              test.size(), es.targets.size(),
+              use_map ? "map of the measured pressure, flow and temperature"
+                      : (std::to_string(delay * 1e3) + " ms").c_str());
   if (!warning.empty()) std::printf("%s\n", warning.c_str());
   print_stats_table(sum["strategies"], "|stop error| against the measured position:");
   print_stats_table(sum["true"]["strategies"], "|stop error| against the true position:");

@@ -1,5 +1,6 @@
 #include "eval/positioning.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -82,6 +83,9 @@ SyntheticPlant::SyntheticPlant(Params p) : p_(std::move(p)) {
 
 void SyntheticPlant::prepare(const Condition& c, std::uint64_t) {
   v_ = p_.speed(c);
+  dead_ = p_.dead_time_of ? p_.dead_time_of(c) : p_.dead_time;
+  pn_ = c.load_pa;
+  temp_ = c.temp_c;
   t_ = 0.0;
   x_ = p_.x_start;
   valve_ = 0;
@@ -95,16 +99,16 @@ double SyntheticPlant::position_at(double t) const {
   const double e = t - t_cmd_;
   if (valve_ > 0) return x_cmd_ + v_ * e;
   // centred: opening 1 for dead_time, then exp(-(e - dead_time) / tau)
-  const double open = std::min(e, p_.dead_time);
-  const double decay = std::max(e - p_.dead_time, 0.0);
+  const double open = std::min(e, dead_);
+  const double decay = std::max(e - dead_, 0.0);
   return x_cmd_ + v_ * open + v_ * p_.tau * (1.0 - std::exp(-decay / p_.tau));
 }
 
 double SyntheticPlant::speed_at(double t) const {
   if (!moving_) return 0.0;
   const double e = t - t_cmd_;
-  if (valve_ > 0 || e < p_.dead_time) return v_;
-  return v_ * std::exp(-(e - p_.dead_time) / p_.tau);
+  if (valve_ > 0 || e < dead_) return v_;
+  return v_ * std::exp(-(e - dead_) / p_.tau);
 }
 
 void SyntheticPlant::command_valve7(int position) {
@@ -132,10 +136,10 @@ PlantSample SyntheticPlant::sample(double dt) {
   double xm = x_ + p_.offset;
   if (p_.resolution > 0.0) xm = std::round(xm / p_.resolution) * p_.resolution;
   s.measured.x = xm;
-  s.measured.pn = 5e6;
+  s.measured.pn = pn_;
   s.measured.pr = 0.2e6;
   s.measured.qs = v_ * std::numbers::pi * 0.025 * 0.025;
-  s.measured.temp = 40.0;
+  s.measured.temp = temp_;
   return s;
 }
 
@@ -187,6 +191,80 @@ std::pair<double, double> fit_last(const History& h, int n) {
 
 double History::speed(int n) const { return fit_last(*this, n).first; }
 
+CommandState command_state(const History& h, int n) {
+  CommandState c;
+  const int m = std::min<int>(std::max(n, 1), static_cast<int>(h.size()));
+  if (m < 1) return c;
+  const std::size_t first = h.size() - static_cast<std::size_t>(m);
+  for (std::size_t i = first; i < h.size(); ++i) {
+    c.pn += h.pn[i];
+    c.pr += h.pr[i];
+    c.qs += h.qs[i];
+    c.temp += h.temp[i];
+  }
+  c.pn /= m;
+  c.pr /= m;
+  c.qs /= m;
+  c.temp /= m;
+  c.speed = h.speed(n);
+  return c;
+}
+
+// --- the stopping-delay map ---------------------------------------------------
+
+std::array<double, DelayMap::kFeatures> DelayMap::features(const CommandState& s) {
+  const double p = s.pn * 1e-6, q = std::max(s.qs * 6e4, 0.5), t = s.temp * 0.1;
+  return {1.0, p, q, t, p * p, q * q, p * q, 1.0 / q};
+}
+
+const std::array<const char*, DelayMap::kFeatures>& DelayMap::feature_names() {
+  static const std::array<const char*, kFeatures> n = {"1",   "P [MPa]", "Q [L/min]", "T/10 [degC]",
+                                                       "P^2", "Q^2",     "P*Q",       "1/Q"};
+  return n;
+}
+
+double DelayMap::operator()(const CommandState& s) const {
+  if (w.empty()) return constant;
+  const auto phi = features(s);
+  double d = 0.0;
+  for (int i = 0; i < kFeatures; ++i) d += w[static_cast<std::size_t>(i)] * phi[static_cast<std::size_t>(i)];
+  if (!std::isfinite(d)) return constant;
+  return std::clamp(d, lo, hi);
+}
+
+DelayMap fit_delay_map(const std::vector<CalibrationPoint>& points) {
+  DelayMap m;
+  double svo = 0, svv = 0;
+  for (const auto& p : points) {
+    svo += p.speed * p.overshoot;
+    svv += p.speed * p.speed;
+  }
+  m.constant = svv > 0 ? svo / svv : 0.0;
+  const std::size_t n = points.size();
+  if (n < 3 * DelayMap::kFeatures) return m;
+  Eigen::MatrixXd a(static_cast<Eigen::Index>(n), DelayMap::kFeatures);
+  Eigen::VectorXd b(static_cast<Eigen::Index>(n));
+  double dmin = INFINITY, dmax = -INFINITY;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto phi = DelayMap::features(points[i].state);
+    for (int j = 0; j < DelayMap::kFeatures; ++j)
+      a(static_cast<Eigen::Index>(i), j) = points[i].speed * phi[static_cast<std::size_t>(j)];
+    b(static_cast<Eigen::Index>(i)) = points[i].overshoot;
+    dmin = std::min(dmin, points[i].delay());
+    dmax = std::max(dmax, points[i].delay());
+  }
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
+  if (qr.rank() < DelayMap::kFeatures) return m;
+  const Eigen::VectorXd w = qr.solve(b);
+  if (!w.allFinite()) return m;
+  m.w.assign(w.data(), w.data() + w.size());
+  // no extrapolation beyond the delays seen, widened by a quarter of their range
+  const double pad = 0.25 * (dmax - dmin);
+  m.lo = std::max(dmin - pad, 0.0);
+  m.hi = dmax + pad;
+  return m;
+}
+
 // --- strategies -------------------------------------------------------------
 
 const char* to_string(Strategy s) {
@@ -215,6 +293,26 @@ StrategySpec kinematic_strategy(double delay, int n) {
   return s;
 }
 
+StrategySpec kinematic_strategy(const DelayMap& map, int n) {
+  StrategySpec s;
+  s.kind = Strategy::kinematic;
+  s.predict = [map, n](const History& h) {
+    const CommandState c = command_state(h, n);
+    return h.x.back() + c.speed * map(c);
+  };
+  return s;
+}
+
+PositionPredictor scale_to_delay(PositionPredictor at_horizon, double horizon, const DelayMap& map, int n) {
+  if (!(horizon > 0.0)) throw EvalError("scale_to_delay: the horizon must be positive");
+  return [at_horizon = std::move(at_horizon), horizon, map, n](const History& h) {
+    const double xh = at_horizon(h);
+    if (!std::isfinite(xh)) return xh;
+    const double x0 = h.x.back();
+    return x0 + (xh - x0) * map(command_state(h, n)) / horizon;
+  };
+}
+
 std::string learned_predictor_of(const predict::Model& m, const std::string& requested) {
   std::string w = requested;
   if (w == "best") w = m.best;
@@ -240,12 +338,13 @@ std::string learned_predictor_of(const predict::Model& m, const std::string& req
   return pick;
 }
 
-StrategySpec model_strategy(const predict::Model& m, const std::string& which, double fixed_latency) {
+StrategySpec model_strategy(const predict::Model& m, const std::string& which, double fixed_latency,
+                            const DelayMap* map, int map_samples) {
   StrategySpec s;
   s.kind = Strategy::model;
   auto mp = std::make_shared<const predict::Model>(m);
   const std::string w = learned_predictor_of(m, which);
-  s.predict = [mp, w](const History& h) -> double {
+  auto predict_at_horizon = [mp, w](const History& h) -> double {
     const int back = static_cast<int>(std::lround(mp->window / h.period));
     if (static_cast<int>(h.size()) <= back)
       return -std::numeric_limits<double>::infinity();  // not enough history for dx
@@ -261,6 +360,11 @@ StrategySpec model_strategy(const predict::Model& m, const std::string& which, d
     if (w == "single_bp") return predict::predict_single(mp->single_bp, f, mp->horizon);
     return predict::predict_cascade(mp->cascade, f, mp->horizon, mp->window);
   };
+  if (map && map_samples > 0) {
+    s.predict = scale_to_delay(predict_at_horizon, mp->horizon, *map, map_samples);
+  } else {
+    s.predict = predict_at_horizon;
+  }
   s.measure_runtime = fixed_latency < 0.0;
   s.fixed_latency = std::max(fixed_latency, 0.0);
   return s;
@@ -392,12 +496,14 @@ Calibration calibrate_stopping_delay(PositioningPlant& plant, const std::vector<
     long long k = 0;
     bool cmd = false;
     double x_cmd = 0, v_cmd = 0, xt_cmd = 0;
+    CommandState st_cmd;
     while (plant.time() - t0 < ls.stroke_timeout) {
       ++k;
       const PlantSample smp = plant.sample(t0 + static_cast<double>(k) * ls.period - plant.time());
       h.push(smp.t, smp.measured);
       if (h.size() > static_cast<std::size_t>(ls.speed_samples) && h.x.back() >= command_at) {
         const auto [v, x] = fit_last(h, ls.speed_samples);
+        st_cmd = command_state(h, ls.speed_samples);
         v_cmd = v;
         x_cmd = x;
         xt_cmd = smp.x_true;
@@ -410,6 +516,7 @@ Calibration calibrate_stopping_delay(PositioningPlant& plant, const std::vector<
     const RestResult r = settle_and_average(plant, t0, k, ls);
     CalibrationPoint pt;
     pt.condition = c;
+    pt.state = st_cmd;
     pt.speed = v_cmd;
     pt.overshoot = r.x_rest - x_cmd;
     pt.overshoot_true = r.x_rest_true - xt_cmd;
@@ -439,6 +546,31 @@ Calibration calibrate_stopping_delay(PositioningPlant& plant, const std::vector<
   const double n = static_cast<double>(cal.points.size());
   cal.rms_residual = std::sqrt(ss / n);
   cal.sd_delay = std::sqrt(std::max(sd2 / n - (sd / n) * (sd / n), 0.0));
+  cal.map = fit_delay_map(cal.points);
+  if (cal.map.fitted()) {
+    auto residual = [](const DelayMap& m, const CalibrationPoint& p) {
+      return p.overshoot - p.speed * m(p.state);
+    };
+    double s2 = 0;
+    for (const auto& p : cal.points) s2 += residual(cal.map, p) * residual(cal.map, p);
+    cal.map_rms_residual = std::sqrt(s2 / n);
+    // 5-fold cross-validation: point i in fold i % 5
+    constexpr std::size_t kFolds = 5;
+    double cv2 = 0;
+    std::size_t cvn = 0;
+    for (std::size_t f = 0; f < kFolds; ++f) {
+      std::vector<CalibrationPoint> fit, held;
+      for (std::size_t i = 0; i < cal.points.size(); ++i)
+        (i % kFolds == f ? held : fit).push_back(cal.points[i]);
+      const DelayMap m = fit_delay_map(fit);
+      if (!m.fitted()) {
+        cvn = 0;
+        break;
+      }
+      for (const auto& p : held) cv2 += residual(m, p) * residual(m, p), ++cvn;
+    }
+    cal.map_cv_rms_residual = cvn > 0 ? std::sqrt(cv2 / static_cast<double>(cvn)) : NAN;
+  }
   return cal;
 }
 

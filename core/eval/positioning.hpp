@@ -22,8 +22,11 @@
 // (SyntheticPlant: constant speed, dead time plus first-order valve).
 #pragma once
 
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -90,7 +93,9 @@ class TwinPlant : public PositioningPlant {
 /// opening stays 1 for dead_time, then decays as exp(-t / tau). Position is
 /// integrated exactly, so the overshoot after a command at constant speed v
 /// is v * (dead_time + tau). Measured position = true + offset, quantised
-/// to `resolution` (0: not quantised); other channels constant.
+/// to `resolution` (0: not quantised); cap pressure = the condition's load,
+/// temperature = its temperature, flow = speed x the area of a 50 mm bore,
+/// rod-side pressure 0.2 MPa.
 class SyntheticPlant : public PositioningPlant {
  public:
   struct Params {
@@ -101,6 +106,8 @@ class SyntheticPlant : public PositioningPlant {
     double resolution = 0.0;   ///< m
     /// Speed for a condition [m/s]; default flow / piston area of 50 mm bore.
     std::function<double(const Condition&)> speed;
+    /// Dead time for a condition [s] (default: dead_time).
+    std::function<double(const Condition&)> dead_time_of;
   };
   explicit SyntheticPlant(Params p);
   void prepare(const Condition& c, std::uint64_t seed) override;
@@ -110,6 +117,9 @@ class SyntheticPlant : public PositioningPlant {
   double time() const override { return t_; }
   double linearity_error(double) const override { return 0.0; }
   double effective_delay() const { return p_.dead_time + p_.tau; }
+  double effective_delay(const Condition& c) const {
+    return (p_.dead_time_of ? p_.dead_time_of(c) : p_.dead_time) + p_.tau;
+  }
 
  private:
   double position_at(double t) const;
@@ -118,7 +128,8 @@ class SyntheticPlant : public PositioningPlant {
   double v_ = 0.0, t_ = 0.0, x_ = 0.0;
   int valve_ = 0;
   bool moving_ = false;
-  double t_cmd_ = 0.0, x_cmd_ = 0.0;  // last command's time and position
+  double dead_ = 0.0, pn_ = 0.0, temp_ = 0.0;  // of the prepared condition
+  double t_cmd_ = 0.0, x_cmd_ = 0.0;           // last command's time and position
 };
 
 /// Measured history of the running stroke at the loop's rate (SI units),
@@ -134,6 +145,31 @@ struct History {
 
 enum class Strategy { naive, kinematic, model };
 const char* to_string(Strategy s);
+
+/// Mean measured state over the last n samples of the history (SI units) and
+/// the least-squares speed over them: what the stopping-delay map reads.
+struct CommandState {
+  double pn = 0, pr = 0, qs = 0, temp = 0;  ///< Pa, Pa, m^3/s, degC
+  double speed = 0;                         ///< m/s
+};
+CommandState command_state(const History& h, int n);
+
+/// The rig's stopping delay as a function of the measured state at the
+/// command (docs/positioning.md "Stopping-delay map"): the distance the
+/// piston travels after valve 7 is commanded to centre is speed x delay, and
+/// delay = sum_i w_i phi_i with phi = features(state) (cap pressure P [MPa],
+/// flow Q [L/min], temperature T [degC]: 1, P, Q, T/10, P^2, Q^2, P Q, 1/Q),
+/// clamped to [lo, hi]. Without coefficients it is the constant `constant`.
+struct DelayMap {
+  double constant = 0.0;                                          ///< s, when w is empty
+  std::vector<double> w;                                          ///< s per feature
+  double lo = 0.0, hi = std::numeric_limits<double>::infinity();  ///< clamp [s]
+  static constexpr int kFeatures = 8;
+  static std::array<double, kFeatures> features(const CommandState& s);
+  static const std::array<const char*, kFeatures>& feature_names();
+  bool fitted() const { return !w.empty(); }
+  double operator()(const CommandState& s) const;
+};
 
 /// Predicted position the strategy compares with the target, from the
 /// history up to its last sample [m].
@@ -153,10 +189,20 @@ struct StrategySpec {
 StrategySpec naive_strategy();
 /// Kinematic: x0 + v * delay, v over the last n samples.
 StrategySpec kinematic_strategy(double delay, int n);
+/// Kinematic with the delay of the measured state: x0 + v * map(state over n samples).
+StrategySpec kinematic_strategy(const DelayMap& map, int n);
 /// Model: the learned predictor of m ("cascade", "ensemble", "single_bp")
-/// at the model's horizon, features from the history (dx over m.window).
-/// The predictor's runtime is measured unless fixed_latency >= 0.
-StrategySpec model_strategy(const predict::Model& m, const std::string& which, double fixed_latency = -1.0);
+/// at the model's horizon h, features from the history (dx over m.window):
+/// p = x_hat(t0 + h). With a delay map (map_samples > 0 the window of its
+/// state) the model's predicted travel is scaled to the state's delay d:
+/// p = x0 + (x_hat - x0) d / h. The predictor's runtime is measured unless
+/// fixed_latency >= 0.
+StrategySpec model_strategy(const predict::Model& m, const std::string& which, double fixed_latency = -1.0,
+                            const DelayMap* map = nullptr, int map_samples = 0);
+/// A predictor of the position one horizon ahead turned into one of the
+/// position one stopping delay ahead: x0 + (at_horizon - x0) map(state) /
+/// horizon, the state over the last n samples.
+PositionPredictor scale_to_delay(PositionPredictor at_horizon, double horizon, const DelayMap& map, int n);
 /// Which learned predictor "best" means for a model: its best if learned,
 /// else the learned one with the smallest validation RMSE in its summary.
 std::string learned_predictor_of(const predict::Model& m, const std::string& requested);
@@ -198,6 +244,7 @@ PositioningRun run_positioning(PositioningPlant& plant, const Condition& c, std:
 
 struct CalibrationPoint {
   Condition condition;
+  CommandState state;      ///< measured at the command (mean over the speed window)
   double speed = 0.0;      ///< m/s at the command (least-squares slope of the measured position)
   double overshoot = 0.0;  ///< measured position at rest - measured position at the command [m]
   double overshoot_true = 0.0;
@@ -210,7 +257,17 @@ struct Calibration {
   double rms_residual = 0.0;                                ///< m, overshoot - speed * delay
   double min_delay = 0.0, max_delay = 0.0, sd_delay = 0.0;  ///< of the per-condition delays [s]
   std::vector<CalibrationPoint> points;
+  /// The stopping-delay map fitted on the points (empty w when there are
+  /// fewer than 3 points per feature), its rms residual of the overshoot and
+  /// the same in 5-fold cross-validation (each fold's points predicted by a
+  /// map fitted on the others) [m].
+  DelayMap map;
+  double map_rms_residual = NAN, map_cv_rms_residual = NAN;
 };
+
+/// Least-squares fit of overshoot = speed x map(state) over the points
+/// (empty w if there are fewer than 3 points per feature or the fit is singular).
+DelayMap fit_delay_map(const std::vector<CalibrationPoint>& points);
 
 /// Commands centre when the measured position first reaches command_at
 /// (steady motion), for every condition, and fits overshoot = speed * delay.

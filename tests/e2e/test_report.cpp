@@ -101,7 +101,7 @@ Fixture& fixture() {
     if (e.code) return x;
     x.ev = json::parse(e.out);
     CmdResult p = must(x.cli + " position --json --campaign " + x.campaign.string() + " --model " +
-                       x.model.string() + " --conditions 3 --targets 100 --calibrate-conditions 3");
+                       x.model.string() + " --conditions 3 --targets 100 --calibrate-conditions 24");
     if (p.code) return x;
     std::ofstream(x.pos_json) << p.out;
     x.pos = json::parse(p.out);
@@ -282,8 +282,12 @@ TEST(Report, HtmlHasEverySectionTableAndChart) {
   std::map<std::string, const HtmlFigure*> figs;
   for (const auto& fg : h.figures) figs[fg.id] = &fg;
   for (const char* id : {"chart-cv-stage1", "chart-cv-stage2", "chart-pairs-stage2", "chart-cv-stage3",
-                         "chart-regimes", "chart-scatter", "chart-robustness", "chart-positioning"})
+                         "chart-regimes", "chart-scatter", "chart-robustness", "chart-positioning",
+                         "chart-positioning-load", "chart-positioning-flow"})
     EXPECT_TRUE(figs.count(id)) << "figure " << id;
+  // 27 training strokes: enough conditions for the stopping-delay map, which the report names
+  EXPECT_EQ(f.pos.value("delay_mode", ""), "map");
+  EXPECT_TRUE(f.pos["calibration"]["delay_map"].value("fitted", false));
   int curves = 0;
   for (const auto& fg : h.figures) curves += fg.id.rfind("chart-curve-", 0) == 0;
   EXPECT_EQ(curves, 3);

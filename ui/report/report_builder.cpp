@@ -801,8 +801,24 @@ Section positioning_section(const json& pj) {
   QString intro =
       "Cylinder 12 stopped at target positions by closing valve 7: naive (on the measured position), "
       "kinematic and model.";
-  if (pj.contains("stopping_delay_ms") && pj["stopping_delay_ms"].is_number())
+  const bool mapped = pj.value("delay_mode", std::string()) == "map";
+  if (mapped) {
+    intro += QStringLiteral(
+        " Stopping delay: a map of the measured cap pressure, flow and temperature fitted on training "
+        "strokes");
+    const json* m = nullptr;
+    if (pj.contains("calibration") && pj["calibration"].contains("delay_map"))
+      m = &pj["calibration"]["delay_map"];
+    if (m && m->contains("cv_rms_residual_mm") && (*m)["cv_rms_residual_mm"].is_number())
+      intro += QString(" (overshoot residual %1 mm rms in cross-validation)")
+                   .arg(fmt((*m)["cv_rms_residual_mm"].get<double>(), "%.4f"));
+    intro += QStringLiteral("; the kinematic and the model strategy both use it.");
+    if (pj.contains("stopping_delay_ms") && pj["stopping_delay_ms"].is_number())
+      intro += QString(" One constant delay would be %1 ms.")
+                   .arg(fmt(pj["stopping_delay_ms"].get<double>(), "%.2f"));
+  } else if (pj.contains("stopping_delay_ms") && pj["stopping_delay_ms"].is_number()) {
     intro += QString(" Stopping delay %1 ms.").arg(fmt(pj["stopping_delay_ms"].get<double>(), "%.2f"));
+  }
   if (pj.contains("experiment") && pj["experiment"].contains("conditions"))
     intro += QString(" %1 conditions of the test strokes.").arg(pj["experiment"]["conditions"].get<int>());
   s.blocks.push_back(para(intro));
@@ -856,6 +872,35 @@ Section positioning_section(const json& pj) {
         c.series.push_back(se);
     }
     if (!c.categories.empty() && !c.series.empty()) s.blocks.push_back(chart_block(c, 0.36));
+  }
+  // stop error against the condition: mean over the conditions at each load and at each flow
+  if (pj.contains("conditions") && pj["conditions"].is_array() && !pj["conditions"].empty()) {
+    auto against = [&](const char* key, const QString& id, const QString& label, const QString& unit) {
+      Chart c;
+      c.kind = Chart::Kind::xy;
+      c.id = id;
+      c.title = QStringLiteral("Mean |stop error| against %1 (measured position; mean over the conditions)")
+                    .arg(label);
+      c.x = {label, unit, false, {}, {}};
+      c.y = {"mean |stop error|", "mm", true, {}, {}};
+      for (const char* k : {"naive", "kinematic", "model"}) {
+        const std::string f = std::string(k) + "_mean_mm";
+        std::map<double, std::pair<double, int>> acc;
+        for (const auto& cj : pj["conditions"])
+          if (cj.contains(key) && cj.contains(f) && cj[f].is_number() && cj[f].get<double>() > 0) {
+            auto& a = acc[cj[key].get<double>()];
+            a.first += cj[f].get<double>();
+            ++a.second;
+          }
+        if (acc.empty()) continue;
+        Series se{k, {}, Series::Style::line_points, {}};
+        for (const auto& [x, a] : acc) se.points.emplace_back(x, a.first / a.second);
+        c.series.push_back(se);
+      }
+      if (!c.series.empty()) s.blocks.push_back(chart_block(c, 0.36));
+    };
+    against("load_mpa", QStringLiteral("positioning-load"), QStringLiteral("load"), QStringLiteral("MPa"));
+    against("flow_lmin", QStringLiteral("positioning-flow"), QStringLiteral("flow"), QStringLiteral("L/min"));
   }
   return s;
 }

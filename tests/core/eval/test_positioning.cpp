@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "eval/positioning.hpp"
 #include "rig/rig_config.hpp"
@@ -156,6 +157,91 @@ TEST(Positioning, ExperimentSummaryByHand) {
   EXPECT_TRUE(j["checks"]["model_never_worse_than_naive_per_condition"].get<bool>());
   EXPECT_FALSE(j["checks"]["model_mean_le_0_05_mm"].get<bool>());
   EXPECT_NEAR(j["checks"]["model_over_naive"].get<double>(), 0.25 / 1.5, 1e-4);
+}
+
+// --- the stopping-delay map ----------------------------------------------------
+
+/// Dead time in the span of the map's features: 10 ms + 4 ms L/min / Q - 1 ms/MPa * P
+/// (Q the measured flow of the plant, speed x piston area).
+double dead_time_by_hand(const Condition& c) {
+  const double q_meas_lmin = c.flow_m3s * 1000.0 * std::numbers::pi * 0.025 * 0.025 * 6e4;
+  return 0.010 + 0.004 / q_meas_lmin - 0.001 * c.load_pa * 1e-6;
+}
+
+SyntheticPlant::Params varying_params() {
+  SyntheticPlant::Params p = params(0.010, 0.020);
+  p.dead_time_of = dead_time_by_hand;
+  return p;
+}
+
+std::vector<Condition> grid() {
+  std::vector<Condition> cs;
+  for (double load : {2.0, 5.0, 8.0})
+    for (double flow : {2.0, 3.0, 4.0, 6.0})
+      for (double temp : {30.0, 45.0}) {
+        Condition c = cond(flow, load);
+        c.temp_c = temp;
+        cs.push_back(c);
+      }
+  return cs;  // 24 = 3 points per feature
+}
+
+TEST(Positioning, DelayMapRecoversAConditionDependentDelay) {
+  SyntheticPlant plant(varying_params());
+  const Calibration cal = calibrate_stopping_delay(plant, grid(), 1, 0.120, loop());
+  ASSERT_TRUE(cal.map.fitted());
+  EXPECT_LT(cal.map_rms_residual, 1e-7);
+  EXPECT_GT(cal.rms_residual, 1e-5);  // one constant delay cannot fit these points
+  // at a condition the calibration did not see: the map's delay is the plant's
+  Condition c = cond(5.0, 6.5);
+  c.temp_c = 38.0;
+  plant.prepare(c, 1);
+  CommandState st;
+  st.pn = c.load_pa;
+  st.qs = c.flow_m3s * 1000.0 * std::numbers::pi * 0.025 * 0.025;
+  st.temp = c.temp_c;
+  EXPECT_NEAR(cal.map(st), plant.effective_delay(c), 1e-6);
+}
+
+TEST(Positioning, TooFewConditionsLeaveTheMapConstant) {
+  SyntheticPlant plant(varying_params());
+  std::vector<Condition> few = grid();
+  few.resize(23);
+  const Calibration cal = calibrate_stopping_delay(plant, few, 1, 0.120, loop());
+  EXPECT_FALSE(cal.map.fitted());
+  EXPECT_TRUE(std::isnan(cal.map_rms_residual));
+  EXPECT_DOUBLE_EQ(cal.map(CommandState{}), cal.delay);
+}
+
+TEST(Positioning, KinematicWithTheMapStopsOnTargetWhereOneDelayCannot) {
+  SyntheticPlant plant(varying_params());
+  const Calibration cal = calibrate_stopping_delay(plant, grid(), 1, 0.120, loop());
+  for (const Condition& c : {cond(5.0, 6.5), cond(2.5, 3.0)}) {
+    const double v = c.flow_m3s * 1000.0;
+    const PositioningRun m = run_positioning(plant, c, 1, 0.150, kinematic_strategy(cal.map, 41), loop());
+    EXPECT_NEAR(m.error, 0.0, 1e-6);
+    // one delay: the overshoot is v * (the condition's delay - the calibrated delay)
+    const PositioningRun k = run_positioning(plant, c, 1, 0.150, kinematic_strategy(cal.delay, 41), loop());
+    EXPECT_NEAR(k.error, v * (plant.effective_delay(c) - cal.delay), 1e-6);
+    EXPECT_GT(std::abs(k.error), 2e-5);
+  }
+}
+
+TEST(Positioning, PredictionScaledToTheMapsDelayStopsOnTarget) {
+  // a perfect predictor of the position 30 ms ahead, scaled to the state's delay
+  SyntheticPlant plant(varying_params());
+  const Calibration cal = calibrate_stopping_delay(plant, grid(), 1, 0.120, loop());
+  const Condition c = cond(5.0, 6.5);
+  const double v = c.flow_m3s * 1000.0;
+  StrategySpec s;
+  s.kind = Strategy::model;
+  s.predict = scale_to_delay([v](const History& h) { return h.x.back() + v * 0.030; }, 0.030, cal.map, 41);
+  const PositioningRun r = run_positioning(plant, c, 1, 0.100, s, loop());
+  EXPECT_NEAR(r.error, 0.0, 1e-6);
+  // unscaled it closes at its own horizon: v * (delay - 30 ms) over
+  s.predict = [v](const History& h) { return h.x.back() + v * 0.030; };
+  const PositioningRun u = run_positioning(plant, c, 1, 0.100, s, loop());
+  EXPECT_NEAR(u.error, v * (plant.effective_delay(c) - 0.030), 1e-6);
 }
 
 TEST(Positioning, TwinNaiveOvershootsByItsCalibratedDelay) {
