@@ -40,7 +40,7 @@ QModbusDataUnit::RegisterType unit_type(RegisterTable t) {
 }  // namespace
 
 /// Lives in the source's thread; owns the Modbus client and its port.
-class ModbusRtuWorker : public QObject {
+class ModbusRtuWorker : public SourceWorker {
   Q_OBJECT
  public:
   explicit ModbusRtuWorker(ModbusOptions opt) : opt_(std::move(opt)) {
@@ -52,15 +52,10 @@ class ModbusRtuWorker : public QObject {
   }
 
  signals:
-  void samplesReady(const hydrocast::io::SampleBatch& batch);
-  void stateChanged(hydrocast::io::LinkState state, const QString& detail);
-  void statsUpdated(const hydrocast::io::LinkStats& stats);
-  void eventOccurred(const hydrocast::Event& event);
-  void errorOccurred(const QString& message);
   void drained();  ///< no request in flight any more (while stopping)
 
  public slots:
-  void begin() {
+  void begin() override {
     clock_.start();
     reconnect_ = new QTimer(this);
     reconnect_->setSingleShot(true);
@@ -86,7 +81,7 @@ class ModbusRtuWorker : public QObject {
     open_client();
   }
 
-  void end() {
+  void end() override {
     // take the answers still on the way: the device counts them as served
     stopping_ = true;
     if (client_ && in_flight_ > 0) {
@@ -103,7 +98,7 @@ class ModbusRtuWorker : public QObject {
     update_stats(clock_.nsecsElapsed() * 1e-9);
   }
 
-  void send_command(const daq::Frame& f) {
+  void send_command(const daq::Frame& f) override {
     const auto w = [&](const char* name, int value) {
       const auto it = opt_.map.commands.find(name);
       if (it == opt_.map.commands.end()) {
@@ -487,42 +482,15 @@ class ModbusRtuWorker : public QObject {
   uint64_t lat_n_ = 0;
 };
 
-ModbusRtuSource::ModbusRtuSource(ModbusOptions opt, QObject* parent) : Source(parent), opt_(std::move(opt)) {}
+ModbusRtuSource::ModbusRtuSource(ModbusOptions opt, QObject* parent)
+    : ThreadedSource(parent), opt_(std::move(opt)) {}
 
 ModbusRtuSource::~ModbusRtuSource() { stop(); }
 
 void ModbusRtuSource::start() {
-  if (worker_) return;
-  worker_ = new ModbusRtuWorker(opt_);
-  worker_->moveToThread(&thread_);
-  connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
-  connect(worker_, &ModbusRtuWorker::samplesReady, this, &Source::samplesReady);
-  connect(worker_, &ModbusRtuWorker::stateChanged, this, [this](LinkState s, const QString& d) {
-    state_ = s;
-    emit stateChanged(s, d);
-  });
-  connect(worker_, &ModbusRtuWorker::statsUpdated, this, &Source::statsUpdated);
-  connect(worker_, &ModbusRtuWorker::eventOccurred, this, &Source::eventOccurred);
-  connect(worker_, &ModbusRtuWorker::errorOccurred, this, &Source::errorOccurred);
-  thread_.setObjectName("hc-modbus");
-  thread_.start(QThread::TimeCriticalPriority);
-  QMetaObject::invokeMethod(worker_, "begin", Qt::QueuedConnection);
-  state_ = LinkState::connecting;
-}
-
-void ModbusRtuSource::stop() {
-  if (!worker_) return;
-  QMetaObject::invokeMethod(worker_, "end", Qt::BlockingQueuedConnection);
-  thread_.quit();
-  thread_.wait();
-  worker_ = nullptr;
-  state_ = LinkState::closed;
-}
-
-void ModbusRtuSource::send(const daq::Frame& command) {
-  if (!worker_ || !daq::is_command(command)) return;
-  QMetaObject::invokeMethod(
-      worker_, [w = worker_, command] { w->send_command(command); }, Qt::QueuedConnection);
+  if (running()) return;
+  start_worker(new ModbusRtuWorker(opt_), QStringLiteral("hc-modbus"), QThread::TimeCriticalPriority,
+               LinkState::connecting);
 }
 
 }  // namespace hydrocast::io

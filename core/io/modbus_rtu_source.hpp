@@ -38,25 +38,19 @@ struct ModbusOptions {
 
 class ModbusRtuWorker;
 
-class ModbusRtuSource : public Source {
+class ModbusRtuSource : public ThreadedSource {
   Q_OBJECT
  public:
   explicit ModbusRtuSource(ModbusOptions opt, QObject* parent = nullptr);
   ~ModbusRtuSource() override;
+  /// stop() closes the client and ends the worker thread; batches still
+  /// pending are delivered before stateChanged(closed). Operator commands
+  /// (send) become holding-register writes through the map's `commands`
+  /// (START, STOP and IDENT have no register: the device is polled).
   void start() override;
-  /// Closes the client and ends the worker thread; batches still pending are
-  /// delivered before stateChanged(closed).
-  void stop() override;
-  /// Operator commands become holding-register writes through the map's
-  /// `commands` (START, STOP and IDENT have no register: the device is polled).
-  void send(const daq::Frame& command) override;
-  LinkState state() const override { return state_.load(); }
 
  private:
   ModbusOptions opt_;
-  QThread thread_;
-  ModbusRtuWorker* worker_ = nullptr;
-  std::atomic<LinkState> state_{LinkState::closed};
 };
 
 }  // namespace hydrocast::io

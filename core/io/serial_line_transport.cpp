@@ -23,21 +23,16 @@ Event link_event(double t, const QString& kind, const QString& msg) {
 }  // namespace
 
 /// Lives in the transport's thread; owns the port.
-class SerialLineWorker : public QObject {
+class SerialLineWorker : public SourceWorker {
   Q_OBJECT
  public:
   explicit SerialLineWorker(SerialLineOptions opt) : opt_(std::move(opt)) {}
 
  signals:
-  void samplesReady(const hydrocast::io::SampleBatch& batch);
-  void stateChanged(hydrocast::io::LinkState state, const QString& detail);
-  void statsUpdated(const hydrocast::io::LinkStats& stats);
-  void eventOccurred(const hydrocast::Event& event);
-  void errorOccurred(const QString& message);
   void stopped();
 
  public slots:
-  void begin() {
+  void begin() override {
     clock_.start();
     reconnect_ = new QTimer(this);
     reconnect_->setSingleShot(true);
@@ -57,7 +52,7 @@ class SerialLineWorker : public QObject {
     open_port();
   }
 
-  void end() {
+  void end() override {
     if (port_) {
       write(daq::StopStreaming{});
       port_->flush();
@@ -77,7 +72,7 @@ class SerialLineWorker : public QObject {
     emit stopped();
   }
 
-  void send_command(const daq::Frame& f) {
+  void send_command(const daq::Frame& f) override {
     if (port_) write(f);
   }
 
@@ -303,44 +298,14 @@ class SerialLineWorker : public QObject {
 };
 
 SerialLineTransport::SerialLineTransport(SerialLineOptions opt, QObject* parent)
-    : Source(parent), opt_(std::move(opt)) {}
+    : ThreadedSource(parent), opt_(std::move(opt)) {}
 
 SerialLineTransport::~SerialLineTransport() { stop(); }
 
 void SerialLineTransport::start() {
-  if (worker_) return;
-  worker_ = new SerialLineWorker(opt_);
-  worker_->moveToThread(&thread_);
-  connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
-  connect(worker_, &SerialLineWorker::samplesReady, this, &Source::samplesReady);
-  connect(worker_, &SerialLineWorker::stateChanged, this, [this](LinkState s, const QString& d) {
-    state_ = s;
-    emit stateChanged(s, d);
-  });
-  connect(worker_, &SerialLineWorker::statsUpdated, this, &Source::statsUpdated);
-  connect(worker_, &SerialLineWorker::eventOccurred, this, &Source::eventOccurred);
-  connect(worker_, &SerialLineWorker::errorOccurred, this, &Source::errorOccurred);
-  thread_.setObjectName("hc-serial");
-  thread_.start(QThread::TimeCriticalPriority);
-  QMetaObject::invokeMethod(worker_, "begin", Qt::QueuedConnection);
-  state_ = LinkState::connecting;
-}
-
-void SerialLineTransport::stop() {
-  if (!worker_) return;
-  // the worker emits its last batches and stats before this returns; they
-  // are queued to this object's thread and delivered by its event loop
-  QMetaObject::invokeMethod(worker_, "end", Qt::BlockingQueuedConnection);
-  thread_.quit();
-  thread_.wait();
-  worker_ = nullptr;
-  state_ = LinkState::closed;
-}
-
-void SerialLineTransport::send(const daq::Frame& command) {
-  if (!worker_ || !daq::is_command(command)) return;
-  QMetaObject::invokeMethod(
-      worker_, [w = worker_, command] { w->send_command(command); }, Qt::QueuedConnection);
+  if (running()) return;
+  start_worker(new SerialLineWorker(opt_), QStringLiteral("hc-serial"), QThread::TimeCriticalPriority,
+               LinkState::connecting);
 }
 
 }  // namespace hydrocast::io

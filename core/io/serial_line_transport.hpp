@@ -33,23 +33,17 @@ struct SerialLineOptions {
 
 class SerialLineWorker;
 
-class SerialLineTransport : public Source {
+class SerialLineTransport : public ThreadedSource {
   Q_OBJECT
  public:
   explicit SerialLineTransport(SerialLineOptions opt, QObject* parent = nullptr);
   ~SerialLineTransport() override;
+  /// stop() sends STOP, closes the port and ends the worker thread; batches
+  /// still pending are delivered before stateChanged(closed).
   void start() override;
-  /// Sends STOP, closes the port and ends the worker thread; batches still
-  /// pending are delivered before stateChanged(closed).
-  void stop() override;
-  void send(const daq::Frame& command) override;
-  LinkState state() const override { return state_.load(); }
 
  private:
   SerialLineOptions opt_;
-  QThread thread_;
-  SerialLineWorker* worker_ = nullptr;
-  std::atomic<LinkState> state_{LinkState::closed};
 };
 
 }  // namespace hydrocast::io

@@ -10,7 +10,7 @@
 
 namespace hydrocast::io {
 
-class SimulatedWorker : public QObject {
+class SimulatedWorker : public SourceWorker {
   Q_OBJECT
  public:
   explicit SimulatedWorker(SimulatedOptions opt)
@@ -20,23 +20,20 @@ class SimulatedWorker : public QObject {
     rig_.command(u_);
   }
 
- signals:
-  void samplesReady(const hydrocast::io::SampleBatch& batch);
-
  public slots:
-  void begin() {
+  void begin() override {
     clock_.start();
     timer_ = new QTimer(this);
     timer_->setTimerType(Qt::PreciseTimer);
     connect(timer_, &QTimer::timeout, this, &SimulatedWorker::tick);
     timer_->start(opt_.real_time ? opt_.tick_ms : 0);
   }
-  void end() {
+  void end() override {
     if (timer_) timer_->stop();
   }
 
  public:
-  void command(const daq::Frame& f) {
+  void send_command(const daq::Frame& f) override {
     using namespace daq;
     const auto sign = [](ValvePosition p) {
       return p == ValvePosition::extend ? 1 : p == ValvePosition::retract ? -1 : 0;
@@ -100,35 +97,20 @@ class SimulatedWorker : public QObject {
 };
 
 SimulatedSource::SimulatedSource(SimulatedOptions opt, QObject* parent)
-    : Source(parent), opt_(std::move(opt)) {}
+    : ThreadedSource(parent), opt_(std::move(opt)) {}
 SimulatedSource::~SimulatedSource() { stop(); }
 
 void SimulatedSource::start() {
-  if (worker_) return;
-  worker_ = new SimulatedWorker(opt_);
-  worker_->moveToThread(&thread_);
-  connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
-  connect(worker_, &SimulatedWorker::samplesReady, this, &Source::samplesReady);
-  thread_.start();
-  QMetaObject::invokeMethod(worker_, "begin", Qt::QueuedConnection);
-  state_ = LinkState::streaming;
+  if (running()) return;
+  start_worker(new SimulatedWorker(opt_), QStringLiteral("hc-simulated"), QThread::InheritPriority,
+               LinkState::streaming);
   emit stateChanged(LinkState::streaming, "simulated rig");
 }
 
 void SimulatedSource::stop() {
-  if (!worker_) return;
-  QMetaObject::invokeMethod(worker_, "end", Qt::BlockingQueuedConnection);
-  thread_.quit();
-  thread_.wait();
-  worker_ = nullptr;
-  state_ = LinkState::closed;
+  if (!running()) return;
+  ThreadedSource::stop();
   emit stateChanged(LinkState::closed, {});
-}
-
-void SimulatedSource::send(const daq::Frame& command) {
-  if (!worker_) return;
-  QMetaObject::invokeMethod(
-      worker_, [w = worker_, command] { w->command(command); }, Qt::QueuedConnection);
 }
 
 }  // namespace hydrocast::io

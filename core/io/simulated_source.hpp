@@ -23,21 +23,16 @@ struct SimulatedOptions {
 
 class SimulatedWorker;
 
-class SimulatedSource : public Source {
+class SimulatedSource : public ThreadedSource {
   Q_OBJECT
  public:
   explicit SimulatedSource(SimulatedOptions opt, QObject* parent = nullptr);
   ~SimulatedSource() override;
   void start() override;
   void stop() override;
-  void send(const daq::Frame& command) override;
-  LinkState state() const override { return state_.load(); }
 
  private:
   SimulatedOptions opt_;
-  QThread thread_;
-  SimulatedWorker* worker_ = nullptr;
-  std::atomic<LinkState> state_{LinkState::closed};
 };
 
 }  // namespace hydrocast::io

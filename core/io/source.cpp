@@ -29,4 +29,40 @@ const char* to_string(LinkState s) {
   return "?";
 }
 
+ThreadedSource::~ThreadedSource() { ThreadedSource::stop(); }
+
+void ThreadedSource::start_worker(SourceWorker* w, const QString& thread_name, QThread::Priority priority,
+                                  LinkState initial) {
+  worker_ = w;
+  worker_->moveToThread(&thread_);
+  connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
+  connect(worker_, &SourceWorker::samplesReady, this, &Source::samplesReady);
+  connect(worker_, &SourceWorker::stateChanged, this, [this](LinkState s, const QString& d) {
+    state_ = s;
+    emit stateChanged(s, d);
+  });
+  connect(worker_, &SourceWorker::statsUpdated, this, &Source::statsUpdated);
+  connect(worker_, &SourceWorker::eventOccurred, this, &Source::eventOccurred);
+  connect(worker_, &SourceWorker::errorOccurred, this, &Source::errorOccurred);
+  thread_.setObjectName(thread_name);
+  thread_.start(priority);
+  QMetaObject::invokeMethod(worker_, "begin", Qt::QueuedConnection);
+  state_ = initial;
+}
+
+void ThreadedSource::stop() {
+  if (!worker_) return;
+  QMetaObject::invokeMethod(worker_, "end", Qt::BlockingQueuedConnection);
+  thread_.quit();
+  thread_.wait();
+  worker_ = nullptr;
+  state_ = LinkState::closed;
+}
+
+void ThreadedSource::send(const daq::Frame& command) {
+  if (!worker_ || !daq::is_command(command)) return;
+  QMetaObject::invokeMethod(
+      worker_, [w = worker_, command] { w->send_command(command); }, Qt::QueuedConnection);
+}
+
 }  // namespace hydrocast::io

@@ -10,6 +10,8 @@
 #include <QMetaType>
 #include <QObject>
 #include <QString>
+#include <QThread>
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -74,6 +76,59 @@ class Source : public QObject {
   void eventOccurred(const hydrocast::Event& event);
   /// A user-facing error: one per disconnect, one when giving up.
   void errorOccurred(const QString& message);
+};
+
+/// The part of a ThreadedSource that runs on its thread: begin() and end()
+/// are queued there by the source (end() blocking), commands likewise; its
+/// signals are forwarded by the source.
+class SourceWorker : public QObject {
+  Q_OBJECT
+ public:
+  using QObject::QObject;
+  /// Runs on the worker's thread.
+  virtual void send_command(const daq::Frame& f) = 0;
+
+ public slots:
+  virtual void begin() = 0;
+  virtual void end() = 0;
+
+ signals:
+  void samplesReady(const hydrocast::io::SampleBatch& batch);
+  void stateChanged(hydrocast::io::LinkState state, const QString& detail);
+  void statsUpdated(const hydrocast::io::LinkStats& stats);
+  void eventOccurred(const hydrocast::Event& event);
+  void errorOccurred(const QString& message);
+};
+
+/// A source whose work runs on a thread of its own (serial line, Modbus RTU,
+/// simulated rig): the thread, the worker's life and the forwarding of its
+/// signals live here once.
+class ThreadedSource : public Source {
+  Q_OBJECT
+ public:
+  using Source::Source;
+  ~ThreadedSource() override;
+  /// Runs the worker's end() on its thread and waits for it (the worker
+  /// emits its last batches and stats before this returns; they are queued to
+  /// this object's thread and delivered by its event loop), then ends the
+  /// thread. State closed.
+  void stop() override;
+  /// Queues a command frame (the protocol's commands only) to the worker.
+  void send(const daq::Frame& command) override;
+  LinkState state() const override { return state_.load(); }
+
+ protected:
+  /// Takes ownership of w: moves it to the thread, forwards its signals
+  /// (stateChanged also sets state()), starts the thread at `priority`,
+  /// queues w->begin() and sets state() to `initial`.
+  void start_worker(SourceWorker* w, const QString& thread_name, QThread::Priority priority,
+                    LinkState initial);
+  bool running() const { return worker_ != nullptr; }
+
+ private:
+  QThread thread_;
+  SourceWorker* worker_ = nullptr;
+  std::atomic<LinkState> state_{LinkState::closed};
 };
 
 }  // namespace hydrocast::io
