@@ -396,13 +396,7 @@ class ModbusRtuWorker : public SourceWorker {
     last_t_ = s.t;
     ++stats_.frames;
     batch_.samples.push_back(s);
-    const double offset = host_t - s.t;
-    if (!std::isfinite(min_offset_) || offset < min_offset_ || s.epoch != offset_epoch_) {
-      min_offset_ = offset;
-      offset_epoch_ = s.epoch;
-    }
-    lat_sum_ += offset - min_offset_;
-    ++lat_n_;
+    latency_.add(host_t, s.t, s.epoch);
   }
 
   void write_register(const char* name, uint16_t address, uint16_t value) {
@@ -447,9 +441,7 @@ class ModbusRtuWorker : public SourceWorker {
     const double dt = std::max(t - last_stats_t_, 1e-9);
     stats_.frames_per_s = static_cast<double>(stats_.frames - frames_last_) / dt;
     stats_.polls_per_s = static_cast<double>(stats_.polls - polls_last_) / dt;
-    stats_.latency_ms = lat_n_ > 0 ? lat_sum_ / static_cast<double>(lat_n_) * 1e3 : 0.0;
-    lat_sum_ = 0;
-    lat_n_ = 0;
+    stats_.latency_ms = latency_.take_mean_ms();
     frames_last_ = stats_.frames;
     polls_last_ = stats_.polls;
     last_stats_t_ = t;
@@ -477,9 +469,7 @@ class ModbusRtuWorker : public SourceWorker {
   double next_poll_s_ = 0.0, poll_host_t_ = 0.0;
   uint64_t frames_last_ = 0, polls_last_ = 0;
   double last_t_ = kNaN, last_stats_t_ = 0.0;
-  double min_offset_ = kNaN, lat_sum_ = 0.0;
-  uint32_t offset_epoch_ = 0;
-  uint64_t lat_n_ = 0;
+  ArrivalLatency latency_;
 };
 
 ModbusRtuSource::ModbusRtuSource(ModbusOptions opt, QObject* parent)

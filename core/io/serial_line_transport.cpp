@@ -206,13 +206,7 @@ class SerialLineWorker : public SourceWorker {
       last_t_ = s.t;
       ++stats_.frames;
       batch_.samples.push_back(s);
-      const double offset = host_t - s.t;
-      if (!std::isfinite(min_offset_) || offset < min_offset_ || d->epoch != offset_epoch_) {
-        min_offset_ = offset;
-        offset_epoch_ = d->epoch;
-      }
-      lat_sum_ += offset - min_offset_;
-      ++lat_n_;
+      latency_.add(host_t, s.t, d->epoch);
       return;
     }
     if (const auto* e = std::get_if<daq::EventFrame>(&f)) {
@@ -267,9 +261,7 @@ class SerialLineWorker : public SourceWorker {
       stats_.missing = ss.missing;
       stats_.duplicates = ss.duplicates;
       stats_.frames_per_s = static_cast<double>(stats_.frames - frames_last_) / (now - last_stats_t_);
-      stats_.latency_ms = lat_n_ > 0 ? lat_sum_ / static_cast<double>(lat_n_) * 1e3 : 0.0;
-      lat_sum_ = 0;
-      lat_n_ = 0;
+      stats_.latency_ms = latency_.take_mean_ms();
       frames_last_ = stats_.frames;
       last_stats_t_ = now;
       emit statsUpdated(stats_);
@@ -292,9 +284,7 @@ class SerialLineWorker : public SourceWorker {
   bool got_frame_ = false, lost_ = false, ever_open_ = false;
   uint64_t bytes_at_open_ = 0, frames_ok_ = 0, frames_at_open_ = 0, frames_last_ = 0;
   double last_t_ = kNaN, last_stats_t_ = 0.0;
-  double min_offset_ = kNaN, lat_sum_ = 0.0;
-  uint32_t offset_epoch_ = 0;
-  uint64_t lat_n_ = 0;
+  ArrivalLatency latency_;
 };
 
 SerialLineTransport::SerialLineTransport(SerialLineOptions opt, QObject* parent)

@@ -55,6 +55,36 @@ struct LinkStats {
   double polls_per_s = 0.0;  ///< over the last statistics period
 };
 
+/// Arrival latency of a link's samples (LinkStats::latency_ms): each
+/// sample's host arrival time minus its device time, relative to the smallest
+/// such offset seen in the device's epoch (the clocks are not synchronised,
+/// so only the excess over the fastest arrival is meaningful).
+class ArrivalLatency {
+ public:
+  void add(double host_t, double device_t, uint32_t epoch) {
+    const double offset = host_t - device_t;
+    if (n_total_ == 0 || offset < min_offset_ || epoch != epoch_) {
+      min_offset_ = offset;
+      epoch_ = epoch;
+    }
+    ++n_total_;
+    sum_ += offset - min_offset_;
+    ++n_;
+  }
+  /// Mean over the samples since the last call [ms]; 0 without samples.
+  double take_mean_ms() {
+    const double m = n_ > 0 ? sum_ / static_cast<double>(n_) * 1e3 : 0.0;
+    sum_ = 0.0;
+    n_ = 0;
+    return m;
+  }
+
+ private:
+  double min_offset_ = 0.0, sum_ = 0.0;
+  uint32_t epoch_ = 0;
+  uint64_t n_ = 0, n_total_ = 0;
+};
+
 /// A sample source. Commands use the protocol's command frames (their id is
 /// assigned by the source), so an operator screen can drive any source alike.
 class Source : public QObject {

@@ -40,6 +40,25 @@ std::string fresh(const std::string& name) {
 
 }  // namespace
 
+TEST(ArrivalLatency, ExcessOverTheFastestArrivalPerEpoch) {
+  ArrivalLatency l;
+  EXPECT_EQ(l.take_mean_ms(), 0.0);
+  // offsets 10, 12, 11 ms: the excess over the smallest seen so far is 0, 2, 1 ms
+  l.add(1.010, 1.000, 1);
+  l.add(1.022, 1.010, 1);
+  l.add(1.031, 1.020, 1);
+  EXPECT_NEAR(l.take_mean_ms(), 1.0, 1e-9);
+  EXPECT_EQ(l.take_mean_ms(), 0.0);  // taken
+  // a faster arrival becomes the new reference
+  l.add(2.005, 2.000, 1);
+  l.add(2.016, 2.010, 1);
+  EXPECT_NEAR(l.take_mean_ms(), 0.5, 1e-9);
+  // a new epoch (device reset, new clock) starts from its own first offset
+  l.add(0.500, 0.010, 2);
+  l.add(0.511, 0.020, 2);
+  EXPECT_NEAR(l.take_mean_ms(), 0.5, 1e-9);
+}
+
 TEST(StrokeDetector, FindsStartAndStopOfAnExtension) {
   StrokeDetector d;
   int started = -1, finished = -1;
