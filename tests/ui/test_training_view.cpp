@@ -164,6 +164,70 @@ class TestTrainingView : public QObject {
     v.grab().save(test::screenshot_dir() + "/live-view-model.png");
   }
 
+  void resultsViewShowsPositioning() {
+    QVERIFY(!model_.isEmpty());
+    // `hydrocast-cli position --json` on the same model: the delay map needs 24
+    // training conditions (the 60-stroke campaign has 36)
+    QProcess p;
+    p.start(qEnvironmentVariable("HC_BIN_DIR") + "/hydrocast-cli",
+            {"position", "--json", "--campaign", campaign_, "--model", model_, "--conditions", "4",
+             "--targets", "80,160", "--calibrate-conditions", "24"});
+    QVERIFY(p.waitForFinished(300000));
+    QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+    const QByteArray out = p.readAllStandardOutput();
+    const nlohmann::json pj = nlohmann::json::parse(out.toStdString());
+    QCOMPARE(QString::fromStdString(pj.value("delay_mode", "")), QStringLiteral("map"));
+    const QString file = dir_.filePath("position.json");
+    QFile f(file);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(out);
+    f.close();
+
+    ResultsView v;
+    v.resize(1400, 900);
+    v.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&v));
+    v.setCampaign(campaign_);
+    v.setModel(model_);
+    v.setPositioning(file);
+    QSignalSpy shown(&v, &ResultsView::shownChanged);
+    v.evaluate();
+    QTRY_VERIFY_WITH_TIMEOUT(shown.count() == 1, 300000);
+    // the stop-error tables: every number is the file's
+    int compared = 0;
+    for (QTableWidget* t : v.tables())
+      for (int r = 0; r < t->rowCount(); ++r)
+        for (int c = 0; c < t->columnCount(); ++c) {
+          const QTableWidgetItem* it = t->item(r, c);
+          if (!it || it->data(Qt::UserRole + 2).toString() != "position") continue;
+          const nlohmann::json::json_pointer ptr(it->data(Qt::UserRole).toString().toStdString());
+          QVERIFY(pj.contains(ptr));
+          QCOMPARE(it->data(Qt::UserRole + 1).toDouble(), pj.at(ptr).get<double>());
+          ++compared;
+        }
+    QCOMPARE(compared, 2 * 3 * 4);  // measured and true x 3 strategies x (runs, mean, p95, max)
+    // stop error against load and flow: the mean over the file's conditions at each set point
+    int charts = 0;
+    for (ChartView* c : v.charts()) {
+      const report::Chart& ch = c->chart();
+      if (ch.id != "positioning-load" && ch.id != "positioning-flow") continue;
+      ++charts;
+      const std::string key = ch.id == "positioning-load" ? "load_mpa" : "flow_lmin";
+      QCOMPARE(ch.series.size(), std::size_t(3));
+      for (const auto& se : ch.series)
+        for (const QPointF& pt : se.points) {
+          double sum = 0;
+          int n = 0;
+          for (const auto& cj : pj["conditions"])
+            if (cj[key].get<double>() == pt.x())
+              sum += cj[se.name.toStdString() + "_mean_mm"].get<double>(), ++n;
+          QVERIFY(n > 0);
+          QCOMPARE(pt.y(), sum / n);
+        }
+    }
+    QCOMPARE(charts, 2);
+  }
+
   void resultsViewShowsEvaluateNumbers() {
     QVERIFY(!model_.isEmpty());
     // the numbers of `hydrocast-cli evaluate --json` on the same model and campaign
