@@ -381,6 +381,46 @@
         <source>CLOSE NOW</source>
         <translation>JETZT SCHLIESSEN</translation>
     </message>
+    <message>
+        <source>Delay map…</source>
+        <translation>Verzögerungskennfeld…</translation>
+    </message>
+    <message>
+        <source>Load the stopping-delay map of hydrocast-cli position --json: the indicator then scales the model&apos;s predicted travel to the delay of the present pressure, flow and temperature</source>
+        <translation>Das Stoppverzögerungs-Kennfeld aus hydrocast-cli position --json laden: die Anzeige skaliert dann den vorhergesagten Weg des Modells auf die Verzögerung bei aktuellem Druck, Durchfluss und aktueller Temperatur</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>Entfernen</translation>
+    </message>
+    <message>
+        <source>Close at the model&apos;s own horizon again</source>
+        <translation>Wieder beim eigenen Horizont des Modells schließen</translation>
+    </message>
+    <message>
+        <source>Stopping-delay map</source>
+        <translation>Stoppverzögerungs-Kennfeld</translation>
+    </message>
+    <message>
+        <source>Positioning results (*.json)</source>
+        <translation>Positionierergebnisse (*.json)</translation>
+    </message>
+    <message>
+        <source>%1 cannot be read</source>
+        <translation>%1 kann nicht gelesen werden</translation>
+    </message>
+    <message>
+        <source>Stopping-delay map loaded</source>
+        <translation>Stoppverzögerungs-Kennfeld geladen</translation>
+    </message>
+    <message>
+        <source>Closing law: stopping-delay map, %1 ms now</source>
+        <translation>Schließgesetz: Stoppverzögerungs-Kennfeld, jetzt %1 ms</translation>
+    </message>
+    <message>
+        <source>Closing law: the model&apos;s horizon, %1 ms</source>
+        <translation>Schließgesetz: Horizont des Modells, %1 ms</translation>
+    </message>
 </context>
 <context>
     <name>hydrocast::ui::MainWindow</name>
@@ -655,6 +695,10 @@
     <message>
         <source>No port chosen for the %1 source; using the simulated rig.</source>
         <translation>Für die Quelle %1 ist keine Schnittstelle gewählt; der simulierte Prüfstand wird verwendet.</translation>
+    </message>
+    <message>
+        <source>Stopping-delay map not loaded: %1</source>
+        <translation>Stoppverzögerungs-Kennfeld nicht geladen: %1</translation>
     </message>
 </context>
 <context>

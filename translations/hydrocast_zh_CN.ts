@@ -381,6 +381,46 @@
         <source>CLOSE NOW</source>
         <translation>立即关阀</translation>
     </message>
+    <message>
+        <source>Delay map…</source>
+        <translation>延迟映射…</translation>
+    </message>
+    <message>
+        <source>Load the stopping-delay map of hydrocast-cli position --json: the indicator then scales the model&apos;s predicted travel to the delay of the present pressure, flow and temperature</source>
+        <translation>加载 hydrocast-cli position --json 的停止延迟映射：指示器随后按当前压力、流量和温度下的延迟缩放模型预测的行程</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>清除</translation>
+    </message>
+    <message>
+        <source>Close at the model&apos;s own horizon again</source>
+        <translation>重新按模型自身的预测时域关闭</translation>
+    </message>
+    <message>
+        <source>Stopping-delay map</source>
+        <translation>停止延迟映射</translation>
+    </message>
+    <message>
+        <source>Positioning results (*.json)</source>
+        <translation>定位结果 (*.json)</translation>
+    </message>
+    <message>
+        <source>%1 cannot be read</source>
+        <translation>无法读取 %1</translation>
+    </message>
+    <message>
+        <source>Stopping-delay map loaded</source>
+        <translation>已加载停止延迟映射</translation>
+    </message>
+    <message>
+        <source>Closing law: stopping-delay map, %1 ms now</source>
+        <translation>关闭规则：停止延迟映射，当前 %1 ms</translation>
+    </message>
+    <message>
+        <source>Closing law: the model&apos;s horizon, %1 ms</source>
+        <translation>关闭规则：模型的预测时域，%1 ms</translation>
+    </message>
 </context>
 <context>
     <name>hydrocast::ui::MainWindow</name>
@@ -655,6 +695,10 @@
     <message>
         <source>No port chosen for the %1 source; using the simulated rig.</source>
         <translation>未为 %1 数据源选择端口，改用仿真试验台。</translation>
+    </message>
+    <message>
+        <source>Stopping-delay map not loaded: %1</source>
+        <translation>未加载停止延迟映射：%1</translation>
     </message>
 </context>
 <context>

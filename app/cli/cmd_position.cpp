@@ -68,16 +68,8 @@ nlohmann::json calibration_json(const eval::Calibration& c, int n_train) {
                    {"overshoot_mm", p.overshoot * 1e3},
                    {"overshoot_true_mm", p.overshoot_true * 1e3},
                    {"delay_ms", p.delay() * 1e3}});
-  nlohmann::json map = {{"fitted", c.map.fitted()}};
+  nlohmann::json map = eval::delay_map_to_json(c.map);
   if (c.map.fitted()) {
-    nlohmann::json f = nlohmann::json::array(), w = nlohmann::json::array();
-    for (std::size_t i = 0; i < c.map.w.size(); ++i) {
-      f.push_back(eval::DelayMap::feature_names()[i]);
-      w.push_back(c.map.w[i] * 1e3);
-    }
-    map["features"] = f;
-    map["coefficients_ms"] = w;
-    map["clamp_ms"] = {c.map.lo * 1e3, c.map.hi * 1e3};
     map["rms_residual_mm"] = c.map_rms_residual * 1e3;
     map["cv_rms_residual_mm"] = c.map_cv_rms_residual * 1e3;
   }

@@ -232,6 +232,64 @@ double DelayMap::operator()(const CommandState& s) const {
   return std::clamp(d, lo, hi);
 }
 
+nlohmann::json delay_map_to_json(const DelayMap& m) {
+  nlohmann::json j = {{"fitted", m.fitted()}, {"constant_ms", m.constant * 1e3}};
+  if (!m.fitted()) return j;
+  nlohmann::json f = nlohmann::json::array(), w = nlohmann::json::array();
+  for (std::size_t i = 0; i < m.w.size(); ++i) {
+    f.push_back(DelayMap::feature_names()[i]);
+    w.push_back(m.w[i] * 1e3);
+  }
+  j["features"] = f;
+  j["coefficients_ms"] = w;
+  j["clamp_ms"] = {m.lo * 1e3, m.hi * 1e3};
+  return j;
+}
+
+DelayMap delay_map_from_json(const nlohmann::json& in) {
+  const nlohmann::json* j = &in;
+  std::string at = "delay_map";
+  if (in.is_object() && in.contains("calibration") && in["calibration"].is_object() &&
+      in["calibration"].contains("delay_map")) {
+    j = &in["calibration"]["delay_map"];
+    at = "calibration.delay_map";
+  } else if (in.is_object() && in.contains("delay_map")) {
+    j = &in["delay_map"];
+  } else if (!(in.is_object() && in.contains("coefficients_ms"))) {
+    throw EvalError(
+        "no stopping-delay map (calibration.delay_map) in this JSON: expected the output of "
+        "hydrocast-cli position --json");
+  }
+  if (!j->is_object()) throw EvalError(at + ": not an object");
+  if (!j->value("fitted", false))
+    throw EvalError(at + ".fitted: the map was not fitted (too few conditions)");
+  auto number = [&](const nlohmann::json& v, const std::string& name) {
+    if (!v.is_number() || !std::isfinite(v.get<double>()))
+      throw EvalError(at + "." + name + ": not a finite number");
+    return v.get<double>();
+  };
+  DelayMap m;
+  if (j->contains("constant_ms")) m.constant = number((*j)["constant_ms"], "constant_ms") * 1e-3;
+  const auto& f = j->value("features", nlohmann::json());
+  if (!f.is_array() || f.size() != DelayMap::kFeatures)
+    throw EvalError(at + ".features: not the map's 8 features");
+  for (std::size_t i = 0; i < f.size(); ++i)
+    if (!f[i].is_string() || f[i].get<std::string>() != DelayMap::feature_names()[i])
+      throw EvalError(at + ".features[" + std::to_string(i) + "]: expected '" + DelayMap::feature_names()[i] +
+                      "'");
+  const auto& w = j->value("coefficients_ms", nlohmann::json());
+  if (!w.is_array() || w.size() != DelayMap::kFeatures)
+    throw EvalError(at + ".coefficients_ms: not 8 numbers");
+  for (std::size_t i = 0; i < w.size(); ++i)
+    m.w.push_back(number(w[i], "coefficients_ms[" + std::to_string(i) + "]") * 1e-3);
+  const auto& c = j->value("clamp_ms", nlohmann::json());
+  if (!c.is_array() || c.size() != 2) throw EvalError(at + ".clamp_ms: not two numbers");
+  m.lo = number(c[0], "clamp_ms[0]") * 1e-3;
+  m.hi = number(c[1], "clamp_ms[1]") * 1e-3;
+  if (!(m.lo >= 0.0 && m.lo <= m.hi)) throw EvalError(at + ".clamp_ms: not 0 <= low <= high");
+  return m;
+}
+
 DelayMap fit_delay_map(const std::vector<CalibrationPoint>& points) {
   DelayMap m;
   double svo = 0, svv = 0;

@@ -265,6 +265,16 @@ struct Calibration {
   double map_rms_residual = NAN, map_cv_rms_residual = NAN;
 };
 
+/// The map as JSON: {"fitted", "constant_ms", and when fitted "features",
+/// "coefficients_ms", "clamp_ms"}, the form `position --json` gives under
+/// calibration.delay_map.
+nlohmann::json delay_map_to_json(const DelayMap& m);
+/// Reads a map from that object, or from a whole `position --json` /
+/// `position --calibrate --json` output (calibration.delay_map or
+/// delay_map). Throws EvalError naming the field on anything else
+/// (an unfitted map, wrong features, non-finite numbers).
+DelayMap delay_map_from_json(const nlohmann::json& j);
+
 /// Least-squares fit of overshoot = speed x map(state) over the points
 /// (empty w if there are fewer than 3 points per feature or the fit is singular).
 DelayMap fit_delay_map(const std::vector<CalibrationPoint>& points);

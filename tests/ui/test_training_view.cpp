@@ -150,6 +150,42 @@ class TestTrainingView : public QObject {
     QCOMPARE(v.closeNowLabel()->text(), QString("CLOSE NOW"));
     v.setTarget(xp + 0.01);
     QVERIFY(!v.closeNow());
+    // with a stopping-delay map of twice the horizon (constant coefficient only), the indicator
+    // compares the target with x0 + 2 (x1 - x0): on between x1 and that, where it was off
+    {
+      const double h = m->horizon * 1e3;
+      QFile mf(dir_.filePath("map.json"));
+      QVERIFY(mf.open(QIODevice::WriteOnly));
+      mf.write(QString(R"({"calibration": {"delay_map": {"fitted": true, "constant_ms": %1,
+        "features": ["1", "P [MPa]", "Q [L/min]", "T/10 [degC]", "P^2", "Q^2", "P*Q", "1/Q"],
+        "coefficients_ms": [%2, 0, 0, 0, 0, 0, 0, 0], "clamp_ms": [0, 1000]}}})")
+                   .arg(h)
+                   .arg(2 * h)
+                   .toUtf8());
+      mf.close();
+      QSignalSpy changed(&v, &LiveView::delayMapChanged);
+      QCOMPARE(v.loadDelayMap(mf.fileName()), QString());
+      QCOMPARE(changed.count(), 1);
+      QVERIFY(v.hasDelayMap());
+      const double x2 = x + 2 * (xp - x);
+      v.setTarget(0.5 * (xp + x2));
+      QVERIFY(v.closeNow());
+      QVERIFY(std::abs(v.closingPrediction() - x2) <= 1e-9);
+      QVERIFY2(v.delayLabel()->text().contains(QString::number(2 * h, 'f', 1)),
+               qPrintable(v.delayLabel()->text()));
+      v.setTarget(x2 + 0.001);
+      QVERIFY(!v.closeNow());
+      // a file that is no map is refused with its reason, and the map is kept
+      QFile bad(dir_.filePath("bad-map.json"));
+      QVERIFY(bad.open(QIODevice::WriteOnly));
+      bad.write(R"({"strategies": {}})");
+      bad.close();
+      QVERIFY(v.loadDelayMap(bad.fileName()).contains("no stopping-delay map"));
+      QVERIFY(v.hasDelayMap());
+      v.setDelayMap(std::nullopt);
+      v.setTarget(0.5 * (xp + x2));
+      QVERIFY(!v.closeNow());  // back to the horizon: x1 is short of the target
+    }
     v.setTarget(std::nullopt);
     QVERIFY(!v.closeNow());
     // a reading far outside the training range is flagged, by input

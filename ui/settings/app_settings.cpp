@@ -25,6 +25,8 @@ void AppSettings::migrate() {
 
 QString AppSettings::lastModel() const { return s_->value("models/last").toString(); }
 void AppSettings::setLastModel(const QString& path) { s_->setValue("models/last", path); }
+QString AppSettings::lastDelayMap() const { return s_->value("positioning/delay_map").toString(); }
+void AppSettings::setLastDelayMap(const QString& path) { s_->setValue("positioning/delay_map", path); }
 
 QStringList AppSettings::recentCampaigns() const { return s_->value("campaigns/recent").toStringList(); }
 

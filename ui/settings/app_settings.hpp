@@ -61,6 +61,9 @@ class AppSettings {
   /// The model file last trained or evaluated (models/last).
   QString lastModel() const;
   void setLastModel(const QString& path);
+  /// The live view's stopping-delay map (a `position --json` file; empty: none).
+  QString lastDelayMap() const;
+  void setLastDelayMap(const QString& path);
 
   SourceSettings source() const;
   void setSource(const SourceSettings& s);

@@ -3,11 +3,16 @@
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QEvent>
+#include <QFileDialog>
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
+#include <QMessageBox>
+#include <QPushButton>
 #include <QVBoxLayout>
 #include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "plot/plot_panel.hpp"
 #include "predict/latency.hpp"
@@ -108,12 +113,39 @@ LiveView::LiveView(QWidget* parent) : QWidget(parent), ring_(60000), pred_ring_(
   close_label_->setMinimumHeight(big.pointSizeF() * 2.2);
   close_label_->setFont(big);
   grid->addWidget(close_label_, 2 * kChannelCount + 2, 0);
+  // the closing law: the model's horizon, or the stopping-delay map of `position`
+  auto* drow = new QHBoxLayout();
+  delay_label_ = new QLabel(QStringLiteral("\u2013"), box);
+  delay_label_->setObjectName(QStringLiteral("delay-label"));
+  delay_label_->setWordWrap(true);
+  auto* load_map = new QPushButton(tr("Delay map…"), box);
+  load_map->setToolTip(
+      tr("Load the stopping-delay map of hydrocast-cli position --json: the indicator then scales the "
+         "model's predicted travel to the delay of the present pressure, flow and temperature"));
+  delay_clear_ = new QPushButton(tr("Clear"), box);
+  delay_clear_->setToolTip(tr("Close at the model's own horizon again"));
+  delay_clear_->setEnabled(false);
+  drow->addWidget(delay_label_, 1);
+  drow->addWidget(load_map);
+  drow->addWidget(delay_clear_);
+  grid->addLayout(drow, 2 * kChannelCount + 3, 0);
+  connect(load_map, &QPushButton::clicked, this, [this] {
+    const QString f = QFileDialog::getOpenFileName(this, tr("Stopping-delay map"), delay_map_path_,
+                                                   tr("Positioning results (*.json)"));
+    if (f.isEmpty()) return;
+    const QString err = loadDelayMap(f);
+    if (!err.isEmpty()) QMessageBox::warning(this, tr("Stopping-delay map"), err);
+  });
+  connect(delay_clear_, &QPushButton::clicked, this, [this] {
+    setDelayMap(std::nullopt);
+    emit delayMapChanged({});
+  });
   const auto apply_target = [this] {
     setTarget(target_on_->isChecked() ? std::optional<double>(target_box_->value() * 1e-3) : std::nullopt);
   };
   connect(target_on_, &QCheckBox::toggled, this, apply_target);
   connect(target_box_, &QDoubleSpinBox::valueChanged, this, apply_target);
-  grid->setRowStretch(2 * kChannelCount + 3, 1);
+  grid->setRowStretch(2 * kChannelCount + 4, 1);
   auto* lay = new QHBoxLayout(this);
   lay->setContentsMargins(2, 2, 2, 2);
   lay->addLayout(plots, 1);
@@ -144,6 +176,28 @@ void LiveView::setModel(std::shared_ptr<const predict::Model> m) {
   updateModelReadouts();
 }
 
+void LiveView::setDelayMap(std::optional<eval::DelayMap> m) {
+  delay_map_ = std::move(m);
+  if (!delay_map_) delay_map_path_.clear();
+  delay_clear_->setEnabled(delay_map_.has_value());
+  updateModelReadouts();
+}
+
+QString LiveView::loadDelayMap(const QString& path) {
+  try {
+    std::ifstream in(path.toStdString());
+    if (!in) return tr("%1 cannot be read").arg(path);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    eval::DelayMap m = eval::delay_map_from_json(j);
+    delay_map_path_ = path;
+    setDelayMap(std::move(m));
+    emit delayMapChanged(path);
+    return {};
+  } catch (const std::exception& e) {
+    return QStringLiteral("%1: %2").arg(path, QString::fromUtf8(e.what()));
+  }
+}
+
 void LiveView::setTarget(std::optional<double> x_m) {
   target_ = x_m;
   updateModelReadouts();
@@ -156,6 +210,7 @@ void LiveView::updateModelReadouts() {
     close_now_ = false;
     close_label_->setText(QStringLiteral("\u2013"));
     close_label_->setStyleSheet(QString());
+    delay_label_->setText(delay_map_ ? tr("Stopping-delay map loaded") : QStringLiteral("\u2013"));
     return;
   }
   const predict::Prediction& p = last_pred_;
@@ -182,10 +237,26 @@ void LiveView::updateModelReadouts() {
                            .arg(units_.format(Channel::x, p.x1), out.join(QStringLiteral(", "))));
     envelope_->setStyleSheet(QStringLiteral("color: #b35900; font-weight: bold;"));
   }
-  // close now: extending towards the target and the prediction has reached it
+  // the position one stopping delay ahead: the prediction, or with the map its
+  // travel scaled to the delay of the latest readings
+  closing_pred_ = p.x1;
+  if (delay_map_) {
+    eval::CommandState st;
+    st.pn = last_features_.pn;
+    st.pr = last_features_.pr;
+    st.qs = last_features_.qs;
+    st.temp = last_features_.temp;
+    const double d = (*delay_map_)(st);
+    closing_pred_ = last_features_.x + (p.x1 - last_features_.x) * d / model_->horizon;
+    delay_label_->setText(tr("Closing law: stopping-delay map, %1 ms now").arg(d * 1e3, 0, 'f', 1));
+  } else {
+    delay_label_->setText(
+        tr("Closing law: the model's horizon, %1 ms").arg(model_->horizon * 1e3, 0, 'f', 0));
+  }
+  // close now: extending towards the target and the position one delay ahead has reached it
   const bool was = close_now_;
-  close_now_ =
-      target_ && ring_.size() > 0 && last_features_.dx > 0 && last_features_.x < *target_ && p.x1 >= *target_;
+  close_now_ = target_ && ring_.size() > 0 && last_features_.dx > 0 && last_features_.x < *target_ &&
+               closing_pred_ >= *target_;
   if (close_now_ != was || close_label_->text().isEmpty()) {
     close_label_->setText(close_now_ ? tr("CLOSE NOW") : QStringLiteral("\u2013"));
     close_label_->setStyleSheet(close_now_ ? QStringLiteral("background: #c0141a; color: white;")

@@ -14,6 +14,7 @@
 #include <optional>
 #include <vector>
 
+#include "eval/positioning.hpp"
 #include "plot/sample_ring.hpp"
 #include "predict/realtime.hpp"
 #include "settings/units.hpp"
@@ -21,6 +22,7 @@
 
 class QCheckBox;
 class QDoubleSpinBox;
+class QPushButton;
 
 namespace hydrocast::ui {
 
@@ -64,8 +66,25 @@ class LiveView : public QWidget {
   /// displacement one horizon ahead has reached it.
   void setTarget(std::optional<double> x_m);
   bool closeNow() const { return close_now_; }
+  /// The stopping-delay map of `hydrocast-cli position` (docs/positioning.md):
+  /// with it the indicator compares the target with the model's predicted
+  /// travel scaled to the delay of the latest readings, x0 + (x1 - x0) d / h,
+  /// as the experiment's model strategy does; without it with x1.
+  void setDelayMap(std::optional<eval::DelayMap> m);
+  bool hasDelayMap() const { return delay_map_.has_value(); }
+  /// Reads the map from a `position --json` file; on success remembers the
+  /// path and emits delayMapChanged, else returns the error (the map is kept).
+  QString loadDelayMap(const QString& path);
+  QString delayMapPath() const { return delay_map_path_; }
+  /// The position the close-now indicator compares with the target [m].
+  double closingPrediction() const { return closing_pred_; }
+  QLabel* delayLabel() const { return delay_label_; }
   QLabel* envelopeLabel() const { return envelope_; }
   QLabel* closeNowLabel() const { return close_label_; }
+
+ signals:
+  /// A map was loaded (path) or removed (empty).
+  void delayMapChanged(const QString& path);
 
  public slots:
   void onSamples(const hydrocast::ui::SampleBatch& batch);
@@ -96,6 +115,11 @@ class LiveView : public QWidget {
   predict::Features last_features_;
   std::optional<double> target_;
   bool close_now_ = false;
+  std::optional<eval::DelayMap> delay_map_;
+  QString delay_map_path_;
+  double closing_pred_ = 0.0;
+  QLabel* delay_label_ = nullptr;
+  QPushButton* delay_clear_ = nullptr;
   QElapsedTimer readout_clock_;  ///< the numbers change ten times a second
   QLabel* envelope_ = nullptr;
   QLabel* close_label_ = nullptr;

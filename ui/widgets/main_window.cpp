@@ -211,6 +211,12 @@ void MainWindow::buildUi() {
   results_ = new ResultsView(views_);
   results_->setModel(settings_.lastModel());
   if (QFileInfo::exists(settings_.lastModel())) loadLiveModel(settings_.lastModel());
+  if (QFileInfo::exists(settings_.lastDelayMap())) {
+    const QString err = live_->loadDelayMap(settings_.lastDelayMap());
+    if (!err.isEmpty()) statusBar()->showMessage(tr("Stopping-delay map not loaded: %1").arg(err), 10000);
+  }
+  connect(live_, &LiveView::delayMapChanged, this,
+          [this](const QString& path) { settings_.setLastDelayMap(path); });
   views_->addTab(results_, tr("Results"));
   connect(training_, &TrainingView::modelTrained, this, [this](const QString& path) {
     results_->setModel(path);

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
+#include "eval/dataset.hpp"
 #include "eval/positioning.hpp"
 #include "rig/rig_config.hpp"
 
@@ -201,6 +202,44 @@ TEST(Positioning, DelayMapRecoversAConditionDependentDelay) {
   st.qs = c.flow_m3s * 1000.0 * std::numbers::pi * 0.025 * 0.025;
   st.temp = c.temp_c;
   EXPECT_NEAR(cal.map(st), plant.effective_delay(c), 1e-6);
+}
+
+TEST(Positioning, DelayMapJsonRoundTripAndErrors) {
+  SyntheticPlant plant(varying_params());
+  const Calibration cal = calibrate_stopping_delay(plant, grid(), 1, 0.120, loop());
+  ASSERT_TRUE(cal.map.fitted());
+  const nlohmann::json j = delay_map_to_json(cal.map);
+  // from the object itself and from a whole position --json output
+  for (const nlohmann::json& in : {j, nlohmann::json{{"calibration", {{"delay_map", j}}}}}) {
+    const DelayMap m = delay_map_from_json(nlohmann::json::parse(in.dump()));
+    ASSERT_EQ(m.w.size(), cal.map.w.size());
+    for (std::size_t i = 0; i < m.w.size(); ++i) EXPECT_NEAR(m.w[i], cal.map.w[i], 1e-15);
+    EXPECT_NEAR(m.lo, cal.map.lo, 1e-15);
+    EXPECT_NEAR(m.hi, cal.map.hi, 1e-15);
+    CommandState st;
+    st.pn = 6.5e6;
+    st.qs = 1e-4;
+    st.temp = 38.0;
+    EXPECT_NEAR(m(st), cal.map(st), 1e-12);
+  }
+  auto error_of = [](const nlohmann::json& in) {
+    try {
+      delay_map_from_json(in);
+    } catch (const EvalError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  nlohmann::json bad = j;
+  bad["coefficients_ms"][3] = "x";
+  EXPECT_NE(error_of(bad).find("coefficients_ms[3]"), std::string::npos);
+  bad = j;
+  bad["features"][7] = "Q";
+  EXPECT_NE(error_of(bad).find("features[7]"), std::string::npos);
+  bad = j;
+  bad["fitted"] = false;
+  EXPECT_NE(error_of(bad).find("fitted"), std::string::npos);
+  EXPECT_NE(error_of(nlohmann::json{{"strategies", 1}}).find("no stopping-delay map"), std::string::npos);
 }
 
 TEST(Positioning, TooFewConditionsLeaveTheMapConstant) {
