@@ -1,17 +1,4 @@
 # bench_predict: latency of the whole cascade with gating, real-time predictor
 # (exact and fast modes) against FANN's fann_run on the same networks.
-if(HC_BENCH)
-  find_package(benchmark REQUIRED)
-  find_library(FANN_DOUBLE_LIB doublefann)
-  find_path(FANN_INCLUDE_DIR doublefann.h)
-  if(NOT FANN_DOUBLE_LIB OR NOT FANN_INCLUDE_DIR)
-    message(WARNING "libdoublefann (libfann-dev) not found: bench_predict is not built")
-    return()
-  endif()
-  add_executable(bench_predict bench_predict.cpp)
-  target_include_directories(bench_predict PRIVATE ${PROJECT_SOURCE_DIR}/tests/core/predict)
-  target_link_libraries(bench_predict PRIVATE hc_predict benchmark::benchmark)
-  hc_target_defaults(bench_predict)
-  add_test(NAME bench_predict COMMAND bench_predict --benchmark_min_time=0.2)
-  set_tests_properties(bench_predict PROPERTIES LABELS bench TIMEOUT 600)
-endif()
+hc_benchmark(bench_predict FANN SOURCES bench_predict.cpp DEPS hc_predict
+  INCLUDES ${PROJECT_SOURCE_DIR}/tests/core/predict)
