@@ -6,6 +6,7 @@
 #include <QApplication>
 #include <QTabWidget>
 #include <QtTest>
+#include <cmath>
 
 #include "plot/plot_panel.hpp"
 #include "settings/theme.hpp"
@@ -62,6 +63,31 @@ class TestAppearance : public QObject {
     SourceSettings s;
     s.sim_speed = 20.0;
     AppSettings().setSource(s);
+  }
+
+  void statusTonesContrastWithTheWindow() {
+    // WCAG 2 relative luminance and contrast ratio
+    const auto lum = [](const QColor& c) {
+      const auto ch = [](double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); };
+      return 0.2126 * ch(c.redF()) + 0.7152 * ch(c.greenF()) + 0.0722 * ch(c.blueF());
+    };
+    for (Theme t : {Theme::light, Theme::dark}) {
+      const QPalette p = theme_palette(t);
+      const double lw = lum(p.color(QPalette::Window));
+      for (Tone tone : {Tone::ok, Tone::warning, Tone::error}) {
+        const double lt = lum(tone_color(tone, p));
+        const double ratio = (std::max(lw, lt) + 0.05) / (std::min(lw, lt) + 0.05);
+        QVERIFY2(ratio >= 4.5, qPrintable(QStringLiteral("%1 theme, tone %2: contrast %3")
+                                              .arg(theme_key(t))
+                                              .arg(static_cast<int>(tone))
+                                              .arg(ratio)));
+      }
+    }
+    // the running application's palette decides
+    apply_theme(Theme::dark);
+    QCOMPARE(tone_style(Tone::error), QStringLiteral("color: #ff6b6b;"));
+    apply_theme(Theme::light);
+    QCOMPARE(tone_style(Tone::error), QStringLiteral("color: #b01010;"));
   }
 
   void themesDifferAndPlotsAreDrawn() {

@@ -70,4 +70,21 @@ void apply_theme(Theme t) {
     app->setStyleSheet(theme_style_sheet(t));
 }
 
+QColor tone_color(Tone tone, const QPalette& palette) {
+  const bool dark = palette.color(QPalette::Window).lightnessF() < 0.5;
+  switch (tone) {
+    case Tone::ok:
+      return dark ? QColor(0x5f, 0xd3, 0x6f) : QColor(0x17, 0x70, 0x2a);
+    case Tone::warning:
+      return dark ? QColor(0xff, 0xb0, 0x40) : QColor(0x90, 0x50, 0x00);
+    case Tone::error:
+      return dark ? QColor(0xff, 0x6b, 0x6b) : QColor(0xb0, 0x10, 0x10);
+  }
+  return palette.color(QPalette::WindowText);
+}
+
+QString tone_style(Tone tone) {
+  return QStringLiteral("color: %1;").arg(tone_color(tone, QApplication::palette()).name());
+}
+
 }  // namespace hydrocast::ui

@@ -19,4 +19,13 @@ QString theme_style_sheet(Theme t);
 /// Sets the Fusion style, the palette and the style sheet on the running QApplication.
 void apply_theme(Theme t);
 
+/// Status text colours (in tolerance, warning, error) that keep a contrast of
+/// at least 4.5:1 (WCAG 2 AA) against the palette's window colour: dark
+/// shades on a light window, light shades on a dark one.
+enum class Tone { ok, warning, error };
+QColor tone_color(Tone tone, const QPalette& palette);
+/// The same for the running application's palette, as a style sheet rule
+/// ("color: #rrggbb;").
+QString tone_style(Tone tone);
+
 }  // namespace hydrocast::ui

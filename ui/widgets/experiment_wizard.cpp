@@ -16,6 +16,7 @@
 #include "presenters/campaign.hpp"
 #include "presenters/experiment_run.hpp"
 #include "presenters/matrix_text.hpp"
+#include "settings/theme.hpp"
 #include "sources/sample_source.hpp"
 
 namespace hydrocast::ui {
@@ -85,7 +86,7 @@ MatrixPage::MatrixPage(const rig::Protocol& defaults, QWidget* parent)
   bf.setBold(true);
   count_->setFont(bf);
   error_ = new QLabel(this);
-  error_->setStyleSheet(QStringLiteral("color: #b01010;"));
+  error_->setStyleSheet(tone_style(Tone::error));
   preview_ = new QTableWidget(this);
   preview_->setColumnCount(5);
   preview_->setHorizontalHeaderLabels(
@@ -287,13 +288,13 @@ void RunPage::refresh() {
   if (show) {
     const bool ok = w.in_tolerance();
     mark_->setText(ok ? tr("\u2714 in tolerance") : tr("\u2718 out of tolerance"));
-    mark_->setStyleSheet(ok ? QStringLiteral("color: #1b7f2a;") : QStringLiteral("color: #b01010;"));
+    mark_->setStyleSheet(tone_style(ok ? Tone::ok : Tone::error));
   } else {
     mark_->clear();
   }
   confirm_->setVisible(run_->awaitingConfirmation());
   status_->setText(run_->paused() ? tr("Paused: %1").arg(run_->pauseReason()) : QString());
-  status_->setStyleSheet(QStringLiteral("color: #b01010; font-weight: bold;"));
+  status_->setStyleSheet(tone_style(Tone::error) + QStringLiteral(" font-weight: bold;"));
   last_->setText(run_->lastResult());
   progress_->setRange(0, std::max(1, run_->totalCount()));
   progress_->setValue(run_->doneCount());

@@ -16,6 +16,7 @@
 
 #include "plot/plot_panel.hpp"
 #include "predict/latency.hpp"
+#include "settings/theme.hpp"
 
 namespace hydrocast::ui {
 
@@ -218,7 +219,7 @@ void LiveView::updateModelReadouts() {
     envelope_->setText(tr("Prediction +%1 ms: %2; inputs inside the training envelope")
                            .arg(model_->horizon * 1e3, 0, 'f', 0)
                            .arg(units_.format(Channel::x, p.x1)));
-    envelope_->setStyleSheet(QStringLiteral("color: #2c7a2c;"));
+    envelope_->setStyleSheet(tone_style(Tone::ok));
   } else {
     QStringList out;
     const Channel ch[5] = {Channel::pn, Channel::pr, Channel::qs, Channel::temp, Channel::x};
@@ -235,7 +236,7 @@ void LiveView::updateModelReadouts() {
     envelope_->setText(tr("Prediction +%1 ms: %2; outside the training envelope: %3")
                            .arg(model_->horizon * 1e3, 0, 'f', 0)
                            .arg(units_.format(Channel::x, p.x1), out.join(QStringLiteral(", "))));
-    envelope_->setStyleSheet(QStringLiteral("color: #b35900; font-weight: bold;"));
+    envelope_->setStyleSheet(tone_style(Tone::warning) + QStringLiteral(" font-weight: bold;"));
   }
   // the position one stopping delay ahead: the prediction, or with the map its
   // travel scaled to the delay of the latest readings

@@ -31,6 +31,7 @@
 #include "io/serial_line_transport.hpp"
 #include "predict/model_file.hpp"
 #include "presenters/experiment_run.hpp"
+#include "settings/theme.hpp"
 #include "sources/io_source.hpp"
 #include "sources/replay_source.hpp"
 #include "sources/sim_rig_source.hpp"
@@ -54,13 +55,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), safety_(rig::defa
   connect(&safety_, &SafetyMonitor::levelChanged, this, [this](SafetyMonitor::Level l, const QString& m) {
     if (l == SafetyMonitor::Level::normal) {
       safety_label_->setText(tr("Limits OK"));
-      safety_label_->setStyleSheet(QStringLiteral("color: #1b7f2a;"));
+      safety_label_->setStyleSheet(tone_style(Tone::ok));
     } else {
       safety_label_->setText((l == SafetyMonitor::Level::alarm ? tr("ALARM: %1") : tr("Warning: %1")).arg(m));
       safety_label_->setStyleSheet(
           l == SafetyMonitor::Level::alarm
               ? QStringLiteral("color: white; background: #b01010; font-weight: bold;")
-              : QStringLiteral("color: #905000; font-weight: bold;"));
+              : tone_style(Tone::warning) + QStringLiteral(" font-weight: bold;"));
     }
   });
   applySource(settings_.source());
