@@ -64,6 +64,18 @@ class BackgroundJob : public QObject {
     return true;
   }
 
+  /// From the work: runs fn on this object's thread later (dropped if this
+  /// object is gone by then).
+  void post(std::function<void()> fn) {
+    QPointer<BackgroundJob> self(this);
+    QMetaObject::invokeMethod(
+        this,
+        [self, fn = std::move(fn)] {
+          if (self) fn();
+        },
+        Qt::QueuedConnection);
+  }
+
  signals:
   void idle();
 

@@ -1,10 +1,7 @@
 #include "presenters/training_run.hpp"
 
-#include <QMetaObject>
-#include <QPointer>
 #include <chrono>
 #include <filesystem>
-#include <mutex>
 
 #include "predict/model_file.hpp"
 
@@ -12,23 +9,18 @@ namespace hydrocast::ui {
 
 TrainingRun::TrainingRun(QObject* parent) : QObject(parent) {}
 
-TrainingRun::~TrainingRun() {
-  cancel_ = true;
-  join();
-}
-
-void TrainingRun::join() {
-  if (thread_.joinable()) thread_.join();
-}
-
-void TrainingRun::cancel() { cancel_ = true; }
+namespace {
+struct Trained {
+  QString path, summary;
+  double seconds = 0.0;
+};
+}  // namespace
 
 bool TrainingRun::start(const TrainingRequest& request) {
-  if (running_) {
+  if (job_.running()) {
     emit failed(tr("a training is running already"));
     return false;
   }
-  join();
   if (request.campaign.isEmpty()) {
     emit failed(tr("no campaign to train on: open or record one first"));
     return false;
@@ -37,73 +29,54 @@ bool TrainingRun::start(const TrainingRequest& request) {
     emit failed(tr("no model file given"));
     return false;
   }
-  cancel_ = false;
-  running_ = true;
-  QPointer<TrainingRun> self(this);
-  thread_ = std::thread([this, self, request] {
+  auto work = [this, request]() -> Trained {
     using Clock = std::chrono::steady_clock;
     const auto t0 = Clock::now();
     auto last = t0 - std::chrono::seconds(1);
-    const auto post = [self](auto fn) {
-      QMetaObject::invokeMethod(
-          self.data(),
-          [self, fn] {
-            if (self) fn(self.data());
-          },
-          Qt::QueuedConnection);
-    };
     eval::TrainOptions opt = request.options;
     opt.progress = [&](double f, const std::string& what) {
-      if (cancel_) return false;
+      if (job_.cancelled()) return false;
       const auto now = Clock::now();
       if (now - last >= std::chrono::milliseconds(100) || f >= 1.0) {
         last = now;
         const double el = std::chrono::duration<double>(now - t0).count();
         const double eta = f > 0.02 ? el * (1.0 - f) / f : -1.0;
         const QString w = QString::fromStdString(what);
-        post([f, w, eta](TrainingRun* r) { emit r->progress(f, w, eta); });
+        job_.post([this, f, w, eta] { emit progress(f, w, eta); });
       }
       return true;
     };
     opt.cv_task = [&](const std::string& stage, const std::vector<int>& hidden, int fold, double score) {
       const QString s = QString::fromStdString(stage);
       const QList<int> h(hidden.begin(), hidden.end());
-      post([s, h, fold, score](TrainingRun* r) { emit r->cvTask(s, h, fold, score); });
+      job_.post([this, s, h, fold, score] { emit cvTask(s, h, fold, score); });
     };
+    const std::filesystem::path target = request.model.toStdString();
+    std::filesystem::path part = target;
+    part += ".part";
     try {
       const eval::CampaignData data = eval::load_campaign(request.campaign.toStdString());
-      if (cancel_) throw eval::EvalError("training cancelled");
+      if (job_.cancelled()) throw eval::EvalError("training cancelled");
       const eval::TrainOutput out = eval::train_model(data, opt);
-      if (cancel_) throw eval::EvalError("training cancelled");
-      const std::filesystem::path target = request.model.toStdString();
-      std::filesystem::path part = target;
-      part += ".part";
+      if (job_.cancelled()) throw eval::EvalError("training cancelled");
       predict::save_model(out.model, part.string());
       std::filesystem::rename(part, target);
-      const QString summary = QString::fromStdString(out.summary.dump());
-      const double secs = std::chrono::duration<double>(Clock::now() - t0).count();
-      const QString path = request.model;
-      post([path, summary, secs](TrainingRun* r) {
-        r->running_ = false;
-        emit r->finished(path, summary, secs);
-      });
-    } catch (const std::exception& e) {
-      const bool was_cancel = cancel_.load();
-      const QString msg = QString::fromUtf8(e.what());
+      return {request.model, QString::fromStdString(out.summary.dump()),
+              std::chrono::duration<double>(Clock::now() - t0).count()};
+    } catch (...) {
       std::error_code ec;
-      std::filesystem::path part = request.model.toStdString();
-      part += ".part";
-      std::filesystem::remove(part, ec);
-      post([was_cancel, msg](TrainingRun* r) {
-        r->running_ = false;
-        if (was_cancel)
-          emit r->cancelled();
-        else
-          emit r->failed(msg);
-      });
+      std::filesystem::remove(part, ec);  // a failed or cancelled run leaves no partial model
+      throw;
     }
-  });
-  return true;
+  };
+  return job_.start<Trained>(
+      work, [this](std::shared_ptr<Trained> t) { emit finished(t->path, t->summary, t->seconds); },
+      [this](const QString& message) {
+        if (job_.cancelled())
+          emit cancelled();
+        else
+          emit failed(message);
+      });
 }
 
 }  // namespace hydrocast::ui

@@ -5,15 +5,12 @@
 // no partial model. Signals arrive on the owner's thread, throttled.
 #pragma once
 
-#include <QElapsedTimer>
 #include <QList>
 #include <QObject>
 #include <QString>
-#include <atomic>
-#include <memory>
-#include <thread>
 
 #include "eval/pipeline.hpp"
+#include "presenters/background_job.hpp"
 
 namespace hydrocast::ui {
 
@@ -27,13 +24,13 @@ class TrainingRun : public QObject {
   Q_OBJECT
  public:
   explicit TrainingRun(QObject* parent = nullptr);
-  /// Cancels a running training and waits for its thread.
-  ~TrainingRun() override;
+  /// Cancels a running training and waits for its thread (BackgroundJob).
+  ~TrainingRun() override = default;
   /// Starts training; false (and failed()) if one is running already.
   bool start(const TrainingRequest& request);
   /// Asks the running training to stop at its next progress point.
-  void cancel();
-  bool running() const { return running_; }
+  void cancel() { job_.cancel(); }
+  bool running() const { return job_.running(); }
 
  signals:
   /// fraction 0..1 of the whole run, what it is doing, and the estimated
@@ -47,10 +44,7 @@ class TrainingRun : public QObject {
   void cancelled();
 
  private:
-  void join();
-  std::thread thread_;
-  std::atomic<bool> cancel_{false};
-  bool running_ = false;
+  BackgroundJob job_;
 };
 
 }  // namespace hydrocast::ui
