@@ -85,18 +85,12 @@ class ArrivalLatency {
   uint64_t n_ = 0, n_total_ = 0;
 };
 
-/// A sample source. Commands use the protocol's command frames (their id is
-/// assigned by the source), so an operator screen can drive any source alike.
-class Source : public QObject {
+/// The signals of a source, declared once for the sources and their
+/// workers (a ThreadedSource forwards its worker's to its own).
+class SourceSignals : public QObject {
   Q_OBJECT
  public:
   using QObject::QObject;
-  ~Source() override = default;
-  virtual void start() = 0;
-  virtual void stop() = 0;
-  /// Sends an operator command (START, V7, RV25, ...); the id field is ignored.
-  virtual void send(const daq::Frame& command) = 0;
-  virtual LinkState state() const = 0;
 
  signals:
   void samplesReady(const hydrocast::io::SampleBatch& batch);
@@ -108,26 +102,33 @@ class Source : public QObject {
   void errorOccurred(const QString& message);
 };
 
+/// A sample source. Commands use the protocol's command frames (their id is
+/// assigned by the source), so an operator screen can drive any source alike.
+class Source : public SourceSignals {
+  Q_OBJECT
+ public:
+  using SourceSignals::SourceSignals;
+  ~Source() override = default;
+  virtual void start() = 0;
+  virtual void stop() = 0;
+  /// Sends an operator command (START, V7, RV25, ...); the id field is ignored.
+  virtual void send(const daq::Frame& command) = 0;
+  virtual LinkState state() const = 0;
+};
+
 /// The part of a ThreadedSource that runs on its thread: begin() and end()
 /// are queued there by the source (end() blocking), commands likewise; its
 /// signals are forwarded by the source.
-class SourceWorker : public QObject {
+class SourceWorker : public SourceSignals {
   Q_OBJECT
  public:
-  using QObject::QObject;
+  using SourceSignals::SourceSignals;
   /// Runs on the worker's thread.
   virtual void send_command(const daq::Frame& f) = 0;
 
  public slots:
   virtual void begin() = 0;
   virtual void end() = 0;
-
- signals:
-  void samplesReady(const hydrocast::io::SampleBatch& batch);
-  void stateChanged(hydrocast::io::LinkState state, const QString& detail);
-  void statsUpdated(const hydrocast::io::LinkStats& stats);
-  void eventOccurred(const hydrocast::Event& event);
-  void errorOccurred(const QString& message);
 };
 
 /// A source whose work runs on a thread of its own (serial line, Modbus RTU,
