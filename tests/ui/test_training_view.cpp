@@ -34,6 +34,30 @@ class TestTrainingView : public QObject {
   QString campaign_;
   QString model_;
 
+  /// hydrocast-cli's standard output for args (empty, with a warning, when it fails).
+  static QByteArray cli(const QStringList& args) {
+    QProcess p;
+    p.start(qEnvironmentVariable("HC_BIN_DIR") + "/hydrocast-cli", args);
+    if (!p.waitForFinished(300000) || p.exitStatus() != QProcess::NormalExit || p.exitCode() != 0) {
+      qWarning("hydrocast-cli %s: %s", qPrintable(args.join(' ')), p.readAllStandardError().constData());
+      return {};
+    }
+    return p.readAllStandardOutput();
+  }
+  /// Shows v with the test's campaign and model (and a positioning file) and
+  /// waits for its evaluation; false if it did not come.
+  bool evaluateIn(ResultsView& v, const QString& positioning = {}) {
+    v.resize(1400, 900);
+    v.show();
+    if (!QTest::qWaitForWindowExposed(&v)) return false;
+    v.setCampaign(campaign_);
+    v.setModel(model_);
+    if (!positioning.isEmpty()) v.setPositioning(positioning);
+    QSignalSpy shown(&v, &ResultsView::shownChanged);
+    v.evaluate();
+    return QTest::qWaitFor([&] { return shown.count() == 1; }, 300000) && v.shown() != nullptr;
+  }
+
  private slots:
   void initTestCase() {
     test::init_test_app();
@@ -204,13 +228,9 @@ class TestTrainingView : public QObject {
     QVERIFY(!model_.isEmpty());
     // `hydrocast-cli position --json` on the same model: the delay map needs 24
     // training conditions (the 60-stroke campaign has 36)
-    QProcess p;
-    p.start(qEnvironmentVariable("HC_BIN_DIR") + "/hydrocast-cli",
-            {"position", "--json", "--campaign", campaign_, "--model", model_, "--conditions", "4",
-             "--targets", "80,160", "--calibrate-conditions", "24"});
-    QVERIFY(p.waitForFinished(300000));
-    QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
-    const QByteArray out = p.readAllStandardOutput();
+    const QByteArray out = cli({"position", "--json", "--campaign", campaign_, "--model", model_,
+                                "--conditions", "4", "--targets", "80,160", "--calibrate-conditions", "24"});
+    QVERIFY(!out.isEmpty());
     const nlohmann::json pj = nlohmann::json::parse(out.toStdString());
     QCOMPARE(QString::fromStdString(pj.value("delay_mode", "")), QStringLiteral("map"));
     const QString file = dir_.filePath("position.json");
@@ -220,15 +240,7 @@ class TestTrainingView : public QObject {
     f.close();
 
     ResultsView v;
-    v.resize(1400, 900);
-    v.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&v));
-    v.setCampaign(campaign_);
-    v.setModel(model_);
-    v.setPositioning(file);
-    QSignalSpy shown(&v, &ResultsView::shownChanged);
-    v.evaluate();
-    QTRY_VERIFY_WITH_TIMEOUT(shown.count() == 1, 300000);
+    QVERIFY(evaluateIn(v, file));
     // the stop-error tables: every number is the file's
     int compared = 0;
     for (QTableWidget* t : v.tables())
@@ -267,23 +279,11 @@ class TestTrainingView : public QObject {
   void resultsViewShowsEvaluateNumbers() {
     QVERIFY(!model_.isEmpty());
     // the numbers of `hydrocast-cli evaluate --json` on the same model and campaign
-    QProcess p;
-    p.start(qEnvironmentVariable("HC_BIN_DIR") + "/hydrocast-cli",
-            {"evaluate", "--json", "--campaign", campaign_, "--model", model_});
-    QVERIFY(p.waitForFinished(300000));
-    QCOMPARE(p.exitCode(), 0);
-    const nlohmann::json ev = nlohmann::json::parse(p.readAllStandardOutput().toStdString());
-
+    const QByteArray evaluated = cli({"evaluate", "--json", "--campaign", campaign_, "--model", model_});
+    QVERIFY(!evaluated.isEmpty());
+    const nlohmann::json ev = nlohmann::json::parse(evaluated.toStdString());
     ResultsView v;
-    v.resize(1400, 900);
-    v.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&v));
-    v.setCampaign(campaign_);
-    v.setModel(model_);
-    QSignalSpy shown(&v, &ResultsView::shownChanged);
-    v.evaluate();
-    QTRY_VERIFY_WITH_TIMEOUT(shown.count() == 1, 300000);
-    QVERIFY(v.shown() != nullptr);
+    QVERIFY(evaluateIn(v));
     int compared = 0;
     for (QTableWidget* t : v.tables())
       for (int r = 0; r < t->rowCount(); ++r)
