@@ -111,14 +111,8 @@ TrainResult train_backprop(Mlp& net, const Dataset& train, const Dataset* valida
     step.apply(config.learning_rate * w, config.momentum);
   }
 
-  if (config.early_stopping && config.restore_best) {
-    net.set_parameters(best);
-  } else {
-    res.best_iteration = res.iterations;
-  }
-  res.train_mse = mse(net, train.inputs, train.targets, eval_ws);
-  res.val_mse = validation ? mse(net, validation->inputs, validation->targets, eval_ws) : nan;
-  res.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  finish_training(net, res, config.early_stopping && config.restore_best, best, train, validation, eval_ws,
+                  std::chrono::duration<double>(Clock::now() - t0).count());
   return res;
 }
 

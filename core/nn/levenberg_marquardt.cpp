@@ -123,14 +123,8 @@ TrainResult train_lm(Mlp& net, const Dataset& train, const Dataset* validation, 
     }
   }
 
-  if (validation) {
-    net.set_parameters(best);
-  } else {
-    res.best_iteration = res.iterations;
-  }
-  res.train_mse = mse(net, train.inputs, train.targets, eval_ws);
-  res.val_mse = validation ? mse(net, validation->inputs, validation->targets, eval_ws) : nan;
-  res.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  finish_training(net, res, validation != nullptr, best, train, validation, eval_ws,
+                  std::chrono::duration<double>(Clock::now() - t0).count());
   return res;
 }
 

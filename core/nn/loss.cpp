@@ -1,5 +1,7 @@
 #include "nn/loss.hpp"
 
+#include <limits>
+
 #include <string>
 
 #include "nn/errors.hpp"
@@ -171,6 +173,18 @@ double normal_equations(const Mlp& net, const Eigen::Ref<const Eigen::MatrixXd>&
   }
   jtj.triangularView<Eigen::StrictlyUpper>() = jtj.transpose();
   return sse;
+}
+
+void finish_training(Mlp& net, TrainResult& res, bool restore, const Eigen::VectorXd& best,
+                     const Dataset& train, const Dataset* validation, Workspace& ws, double wall_seconds) {
+  if (restore)
+    net.set_parameters(best);
+  else
+    res.best_iteration = res.iterations;
+  res.train_mse = mse(net, train.inputs, train.targets, ws);
+  res.val_mse = validation ? mse(net, validation->inputs, validation->targets, ws)
+                           : std::numeric_limits<double>::quiet_NaN();
+  res.wall_seconds = wall_seconds;
 }
 
 }  // namespace hydrocast::nn

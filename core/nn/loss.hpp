@@ -12,8 +12,10 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "nn/dataset.hpp"
 #include "nn/mlp.hpp"
 #include "nn/random.hpp"
+#include "nn/training.hpp"
 
 namespace hydrocast::nn {
 
@@ -51,5 +53,12 @@ double mse_gradient(const Mlp& net, const Eigen::Ref<const Eigen::MatrixXd>& x,
 double normal_equations(const Mlp& net, const Eigen::Ref<const Eigen::MatrixXd>& x,
                         const Eigen::Ref<const Eigen::MatrixXd>& t, Eigen::Index block_rows,
                         Eigen::MatrixXd& jtj, Eigen::VectorXd& jte, Workspace& ws);
+
+/// The end of a training run, shared by the trainers: with `restore` the
+/// best weights are put back, else the last iteration's are the ones
+/// returned; then the result's training and validation MSE at the returned
+/// weights (validation NaN without data) and its wall time.
+void finish_training(Mlp& net, TrainResult& res, bool restore, const Eigen::VectorXd& best,
+                     const Dataset& train, const Dataset* validation, Workspace& ws, double wall_seconds);
 
 }  // namespace hydrocast::nn
