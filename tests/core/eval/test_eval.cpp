@@ -415,17 +415,30 @@ TEST(Baselines, OracleWithoutLeakageIsFlowOverArea) {
   EXPECT_NEAR(Oracle(full).predict(r, 0.1), 0.1 + 0.1 * (8e-5 - q1 - q2) / full.piston_area(), 1e-15);
 }
 
+/// Stage 1 of a 12-stroke synthetic campaign and a 3-fold LM search over it.
+struct SmallSearch {
+  CampaignData d = make_campaign(synthetic_strokes(12, 3), rig::default_rig());
+  std::vector<int> all = [] {
+    std::vector<int> v;
+    for (int i = 0; i < 12; ++i) v.push_back(i);
+    return v;
+  }();
+  RowSettings rs;
+  std::vector<Row> rows = build_rows(d, all, rs);
+  StageData s1 = stage1_data(rows, rs);
+  SearchSettings ss = [] {
+    SearchSettings s;
+    s.folds = 3;
+    s.trainer.trainer = "lm";
+    s.trainer.lm.epochs = 10;
+    return s;
+  }();
+};
+
 TEST(Search, SamePicksAndErrorsForAnyThreadCount) {
-  const CampaignData d = make_campaign(synthetic_strokes(12, 3), rig::default_rig());
-  std::vector<int> all;
-  for (int i = 0; i < 12; ++i) all.push_back(i);
-  const RowSettings rs;
-  const auto rows = build_rows(d, all, rs);
-  const StageData s1 = stage1_data(rows, rs);
-  SearchSettings ss;
-  ss.folds = 3;
-  ss.trainer.trainer = "lm";
-  ss.trainer.lm.epochs = 10;
+  const SmallSearch x;
+  const auto& [rows, all, s1] = std::tie(x.rows, x.all, x.s1);
+  SearchSettings ss = x.ss;
   ss.threads = 1;
   const auto a = node_search("stage1", s1, rows, all, {{2}, {3}, {4}}, -1, ss);
   ss.threads = 3;
@@ -442,16 +455,9 @@ TEST(Search, SamePicksAndErrorsForAnyThreadCount) {
 TEST(Search, TaskCallbackReportsEveryFoldScore) {
   // each (candidate, fold) once, with the held-out fold's normalised MSE:
   // (fold RMSE / target range)^2 for the one output of stage 1
-  const CampaignData d = make_campaign(synthetic_strokes(12, 3), rig::default_rig());
-  std::vector<int> all;
-  for (int i = 0; i < 12; ++i) all.push_back(i);
-  const RowSettings rs;
-  const auto rows = build_rows(d, all, rs);
-  const StageData s1 = stage1_data(rows, rs);
-  SearchSettings ss;
-  ss.folds = 3;
-  ss.trainer.trainer = "lm";
-  ss.trainer.lm.epochs = 10;
+  const SmallSearch x;
+  const auto& [rows, all, s1] = std::tie(x.rows, x.all, x.s1);
+  SearchSettings ss = x.ss;
   ss.threads = 2;
   std::map<std::pair<int, int>, double> seen;
   int calls = 0;
