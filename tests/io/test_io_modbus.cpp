@@ -343,14 +343,24 @@ TEST(ModbusRig, MbpollWritesReachTheRigAndTheWatchdogActs) {
 
 // ---- HydroCast's client against a libmodbus slave -------------------------
 
+/// modbus_test_slave (libmodbus) on one end of a pty pair, and the client's
+/// options for the other end with the map `map`.
+struct LibmodbusSlave {
+  LibmodbusSlave(const std::string& tag, const char* slave_id, const char* baud, const std::string& map)
+      : pty(tag), slave(bin("modbus_test_slave"), {QString::fromStdString(pty.a), slave_id, baud}) {
+    QThread::msleep(200);
+    options.port = QString::fromStdString(pty.b);
+    options.map = io::ModbusMap::load(map);
+  }
+  PtyPair pty;
+  Background slave;
+  io::ModbusOptions options;
+};
+
 TEST(ModbusClient, ReadsALibmodbusSlaveExactly) {
   app();
-  PtyPair pty("libmodbus");
-  Background slave(bin("modbus_test_slave"), {QString::fromStdString(pty.a), "17", "115200"});
-  QThread::msleep(200);
-  io::ModbusOptions o;
-  o.port = QString::fromStdString(pty.b);
-  o.map = io::ModbusMap::load(source_dir() + "/tests/io/data/mixed-types.json");
+  LibmodbusSlave link("libmodbus", "17", "115200", source_dir() + "/tests/io/data/mixed-types.json");
+  io::ModbusOptions& o = link.options;
   io::ModbusRtuSource src(o);
   Collector c(src);
   src.start();
@@ -377,12 +387,8 @@ TEST(ModbusClient, ReadsALibmodbusSlaveExactly) {
 
 TEST(ModbusClient, ReadsTheShippedGenericTemplate) {
   app();
-  PtyPair pty("generic");
-  Background slave(bin("modbus_test_slave"), {QString::fromStdString(pty.a), "1", "19200"});
-  QThread::msleep(200);
-  io::ModbusOptions o;
-  o.port = QString::fromStdString(pty.b);
-  o.map = io::ModbusMap::load("generic-daq");
+  LibmodbusSlave link("generic", "1", "19200", "generic-daq");
+  io::ModbusOptions& o = link.options;
   io::ModbusRtuSource src(o);
   Collector c(src);
   src.start();
@@ -403,12 +409,8 @@ TEST(ModbusClient, ReadsTheShippedGenericTemplate) {
 
 TEST(ModbusClient, ASlaveThatDoesNotAnswerGivesAClearErrorWithin2s) {
   app();
-  PtyPair pty("silent");
-  Background slave(bin("modbus_test_slave"), {QString::fromStdString(pty.a), "17", "115200"});
-  QThread::msleep(200);
-  io::ModbusOptions o;
-  o.port = QString::fromStdString(pty.b);
-  o.map = io::ModbusMap::load(source_dir() + "/tests/io/data/mixed-types.json");
+  LibmodbusSlave link("silent", "17", "115200", source_dir() + "/tests/io/data/mixed-types.json");
+  io::ModbusOptions& o = link.options;
   o.slave_id = 5;  // nobody answers to 5
   io::ModbusRtuSource src(o);
   Collector c(src);
@@ -429,12 +431,8 @@ TEST(ModbusClient, ASlaveThatDoesNotAnswerGivesAClearErrorWithin2s) {
 
 TEST(ModbusClient, ADeviceThatIsNotTheRigIsToldApart) {
   app();
-  PtyPair pty("notrig");
-  Background slave(bin("modbus_test_slave"), {QString::fromStdString(pty.a), "1", "115200"});
-  QThread::msleep(200);
-  io::ModbusOptions o;
-  o.port = QString::fromStdString(pty.b);
-  o.map = io::ModbusMap::load("hydrocast-rig");  // identity register 16 must read 0x4843
+  LibmodbusSlave link("notrig", "1", "115200", "hydrocast-rig");  // identity register 16 must read 0x4843
+  io::ModbusOptions& o = link.options;
   io::ModbusRtuSource src(o);
   Collector c(src);
   src.start();
