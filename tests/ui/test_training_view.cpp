@@ -44,6 +44,21 @@ class TestTrainingView : public QObject {
     }
     return p.readAllStandardOutput();
   }
+  /// The numbers of v's tables taken from `source` ("evaluate", "position"):
+  /// (JSON pointer into that command's --json output, value).
+  static std::vector<std::pair<QString, double>> numbersFrom(ResultsView& v, const QString& source) {
+    std::vector<std::pair<QString, double>> out;
+    for (QTableWidget* t : v.tables())
+      for (int r = 0; r < t->rowCount(); ++r)
+        for (int c = 0; c < t->columnCount(); ++c) {
+          const QTableWidgetItem* it = t->item(r, c);
+          if (!it || it->data(Qt::UserRole + 2).toString() != source) continue;
+          const QString key = it->data(Qt::UserRole).toString();
+          const QVariant val = it->data(Qt::UserRole + 1);
+          if (!key.isEmpty() && val.isValid()) out.emplace_back(key, val.toDouble());
+        }
+    return out;
+  }
   /// Shows v with the test's campaign and model (and a positioning file) and
   /// waits for its evaluation; false if it did not come.
   bool evaluateIn(ResultsView& v, const QString& positioning = {}) {
@@ -242,18 +257,14 @@ class TestTrainingView : public QObject {
     ResultsView v;
     QVERIFY(evaluateIn(v, file));
     // the stop-error tables: every number is the file's
-    int compared = 0;
-    for (QTableWidget* t : v.tables())
-      for (int r = 0; r < t->rowCount(); ++r)
-        for (int c = 0; c < t->columnCount(); ++c) {
-          const QTableWidgetItem* it = t->item(r, c);
-          if (!it || it->data(Qt::UserRole + 2).toString() != "position") continue;
-          const nlohmann::json::json_pointer ptr(it->data(Qt::UserRole).toString().toStdString());
-          QVERIFY(pj.contains(ptr));
-          QCOMPARE(it->data(Qt::UserRole + 1).toDouble(), pj.at(ptr).get<double>());
-          ++compared;
-        }
-    QCOMPARE(compared, 2 * 3 * 4);  // measured and true x 3 strategies x (runs, mean, p95, max)
+    const auto cells = numbersFrom(v, "position");
+    for (const auto& [key, value] : cells) {
+      const nlohmann::json::json_pointer ptr(key.toStdString());
+      QVERIFY(pj.contains(ptr));
+      QCOMPARE(value, pj.at(ptr).get<double>());
+    }
+    QCOMPARE(cells.size(),
+             std::size_t(2 * 3 * 4));  // measured and true x 3 strategies x (runs, mean, p95, max)
     // stop error against load and flow: the mean over the file's conditions at each set point
     int charts = 0;
     for (ChartView* c : v.charts()) {
@@ -285,22 +296,15 @@ class TestTrainingView : public QObject {
     ResultsView v;
     QVERIFY(evaluateIn(v));
     int compared = 0;
-    for (QTableWidget* t : v.tables())
-      for (int r = 0; r < t->rowCount(); ++r)
-        for (int c = 0; c < t->columnCount(); ++c) {
-          const QTableWidgetItem* it = t->item(r, c);
-          if (!it || it->data(Qt::UserRole + 2).toString() != "evaluate") continue;
-          const QString key = it->data(Qt::UserRole).toString();
-          const QVariant val = it->data(Qt::UserRole + 1);
-          if (key.isEmpty() || !val.isValid()) continue;
-          if (key.contains("latency") || key.contains("runtime")) continue;  // measured afresh
-          const nlohmann::json::json_pointer ptr(key.toStdString());
-          QVERIFY2(ev.contains(ptr), qPrintable(key));
-          const double want = ev.at(ptr).get<double>();
-          QVERIFY2(std::abs(val.toDouble() - want) <= 1e-9 * std::max(1.0, std::abs(want)),
-                   qPrintable(QString("%1: view %2, evaluate %3").arg(key).arg(val.toDouble()).arg(want)));
-          ++compared;
-        }
+    for (const auto& [key, value] : numbersFrom(v, "evaluate")) {
+      if (key.contains("latency") || key.contains("runtime")) continue;  // measured afresh
+      const nlohmann::json::json_pointer ptr(key.toStdString());
+      QVERIFY2(ev.contains(ptr), qPrintable(key));
+      const double want = ev.at(ptr).get<double>();
+      QVERIFY2(std::abs(value - want) <= 1e-9 * std::max(1.0, std::abs(want)),
+               qPrintable(QString("%1: view %2, evaluate %3").arg(key).arg(value).arg(want)));
+      ++compared;
+    }
     QVERIFY2(compared >= 20, qPrintable(QString("only %1 numbers compared").arg(compared)));
     std::printf("results view: %d table numbers equal evaluate --json\n", compared);
     // every chart holds drawn data
