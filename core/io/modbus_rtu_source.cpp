@@ -19,15 +19,6 @@ namespace hydrocast::io {
 
 namespace {
 
-Event link_event(double t, const QString& kind, const QString& msg) {
-  Event e;
-  e.device_time = t;
-  e.wall_time = QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs).toStdString();
-  e.kind = kind.toStdString();
-  e.message = msg.toStdString();
-  return e;
-}
-
 QString exception_name(int code) {
   if (code >= 1 && code <= 4) return daq::modbus::describe(static_cast<daq::modbus::Exception>(code));
   return code == 6 ? "server device busy" : "exception";
@@ -102,8 +93,7 @@ class ModbusRtuWorker : public SourceWorker {
     const auto w = [&](const char* name, int value) {
       const auto it = opt_.map.commands.find(name);
       if (it == opt_.map.commands.end()) {
-        emit eventOccurred(link_event(
-            last_t_, "info", QString("command %1: the register map has no register for it").arg(name)));
+        emit_event(last_t_, "info", QString("command %1: the register map has no register for it").arg(name));
         return;
       }
       write_register(name, it->second, static_cast<uint16_t>(value));
@@ -142,12 +132,6 @@ class ModbusRtuWorker : public SourceWorker {
   }
 
  private:
-  void set_state(LinkState s, const QString& detail) {
-    if (s == state_) return;
-    state_ = s;
-    emit stateChanged(s, detail);
-  }
-
   double now() const { return clock_.nsecsElapsed() * 1e-9; }
 
   QString where() const { return QString("%1 (Modbus slave %2)").arg(opt_.port).arg(opt_.slave_id); }
@@ -221,7 +205,7 @@ class ModbusRtuWorker : public SourceWorker {
       lost_ = true;
       const QString msg = QString("link to %1 lost: %2").arg(where(), why);
       emit errorOccurred(msg);
-      emit eventOccurred(link_event(last_t_, "link", msg));
+      emit_event(last_t_, "link", msg);
     }
     set_state(LinkState::lost, why);
     reconnect_->start(opt_.reconnect_ms);
@@ -363,7 +347,7 @@ class ModbusRtuWorker : public SourceWorker {
       if (lost_) {
         lost_ = false;
         ++stats_.reconnects;
-        emit eventOccurred(link_event(last_t_, "link", QString("link to %1 restored").arg(where())));
+        emit_event(last_t_, "link", QString("link to %1 restored").arg(where()));
       }
       ever_answered_ = true;
       set_state(LinkState::streaming, where());
@@ -378,7 +362,7 @@ class ModbusRtuWorker : public SourceWorker {
       if (o.status == daq::SeqStatus::new_epoch && seq_started_) {
         ++stats_.resets;
         flush_batch();
-        emit eventOccurred(link_event(last_t_, "link", QString("device reset: epoch %1").arg(s.epoch)));
+        emit_event(last_t_, "link", QString("device reset: epoch %1").arg(s.epoch));
       }
       seq_started_ = true;
     } else {
@@ -412,19 +396,12 @@ class ModbusRtuWorker : public SourceWorker {
         ++stats_.exceptions;
         const int code = static_cast<int>(r->rawResult().exceptionCode());
         const QString why = code == 4 ? "refused (safe state?)" : exception_name(code);
-        emit eventOccurred(link_event(
-            last_t_, "alarm", QString("device refused %1: exception %2, %3").arg(what).arg(code).arg(why)));
+        emit_event(last_t_, "alarm",
+                   QString("device refused %1: exception %2, %3").arg(what).arg(code).arg(why));
       } else if (r->error() == QModbusDevice::TimeoutError) {
         ++stats_.timeouts;
       }
     });
-  }
-
-  void flush_batch() {
-    if (batch_.samples.empty()) return;
-    emit samplesReady(batch_);
-    batch_.samples.clear();
-    batch_.samples.reserve(256);
   }
 
   void on_tick() {
@@ -456,9 +433,7 @@ class ModbusRtuWorker : public SourceWorker {
          *poll_timer_ = nullptr;
   QElapsedTimer clock_;
   daq::SequenceTracker seq_;
-  SampleBatch batch_;
   LinkStats stats_;
-  LinkState state_ = LinkState::closed;
   bool opening_ = false, lost_ = false, ever_open_ = false, ever_answered_ = false,
        answered_since_open_ = false;
   bool seq_started_ = false, stopping_ = false;

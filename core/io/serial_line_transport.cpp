@@ -11,17 +11,6 @@
 
 namespace hydrocast::io {
 
-namespace {
-Event link_event(double t, const QString& kind, const QString& msg) {
-  Event e;
-  e.device_time = t;
-  e.wall_time = QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs).toStdString();
-  e.kind = kind.toStdString();
-  e.message = msg.toStdString();
-  return e;
-}
-}  // namespace
-
 /// Lives in the transport's thread; owns the port.
 class SerialLineWorker : public SourceWorker {
   Q_OBJECT
@@ -77,12 +66,6 @@ class SerialLineWorker : public SourceWorker {
   }
 
  private:
-  void set_state(LinkState s, const QString& detail) {
-    if (s == state_) return;
-    state_ = s;
-    emit stateChanged(s, detail);
-  }
-
   void open_port() {
     if (state_ == LinkState::failed) return;
     port_ = new QSerialPort(this);
@@ -110,7 +93,7 @@ class SerialLineWorker : public SourceWorker {
     got_frame_ = false;
     if (lost_) {
       ++stats_.reconnects;
-      emit eventOccurred(link_event(last_t_, "link", QString("link to %1 restored").arg(opt_.port)));
+      emit_event(last_t_, "link", QString("link to %1 restored").arg(opt_.port));
       lost_ = false;
     }
     ever_open_ = true;
@@ -146,7 +129,7 @@ class SerialLineWorker : public SourceWorker {
     if (!lost_) {  // one error per disconnect
       lost_ = true;
       emit errorOccurred(QString("link to %1 lost: %2").arg(opt_.port, why));
-      emit eventOccurred(link_event(last_t_, "link", QString("link to %1 lost: %2").arg(opt_.port, why)));
+      emit_event(last_t_, "link", QString("link to %1 lost: %2").arg(opt_.port, why));
     }
     set_state(LinkState::lost, why);
     reconnect_->start(opt_.reconnect_ms);
@@ -215,7 +198,7 @@ class SerialLineWorker : public SourceWorker {
       const QString kind = e->kind == daq::EventKind::safe ? "alarm" : "info";
       QString msg = QString("device %1").arg(names[static_cast<int>(e->kind)]);
       if (!e->detail.empty()) msg += ": " + QString::fromStdString(e->detail);
-      emit eventOccurred(link_event(t, kind, msg));
+      emit_event(t, kind, msg);
       if (e->kind == daq::EventKind::reset && seq_.has_last() && e->epoch != seq_.last_epoch()) {
         note_reset(e->epoch);
         write(daq::StartStreaming{});  // a reset device stops streaming
@@ -233,14 +216,7 @@ class SerialLineWorker : public SourceWorker {
     if (!seq_.has_last()) return;
     ++stats_.resets;
     flush_batch();
-    emit eventOccurred(link_event(last_t_, "link", QString("device reset: epoch %1").arg(epoch)));
-  }
-
-  void flush_batch() {
-    if (batch_.samples.empty()) return;
-    emit samplesReady(batch_);
-    batch_.samples.clear();
-    batch_.samples.reserve(256);
+    emit_event(last_t_, "link", QString("device reset: epoch %1").arg(epoch));
   }
 
   void on_tick() {
@@ -274,9 +250,7 @@ class SerialLineWorker : public SourceWorker {
   QElapsedTimer clock_;
   daq::LineFramer framer_;
   daq::SequenceTracker seq_;
-  SampleBatch batch_;
   LinkStats stats_;
-  LinkState state_ = LinkState::closed;
   std::string out_;
   uint32_t cmd_id_ = 0;
   uint32_t device_rate_ = 0;

@@ -1,5 +1,7 @@
 #include "io/source.hpp"
 
+#include <QDateTime>
+
 namespace hydrocast::io {
 namespace {
 const int kRegistered = [] {
@@ -27,6 +29,28 @@ const char* to_string(LinkState s) {
       return "failed";
   }
   return "?";
+}
+
+void SourceWorker::set_state(LinkState s, const QString& detail) {
+  if (s == state_) return;
+  state_ = s;
+  emit stateChanged(s, detail);
+}
+
+void SourceWorker::flush_batch() {
+  if (batch_.samples.empty()) return;
+  emit samplesReady(batch_);
+  batch_.samples.clear();
+  batch_.samples.reserve(256);
+}
+
+void SourceWorker::emit_event(double t, const QString& kind, const QString& message) {
+  Event e;
+  e.device_time = t;
+  e.wall_time = QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs).toStdString();
+  e.kind = kind.toStdString();
+  e.message = message.toStdString();
+  emit eventOccurred(e);
 }
 
 ThreadedSource::~ThreadedSource() { ThreadedSource::stop(); }

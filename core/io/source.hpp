@@ -129,6 +129,17 @@ class SourceWorker : public SourceSignals {
  public slots:
   virtual void begin() = 0;
   virtual void end() = 0;
+
+ protected:
+  /// Sets state_ and emits stateChanged when it changes.
+  void set_state(LinkState s, const QString& detail);
+  /// Emits the batch gathered in batch_ (nothing when it is empty).
+  void flush_batch();
+  /// Emits an event stamped with the device time t and the wall time now.
+  void emit_event(double t, const QString& kind, const QString& message);
+
+  LinkState state_ = LinkState::closed;
+  SampleBatch batch_;
 };
 
 /// A source whose work runs on a thread of its own (serial line, Modbus RTU,
