@@ -4,17 +4,6 @@
 
 namespace hydrocast::io {
 
-namespace {
-Event make_event(double t, const std::string& kind, const std::string& msg) {
-  Event e;
-  e.device_time = t;
-  e.wall_time = QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs).toStdString();
-  e.kind = kind;
-  e.message = msg;
-  return e;
-}
-}  // namespace
-
 AcquisitionSession::AcquisitionSession(CampaignStore& store, Source& source, int commit_ms, QObject* parent)
     : QObject(parent), store_(store) {
   connect(&source, &Source::samplesReady, this, &AcquisitionSession::on_samples);

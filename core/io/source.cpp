@@ -44,13 +44,17 @@ void SourceWorker::flush_batch() {
   batch_.samples.reserve(256);
 }
 
-void SourceWorker::emit_event(double t, const QString& kind, const QString& message) {
+Event make_event(double t, const std::string& kind, const std::string& message) {
   Event e;
   e.device_time = t;
   e.wall_time = QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs).toStdString();
-  e.kind = kind.toStdString();
-  e.message = message.toStdString();
-  emit eventOccurred(e);
+  e.kind = kind;
+  e.message = message;
+  return e;
+}
+
+void SourceWorker::emit_event(double t, const QString& kind, const QString& message) {
+  emit eventOccurred(make_event(t, kind, message));
 }
 
 ThreadedSource::~ThreadedSource() { ThreadedSource::stop(); }

@@ -13,6 +13,7 @@
 #include <QThread>
 #include <atomic>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "daq/frame.hpp"
@@ -54,6 +55,13 @@ struct LinkStats {
   uint64_t exceptions = 0;   ///< exception responses
   double polls_per_s = 0.0;  ///< over the last statistics period
 };
+
+/// An event for the campaign log stamped with the device time t [s] and the
+/// wall time now (UTC, ISO 8601 with milliseconds).
+Event make_event(double t, const std::string& kind, const std::string& message);
+inline Event make_event(double t, const QString& kind, const QString& message) {
+  return make_event(t, kind.toStdString(), message.toStdString());
+}
 
 /// Arrival latency of a link's samples (LinkStats::latency_ms): each
 /// sample's host arrival time minus its device time, relative to the smallest

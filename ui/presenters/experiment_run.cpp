@@ -5,6 +5,7 @@
 #include <cmath>
 #include <set>
 
+#include "io/source.hpp"
 #include "rig/campaign_runner.hpp"
 
 namespace hydrocast::ui {
@@ -60,11 +61,7 @@ int ExperimentRun::resumePoint(const CampaignStore& store, const std::vector<Con
 }
 
 void ExperimentRun::log(const QString& kind, const QString& message) {
-  Event e;
-  e.device_time = t_now_;
-  e.wall_time = QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs).toStdString();
-  e.kind = kind.toStdString();
-  e.message = message.toStdString();
+  const Event e = io::make_event(t_now_, kind, message);
   store_.log_event(e);
   emit eventLogged(e);
 }

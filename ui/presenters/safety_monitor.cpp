@@ -1,7 +1,8 @@
 #include "presenters/safety_monitor.hpp"
 
-#include <QDateTime>
 #include <cmath>
+
+#include "io/source.hpp"
 
 namespace hydrocast::ui {
 
@@ -20,12 +21,7 @@ void SafetyMonitor::setLimits(double max_pressure_pa, double max_temperature_c) 
 }
 
 void SafetyMonitor::log(const QString& kind, const QString& msg, double t) {
-  Event e;
-  e.device_time = t;
-  e.wall_time = QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs).toStdString();
-  e.kind = kind.toStdString();
-  e.message = msg.toStdString();
-  emit eventLogged(e);
+  emit eventLogged(io::make_event(t, kind, msg));
 }
 
 void SafetyMonitor::onSamples(const SampleBatch& batch) {

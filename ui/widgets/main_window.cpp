@@ -29,6 +29,7 @@
 #include "io/modbus_map.hpp"
 #include "io/modbus_rtu_source.hpp"
 #include "io/serial_line_transport.hpp"
+#include "io/source.hpp"
 #include "predict/model_file.hpp"
 #include "presenters/experiment_run.hpp"
 #include "settings/theme.hpp"
@@ -374,10 +375,8 @@ void MainWindow::applySource(const SourceSettings& s) {
   connect(source_.get(), &SampleSource::healthChanged, this, &MainWindow::onHealth);
   connect(source_.get(), &SampleSource::samplesReady, this, &MainWindow::onSamplesForRecording);
   connect(source_.get(), &SampleSource::linkChanged, this, [this](bool up, const QString& why) {
-    Event e;
-    e.kind = "link";
-    e.wall_time = QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs).toStdString();
-    e.message = (up ? tr("link up") : tr("link lost: %1").arg(why)).toStdString();
+    const Event e =
+        io::make_event(kNaN, QStringLiteral("link"), up ? tr("link up") : tr("link lost: %1").arg(why));
     if (!(wizard_ && wizard_->run())) logEvent(e);  // the run logs its own link events
   });
   source_->start();
