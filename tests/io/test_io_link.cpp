@@ -192,10 +192,12 @@ TEST(RigLink, WrongBaudGivesAClearErrorWithin2s) {
 TEST(RigLink, NotAHydroCastDeviceGivesAClearErrorWithin2s) {
   const std::string link = tmp_path("other");
   QProcess socat;
-  socat.start(
-      "socat",
-      {QString::fromStdString("pty,raw,echo=0,link=" + link),
-       "SYSTEM:while true; do echo '$GPGGA,123519,4807.038,N,01131.000,E,1,08*47'; sleep 0.01; done"});
+  socat.start("socat",
+              {QString::fromStdString("pty,raw,echo=0,link=" + link),
+               // bounded (about 10 s): socat's SYSTEM child outlives socat's SIGTERM, and an endless loop
+               // left behind by every run loads the machine
+               "SYSTEM:i=0; while [ $i -lt 1000 ]; do echo '$GPGGA,123519,4807.038,N,01131.000,E,1,08*47'; "
+               "sleep 0.01; i=$((i+1)); done"});
   ASSERT_TRUE(socat.waitForStarted());
   for (int i = 0; i < 300 && !std::filesystem::exists(link); ++i) QThread::msleep(10);
   const Acquired a = acquire(link, tmp_path("f.hcdb"), 10.0);
