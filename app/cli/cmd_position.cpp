@@ -15,6 +15,7 @@
 #include "eval/dataset.hpp"
 #include "eval/positioning.hpp"
 #include "eval/split.hpp"
+#include "eval/summary.hpp"
 #include "predict/model_file.hpp"
 #include "rig/protocol.hpp"
 
@@ -38,16 +39,11 @@ std::vector<double> parse_targets(const std::string& s) {
 
 /// Stroke indices of the split part `part` stored in a model's summary.
 std::vector<int> split_of(const eval::CampaignData& d, const predict::Model& m, const std::string& part) {
-  std::vector<int> out;
-  const auto sum = nlohmann::json::parse(m.summary_json.empty() ? "{}" : m.summary_json);
-  if (!sum.contains("split")) return out;
-  std::map<std::int64_t, int> by_id;
-  for (std::size_t i = 0; i < d.strokes.size(); ++i) by_id[d.strokes[i].id] = static_cast<int>(i);
-  for (const auto& id : sum["split"][part]) {
-    auto it = by_id.find(id.get<std::int64_t>());
-    if (it != by_id.end()) out.push_back(it->second);
-  }
-  return out;
+  const eval::ModelSummary s = eval::summary_of(m);
+  if (!s.split) return {};
+  return eval::stroke_indices(d, part == "train"        ? s.split->train
+                                 : part == "validation" ? s.split->validation
+                                                        : s.split->test);
 }
 
 std::vector<Condition> conditions_at(const eval::CampaignData& d, const std::vector<int>& idx,

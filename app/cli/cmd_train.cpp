@@ -188,18 +188,19 @@ int cmd_train(const std::vector<std::string>& args) {
   bar.done();
   if (rank != 0) return 0;
   predict::save_model(r.model, o.str("out"));
+  const nlohmann::json sum = eval::to_json(r.summary);
   nlohmann::json brief = {{"model", o.str("out")},
-                          {"picks", r.summary["picks"]},
+                          {"picks", sum["picks"]},
                           {"best", r.model.best},
-                          {"lag_samples", r.summary["rows"]["lag"]},
-                          {"lag_identification", r.summary["lag_identification"]},
-                          {"rows", r.summary["rows"]},
-                          {"search_seconds", r.summary["search_seconds"]},
-                          {"three_stage_search_seconds", r.summary["three_stage_search_seconds"]},
-                          {"train_seconds", r.summary["train_seconds"]},
-                          {"validation_rmse_um", r.summary["validation_rmse_um"]}};
-  if (r.summary.contains("ablation")) brief["ablation"] = r.summary["ablation"];
-  if (r.summary.contains("lm_vs_paper")) brief["lm_vs_paper"] = r.summary["lm_vs_paper"];
+                          {"lag_samples", r.summary.row_settings().lag},
+                          {"lag_identification", sum["lag_identification"]},
+                          {"rows", sum["rows"]},
+                          {"search_seconds", r.summary.search_seconds},
+                          {"three_stage_search_seconds", r.summary.three_stage_search_seconds},
+                          {"train_seconds", r.summary.train_seconds},
+                          {"validation_rmse_um", r.summary.validation_rmse_um}};
+  if (!r.summary.ablation.is_null()) brief["ablation"] = r.summary.ablation;
+  if (!r.summary.lm_vs_paper.is_null()) brief["lm_vs_paper"] = r.summary.lm_vs_paper;
   if (o.on("report")) brief["evaluation"] = eval::evaluate_model(data, r.model);
   std::cout << brief.dump(2) << '\n';
   return 0;

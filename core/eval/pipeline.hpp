@@ -1,8 +1,7 @@
-// Training and evaluation of every HydroCast model on a campaign
-// (docs/training.md): split, flow-lag identification, node searches, final
-// fits of the cascade, the single BP network and the regime ensemble, fitted
-// baselines, choice of the best model on validation strokes, metrics on the
-// test strokes, the robustness study and the optimiser ablation.
+// Evaluation of HydroCast models on a campaign (docs/training.md): batched
+// predictions of the cascade, the ensemble and the single BP network, metrics
+// on the test strokes (by model, regime, phase and scenario), the robustness
+// study and the runtime tables. Training itself is eval/train.hpp.
 #pragma once
 
 #include <cstdint>
@@ -15,66 +14,11 @@
 
 #include "eval/dataset.hpp"
 #include "eval/search.hpp"
+#include "eval/summary.hpp"
+#include "eval/train.hpp"
 #include "predict/model.hpp"
 
 namespace hydrocast::eval {
-
-struct TrainOptions {
-  RowSettings rows;              ///< horizon, window, stride, flow target
-  double search_stride = 0.5;    ///< s between rows of the node-search datasets
-  std::string preset = "paper";  ///< trainer: "paper" or "lm"
-  std::string search = "full";   ///< "full" (paper grids, 10 folds) or "quick"
-  std::string pick = "paper";    ///< which pick rule builds the model: "paper" or "fewest"
-  std::string regime_variable = "pn";
-  std::uint64_t seed = 1;
-  int threads = 0;
-  int folds = 10;  ///< full search; quick uses quick_folds
-  int quick_folds = 3;
-  std::vector<int> grid = {4, 5, 6, 7, 8, 9, 10, 11, 12, 13};
-  std::vector<int> quick_grid = {4, 8, 12};
-  double quick_search_stride = 0.5;  ///< s between rows of the quick search datasets
-  /// Row budgets (docs/training.md "Row budgets"): at most this many rows,
-  /// evenly spaced in stroke order, in the node-search datasets (train +
-  /// validation strokes) and in each final fit's training data (0: all rows).
-  std::size_t search_max_rows = 3000;
-  std::size_t quick_search_max_rows = 1500;
-  std::size_t fit_max_rows = 0;
-  std::size_t quick_fit_max_rows = 6000;
-  int quick_lm_epochs = 100;         ///< LM epoch cap of a quick run (the full run uses trainer.lm.epochs)
-  double min_lag_correlation = 0.2;  ///< the flow lag is identified only above this correlation
-  bool search_single = true;         ///< the single BP network's own search (one and two layers)
-  bool studies = false;              ///< run the ablation and the LM-vs-preset comparison
-  /// Stage 2's flow input in training: "predicted" (stage 1's output, as at
-  /// prediction: the paper's wiring, default) or "measured" (teacher forcing
-  /// with the stage-1 target). See docs/training.md "Stage 2's flow input".
-  std::string stage2_flow = "predicted";
-  /// Stage 2's outputs: "change" (each state's change over the horizon,
-  /// default) or "absolute" (the next state itself, as version 1).
-  std::string stage2_target = "change";
-  PickRules rules;
-  TrainerSpec trainer;
-  /// Distributed node search (SearchSettings::rank, ranks, combine).
-  int rank = 0;
-  int ranks = 1;
-  std::function<void(std::vector<double>&)> combine;
-  /// Node grids of single stages ("stage1", "stage2", "stage3", "single_bp"),
-  /// overriding grid / quick_grid for that stage (stage 2 and single_bp take
-  /// pairs over the grid as well).
-  std::map<std::string, std::vector<int>> stage_grids;
-  /// progress(fraction 0..1, what): return false to cancel.
-  std::function<bool(double, const std::string&)> progress;
-  /// After each (candidate, fold) CV task: the stage, the candidate's hidden
-  /// layer sizes, the fold and its normalised CV MSE (serialised calls).
-  std::function<void(const std::string& stage, const std::vector<int>& hidden, int fold, double score)>
-      cv_task;
-};
-
-struct TrainOutput {
-  predict::Model model;
-  nlohmann::json summary;  ///< also stored in model.summary_json
-};
-
-TrainOutput train_model(const CampaignData& data, const TrainOptions& opt);
 
 struct RobustnessOptions {
   std::vector<double> levels = {0.1, 0.01, 0.001};  ///< +- uniform noise, normalised units
@@ -118,10 +62,5 @@ nlohmann::json runtime_tables_json(const CampaignData& data, const predict::Mode
 
 /// The row settings a model was trained with (from its summary).
 RowSettings row_settings_of(const predict::Model& m);
-
-/// Throws EvalError naming the choice when the summary's "choices" (how the
-/// model was trained: flow target, dx slope span, stage-2 flow input, stage-3
-/// inputs, early stopping) hold one this HydroCast cannot reproduce.
-void check_choices(const nlohmann::json& summary);
 
 }  // namespace hydrocast::eval

@@ -15,6 +15,7 @@
 #include <tuple>
 
 #include "eval/dataset.hpp"
+#include "eval/summary.hpp"
 #include "predict/reference.hpp"
 #include "rig/campaign_runner.hpp"
 #include "rig/random.hpp"
@@ -396,19 +397,15 @@ std::string learned_predictor_of(const predict::Model& m, const std::string& req
   if (w == "cascade") return w;
   if (requested != "best") throw EvalError("the model has no learned predictor '" + requested + "'");
   // the best is a baseline: the learned predictor with the smallest validation RMSE
-  const auto j = nlohmann::json::parse(m.summary_json.empty() ? "{}" : m.summary_json);
+  const ModelSummary sum = summary_of(m);
   std::string pick = m.has_ensemble ? "ensemble" : "cascade";
-  if (j.contains("validation_rmse_um")) {
-    double best = INFINITY;
-    for (const char* n : {"cascade", "ensemble", "single_bp"}) {
-      if ((std::string(n) == "ensemble" && !m.has_ensemble) ||
-          (std::string(n) == "single_bp" && !m.has_single_bp))
-        continue;
-      if (j["validation_rmse_um"].contains(n) && j["validation_rmse_um"][n].get<double>() < best) {
-        best = j["validation_rmse_um"][n].get<double>();
-        pick = n;
-      }
-    }
+  double best = INFINITY;
+  for (const char* n : {"cascade", "ensemble", "single_bp"}) {
+    if ((std::string(n) == "ensemble" && !m.has_ensemble) ||
+        (std::string(n) == "single_bp" && !m.has_single_bp))
+      continue;
+    const auto it = sum.validation_rmse_um.find(n);
+    if (it != sum.validation_rmse_um.end() && it->second < best) best = it->second, pick = n;
   }
   return pick;
 }

@@ -61,7 +61,7 @@ bool TrainingRun::start(const TrainingRequest& request) {
       if (job_.cancelled()) throw eval::EvalError("training cancelled");
       predict::save_model(out.model, part.string());
       std::filesystem::rename(part, target);
-      return {request.model, QString::fromStdString(out.summary.dump()),
+      return {request.model, QString::fromStdString(out.model.summary_json),
               std::chrono::duration<double>(Clock::now() - t0).count()};
     } catch (...) {
       std::error_code ec;

@@ -13,6 +13,7 @@
 #include "eval/baselines.hpp"
 #include "eval/dataset.hpp"
 #include "eval/pipeline.hpp"
+#include "eval/summary.hpp"
 #include "predict/model_file.hpp"
 #include "report/report.hpp"
 
@@ -94,26 +95,10 @@ std::vector<std::string> models_in(const json& ev) {
   return out;
 }
 
-QString nodes_text(const json& h) {
+QString nodes_text(const std::vector<int>& h) {
   QStringList s;
-  for (const auto& v : h) s << QString::number(v.get<int>());
+  for (int v : h) s << QString::number(v);
   return s.size() == 1 ? s[0] : "(" + s.join(", ") + ")";
-}
-
-/// Test strokes of the model's split (indices into data.strokes), as evaluate_model takes them.
-std::vector<int> test_strokes(const eval::CampaignData& d, const json& sum) {
-  std::vector<int> out;
-  if (!sum.contains("split")) {
-    for (std::size_t i = 0; i < d.strokes.size(); ++i) out.push_back(static_cast<int>(i));
-    return out;
-  }
-  std::map<std::int64_t, int> by_id;
-  for (std::size_t i = 0; i < d.strokes.size(); ++i) by_id[d.strokes[i].id] = static_cast<int>(i);
-  for (const auto& id : sum["split"]["test"]) {
-    auto it = by_id.find(id.get<std::int64_t>());
-    if (it != by_id.end()) out.push_back(it->second);
-  }
-  return out;
 }
 
 struct Predictions {
@@ -254,23 +239,23 @@ Section campaign_section(const std::filesystem::path& path, const std::vector<St
   return s;
 }
 
-Chart cv_chart(const json& sr, const Stage& st, const QString& unit, double scale) {
+Chart cv_chart(const eval::StageSearch& sr, const Stage& st, const QString& unit, double scale) {
   Chart c;
   c.id = QString("cv-") + st.key;
   c.title = QString("CV error over hidden nodes, ") + st.title + " (as the paper's " + st.fig + ")";
   c.x = {"hidden nodes", "", false, {}, {}};
   c.y = {"CV RMSE", unit, false, {}, {}};
   Series s{"CV RMSE", {}, Series::Style::line_points, {}};
-  for (const auto& p : sr["points"])
-    if (p["hidden"].size() == 1)
-      s.points.emplace_back(p["hidden"][0].get<double>(), p["cv_rmse"][0].get<double>() * scale);
+  for (const auto& p : sr.points)
+    if (p.hidden.size() == 1 && !p.rmse.empty()) s.points.emplace_back(p.hidden[0], p.rmse[0] * scale);
   std::sort(s.points.begin(), s.points.end(),
             [](const QPointF& a, const QPointF& b) { return a.x() < b.x(); });
   c.series.push_back(s);
   return c;
 }
 
-Section model_section(const predict::Model& m, const json& sum, const std::filesystem::path& path) {
+Section model_section(const predict::Model& m, const eval::ModelSummary& sum,
+                      const std::filesystem::path& path) {
   Section s{QStringLiteral("model"), QStringLiteral("Model"), {}};
   Table t{
       QStringLiteral("model-settings"), QStringLiteral("Model file and training"), {"quantity", "value"}, {}};
@@ -279,34 +264,34 @@ Section model_section(const predict::Model& m, const json& sum, const std::files
   t.rows.push_back({text_cell("dx feature window"), num_cell(m.window * 1e3, "%.0f ms")});
   t.rows.push_back({text_cell("row stride"), num_cell(m.stride * 1e3, "%.0f ms")});
   t.rows.push_back({text_cell("trainer"), text_cell(q(m.trainer))});
-  if (sum.contains("search"))
+  if (!sum.search.empty())
     t.rows.push_back(
-        {text_cell("node search"), text_cell(q(sum["search"].get<std::string>()) + ", " +
-                                             QString::number(sum.value("folds", 0)) + " folds")});
-  if (sum.contains("rows")) {
-    const auto& r = sum["rows"];
+        {text_cell("node search"), text_cell(q(sum.search) + ", " + QString::number(sum.folds) + " folds")});
+  if (sum.rows) {
+    const eval::RowsSummary& r = *sum.rows;
     t.rows.push_back({text_cell("stage-1 flow target"),
-                      text_cell(q(r.value("flow_target", std::string("lag"))) + ", lag " +
-                                fmt(r.value("lag_s", 0.0) * 1e3, "%.0f ms"))});
-    t.rows.push_back({text_cell("training rows"), num_cell(r.value("train_rows", 0.0), "%.0f")});
+                      text_cell(q(eval::to_string(r.settings.flow_target)) + ", lag " +
+                                fmt(r.settings.lag * r.sample_period * 1e3, "%.0f ms"))});
+    t.rows.push_back({text_cell("training rows"), num_cell(static_cast<double>(r.train_rows), "%.0f")});
   }
-  if (sum.contains("split"))
+  if (sum.split)
     t.rows.push_back({text_cell("strokes train / validation / test"),
-                      text_cell(QString::number(sum["split"]["train"].size()) + " / " +
-                                QString::number(sum["split"]["validation"].size()) + " / " +
-                                QString::number(sum["split"]["test"].size()))});
+                      text_cell(QString::number(sum.split->train.size()) + " / " +
+                                QString::number(sum.split->validation.size()) + " / " +
+                                QString::number(sum.split->test.size()))});
   t.rows.push_back(
       {text_cell("regime rule"), text_cell(q(m.ensemble.rule.variable) + " terciles " +
                                            fmt(m.ensemble.rule.thresholds[0] * 1e-6, "%.3f") + ", " +
                                            fmt(m.ensemble.rule.thresholds[1] * 1e-6, "%.3f") +
                                            (m.ensemble.rule.variable == "pn" ? " MPa" : ""))});
   t.rows.push_back({text_cell("best on validation strokes"), text_cell(q(m.best))});
-  if (sum.contains("train_seconds"))
-    t.rows.push_back({text_cell("training time"), num_cell(sum["train_seconds"].get<double>(), "%.1f s")});
+  if (sum.train_seconds > 0)
+    t.rows.push_back({text_cell("training time"), num_cell(sum.train_seconds, "%.1f s")});
   s.blocks.push_back(table_block(t));
 
-  if (sum.contains("picks")) {
-    const auto& pk = sum["picks"];
+  if (!sum.picks.empty()) {
+    const auto& pk = sum.picks;
+    const auto& reported = eval::paper_reported_picks();
     Table p{QStringLiteral("picks"),
             QStringLiteral("Hidden nodes per stage: picks of the node search against the paper's"),
             {"stage", "paper rule", "fewest-nodes rule", "used", "paper reported"},
@@ -316,29 +301,28 @@ Section model_section(const predict::Model& m, const json& sum, const std::files
                                                                  {"stage3", "stage 3: displacement"},
                                                                  {"single_bp", "single BP"}};
     for (const auto& [k, name] : stages) {
-      if (!pk.contains(k)) continue;
-      const json rep = pk.contains("paper_reported") && pk["paper_reported"].contains(k)
-                           ? pk["paper_reported"][k]
-                           : json();
-      p.rows.push_back({text_cell(name), text_cell(nodes_text(pk[k]["paper_rule"])),
-                        text_cell(nodes_text(pk[k]["fewest_rule"])),
-                        text_cell(nodes_text(pk[k]["used"]), true),
-                        text_cell(rep.is_null() ? QStringLiteral("–") : nodes_text(rep))});
+      const auto it = pk.find(k);
+      if (it == pk.end()) continue;
+      const auto rep = reported.find(k);
+      p.rows.push_back({text_cell(name), text_cell(nodes_text(it->second.paper_rule)),
+                        text_cell(nodes_text(it->second.fewest_rule)),
+                        text_cell(nodes_text(it->second.used), true),
+                        text_cell(rep == reported.end() ? QStringLiteral("–") : nodes_text(rep->second))});
     }
     s.blocks.push_back(table_block(p));
   }
-  if (sum.contains("search_results")) {
-    const auto& sr = sum["search_results"];
-    if (sr.contains("stage1"))
-      s.blocks.push_back(
-          chart_block(cv_chart(sr["stage1"], {"stage1", "stage 1 (flow Qs)", "Fig. 8"}, "L/min", 6e4), 0.36));
-    if (sr.contains("stage2")) {
+  const auto& sr = sum.search_results;
+  const std::vector<int> used2 = sum.picks.count("stage2") ? sum.picks.at("stage2").used : std::vector<int>{};
+  {
+    if (sr.count("stage1"))
+      s.blocks.push_back(chart_block(
+          cv_chart(sr.at("stage1"), {"stage1", "stage 1 (flow Qs)", "Fig. 8"}, "L/min", 6e4), 0.36));
+    if (sr.count("stage2")) {
       // CV error over the second layer, one curve per first layer (Fig. 9) and the pair map (Table 1)
-      const auto& pts = sr["stage2"]["points"];
+      const auto& pts = sr.at("stage2").points;
       std::set<int> l1, l2;
       for (const auto& pt : pts)
-        if (pt["hidden"].size() == 2)
-          l1.insert(pt["hidden"][0].get<int>()), l2.insert(pt["hidden"][1].get<int>());
+        if (pt.hidden.size() == 2) l1.insert(pt.hidden[0]), l2.insert(pt.hidden[1]);
       Chart c;
       c.id = "cv-stage2";
       c.title = "CV error over hidden nodes, stage 2 (state; as the paper's Fig. 9)";
@@ -347,9 +331,8 @@ Section model_section(const predict::Model& m, const json& sum, const std::files
       for (int a : l1) {
         Series se{QString("first layer %1").arg(a), {}, Series::Style::line_points, {}};
         for (const auto& pt : pts)
-          if (pt["hidden"].size() == 2 && pt["hidden"][0].get<int>() == a)
-            se.points.emplace_back(pt["hidden"][1].get<double>(),
-                                   std::sqrt(pt["cv_score"].get<double>()) * 100);
+          if (pt.hidden.size() == 2 && pt.hidden[0] == a)
+            se.points.emplace_back(pt.hidden[1], std::sqrt(pt.score) * 100);
         std::sort(se.points.begin(), se.points.end(),
                   [](const QPointF& x, const QPointF& y) { return x.x() < y.x(); });
         c.series.push_back(se);
@@ -367,17 +350,16 @@ Section model_section(const predict::Model& m, const json& sum, const std::files
       for (int a : v1) h.rows.push_back(QString::number(a));
       h.cells.assign(v1.size(), std::vector<double>(v2.size(), NAN));
       for (const auto& pt : pts) {
-        if (pt["hidden"].size() != 2) continue;
-        const auto i = std::find(v1.begin(), v1.end(), pt["hidden"][0].get<int>()) - v1.begin();
-        const auto k = std::find(v2.begin(), v2.end(), pt["hidden"][1].get<int>()) - v2.begin();
-        h.cells[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)] =
-            std::sqrt(pt["cv_score"].get<double>()) * 100;
+        if (pt.hidden.size() != 2) continue;
+        const auto i = std::find(v1.begin(), v1.end(), pt.hidden[0]) - v1.begin();
+        const auto k = std::find(v2.begin(), v2.end(), pt.hidden[1]) - v2.begin();
+        h.cells[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)] = std::sqrt(pt.score) * 100;
       }
-      if (sum.contains("picks") && sum["picks"].contains("stage2")) {
-        const auto& u = sum["picks"]["stage2"]["used"];
+      {
+        const auto& u = used2;
         if (u.size() == 2) {
-          const auto i = std::find(v1.begin(), v1.end(), u[0].get<int>()) - v1.begin();
-          const auto k = std::find(v2.begin(), v2.end(), u[1].get<int>()) - v2.begin();
+          const auto i = std::find(v1.begin(), v1.end(), u[0]) - v1.begin();
+          const auto k = std::find(v2.begin(), v2.end(), u[1]) - v2.begin();
           if (i < static_cast<long>(v1.size()) && k < static_cast<long>(v2.size()))
             h.marked = QPointF(static_cast<double>(k), static_cast<double>(i));
         }
@@ -389,21 +371,18 @@ Section model_section(const predict::Model& m, const json& sum, const std::files
                {}};
       const double scale[5] = {1e-3, 1e-3, 1e-3, 1.0, 6e4};
       for (const auto& pt : pts) {
-        if (pt["hidden"].size() != 2) continue;
-        std::vector<Cell> row = {
-            text_cell(nodes_text(pt["hidden"]),
-                      sum.contains("picks") && pt["hidden"] == sum["picks"]["stage2"]["used"])};
-        for (int o = 0; o < 5; ++o)
-          row.push_back(num_cell(pt["cv_rmse"][static_cast<std::size_t>(o)].get<double>() * scale[o],
-                                 o == 4 ? "%.4f" : "%.3f"));
-        row.push_back(num_cell(std::sqrt(pt["cv_score"].get<double>()) * 100, "%.3f"));
+        if (pt.hidden.size() != 2 || pt.rmse.size() < 5) continue;
+        std::vector<Cell> row = {text_cell(nodes_text(pt.hidden), pt.hidden == used2)};
+        for (std::size_t o = 0; o < 5; ++o)
+          row.push_back(num_cell(pt.rmse[o] * scale[o], o == 4 ? "%.4f" : "%.3f"));
+        row.push_back(num_cell(std::sqrt(pt.score) * 100, "%.3f"));
         tp.rows.push_back(row);
       }
       s.blocks.push_back(table_block(tp));
     }
-    if (sr.contains("stage3"))
+    if (sr.count("stage3"))
       s.blocks.push_back(chart_block(
-          cv_chart(sr["stage3"], {"stage3", "stage 3 (displacement x1)", "Fig. 13"}, "µm", 1e6), 0.36));
+          cv_chart(sr.at("stage3"), {"stage3", "stage 3 (displacement x1)", "Fig. 13"}, "µm", 1e6), 0.36));
   }
   return s;
 }
@@ -1034,8 +1013,8 @@ Report build_report(const ReportInputs& in) {
     }
     if (!pos->is_object()) throw ReportError("positioning file '" + p + "': not a JSON object");
   }
-  const json sum = json::parse(m.summary_json.empty() ? "{}" : m.summary_json);
-  const std::vector<int> test = test_strokes(data, sum);
+  const eval::ModelSummary sum = guarded("model '" + mpath + "'", [&] { return eval::summary_of(m); });
+  const std::vector<int> test = eval::test_strokes_of(data, sum);
   if (test.empty())
     throw ReportError("model '" + mpath + "' does not belong to campaign '" + cpath +
                       "': none of the model's test strokes is in the campaign");

@@ -9,9 +9,6 @@
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
-#include <QJsonArray>
-#include <QJsonDocument>
-#include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
 #include <QProgressBar>
@@ -22,6 +19,7 @@
 #include <QVBoxLayout>
 #include <cmath>
 
+#include "eval/summary.hpp"
 #include "plot/chart_view.hpp"
 
 namespace hydrocast::ui {
@@ -48,9 +46,9 @@ std::vector<int> grid(int lo, int hi, bool quick) {
   return g;
 }
 
-QString hidden_text(const QJsonValue& v) {
+QString hidden_text(const std::vector<int>& v) {
   QStringList parts;
-  for (const QJsonValue& h : v.toArray()) parts << QString::number(h.toInt());
+  for (int h : v) parts << QString::number(h);
   return parts.size() == 1 ? parts.front() : QStringLiteral("(%1)").arg(parts.join(QStringLiteral(", ")));
 }
 
@@ -204,34 +202,37 @@ TrainingView::TrainingView(QWidget* parent) : QWidget(parent) {
     if (charts_dirty_) refreshCharts();
   });
   t->start();
-  connect(&run_, &TrainingRun::finished, this,
-          [this](const QString& path, const QString& summary, double secs) {
-            setRunning(false);
-            bar_->setValue(1000);
-            const QJsonObject j = QJsonDocument::fromJson(summary.toUtf8()).object();
-            const QJsonObject p = j.value(QStringLiteral("picks")).toObject();
-            QString text = QStringLiteral("<table><tr><th></th><th>%1</th><th>%2</th><th>%3</th></tr>")
-                               .arg(tr("paper's rule"), tr("fewest nodes"), tr("the paper reports"));
-            const char* st[3] = {"stage1", "stage2", "stage3"};
-            const char* paper[3] = {"12", "(9, 10)", "8"};
-            for (int i = 0; i < 3; ++i) {
-              const QJsonObject s = p.value(QLatin1String(st[i])).toObject();
-              text += QStringLiteral(
-                          "<tr><td>%1</td><td align=center>%2</td><td align=center>%3</td>"
-                          "<td align=center>%4</td></tr>")
-                          .arg(tr("Stage %1").arg(i + 1), hidden_text(s.value(QStringLiteral("paper_rule"))),
-                               hidden_text(s.value(QStringLiteral("fewest_rule"))), QLatin1String(paper[i]));
-            }
-            text += QStringLiteral("</table>");
-            picks_->setText(text);
-            std::vector<int> pick2;
-            for (const QJsonValue& v :
-                 p.value(QStringLiteral("stage2")).toObject().value(QStringLiteral("used")).toArray())
-              pick2.push_back(v.toInt());
-            refreshCharts(pick2);
-            status_->setText(tr("Model written to %1 in %2.").arg(path, duration_text(secs)));
-            emit modelTrained(path);
-          });
+  connect(
+      &run_, &TrainingRun::finished, this, [this](const QString& path, const QString& summary, double secs) {
+        setRunning(false);
+        bar_->setValue(1000);
+        eval::ModelSummary sum;
+        try {
+          sum = eval::summary_from_json(nlohmann::json::parse(summary.toStdString()));
+        } catch (const std::exception&) {
+          // the model is written; a summary this view cannot read only leaves the picks empty
+        }
+        QString text = QStringLiteral("<table><tr><th></th><th>%1</th><th>%2</th><th>%3</th></tr>")
+                           .arg(tr("paper's rule"), tr("fewest nodes"), tr("the paper reports"));
+        const char* st[3] = {"stage1", "stage2", "stage3"};
+        for (int i = 0; i < 3; ++i) {
+          const auto it = sum.picks.find(st[i]);
+          const eval::StagePicks s = it == sum.picks.end() ? eval::StagePicks{} : it->second;
+          const auto rep = eval::paper_reported_picks().find(st[i]);
+          text += QStringLiteral(
+                      "<tr><td>%1</td><td align=center>%2</td><td align=center>%3</td>"
+                      "<td align=center>%4</td></tr>")
+                      .arg(tr("Stage %1").arg(i + 1), hidden_text(s.paper_rule), hidden_text(s.fewest_rule),
+                           rep == eval::paper_reported_picks().end() ? QString() : hidden_text(rep->second));
+        }
+        text += QStringLiteral("</table>");
+        picks_->setText(text);
+        const auto p2 = sum.picks.find("stage2");
+        const std::vector<int> pick2 = p2 == sum.picks.end() ? std::vector<int>{} : p2->second.used;
+        refreshCharts(pick2);
+        status_->setText(tr("Model written to %1 in %2.").arg(path, duration_text(secs)));
+        emit modelTrained(path);
+      });
   connect(&run_, &TrainingRun::failed, this, [this](const QString& msg) {
     setRunning(false);
     status_->setText(tr("Training failed: %1").arg(msg));

@@ -489,7 +489,7 @@ TEST(Model, StageGridsOverrideTheGrid) {
   EXPECT_EQ(seen["stage1"], (std::set<std::vector<int>>{{4}}));
   EXPECT_EQ(seen["stage2"], (std::set<std::vector<int>>{{3, 3}}));  // the quick grid, in pairs
   EXPECT_EQ(seen["stage3"], (std::set<std::vector<int>>{{2}, {5}}));
-  EXPECT_EQ(out.summary["picks"]["stage1"]["used"], nlohmann::json::array({4}));
+  EXPECT_EQ(out.summary.picks.at("stage1").used, std::vector<int>{4});
   t.stage_grids["stage2"] = {};
   EXPECT_THROW(train_model(make_campaign(synthetic_strokes(12, 7), rig::default_rig()), t), EvalError);
 }
@@ -664,7 +664,7 @@ TEST(Model, StageTwoIsTrainedOnStageOnesFlowByDefault) {
       meas_lo |= rows[k].qs0 == lo;
       meas_hi |= rows[k].qs0 == hi;
     }
-    EXPECT_EQ(sum["stage2_flow"], t.stage2_flow);
+    EXPECT_EQ(sum["choices"]["stage2_flow"], t.stage2_flow);
     return std::array<bool, 4>{pred_lo, pred_hi, meas_lo, meas_hi};
   };
   TrainOptions t = tiny_options();
@@ -689,7 +689,7 @@ TEST(Model, TheoreticalFlowTargetFeedsStageThreeNothingAfterT0) {
   t.rows.flow_target = FlowTarget::Theoretical;
   const auto out = train_model(make_campaign(strokes, rig::default_rig()), t);
   const nlohmann::json sum = nlohmann::json::parse(out.model.summary_json);
-  EXPECT_EQ(sum["stage3_inputs"], "cascade");
+  EXPECT_EQ(sum["choices"]["stage3_inputs"], "cascade");
   // stage 3's Qs1 input range is the range of stage 2's predicted Qs1 on training rows, not of the
   // measured x1-derived flow: compare against the cascade's own outputs
   const CampaignData d = make_campaign(strokes, rig::default_rig());
@@ -804,4 +804,78 @@ TEST(Model, StageTwoLearnsTheChangeOverTheHorizonByDefault) {
   EXPECT_EQ(abs.model.cascade.stage2.out.name(0), "pn1");
   t.stage2_target = "delta";
   EXPECT_THROW(train_model(d, t), EvalError);
+}
+
+TEST(Summary, WhatTrainingWritesReadsBackWithEveryKey) {
+  // the typed summary carries every key train_model writes: the file's JSON,
+  // read into the struct and written again, is the same JSON
+  const CampaignData d = make_campaign(synthetic_strokes(12, 8), rig::default_rig());
+  TrainOptions t = tiny_options();
+  t.studies = true;
+  const auto out = train_model(d, t);
+  const nlohmann::json file = nlohmann::json::parse(out.model.summary_json);
+  const ModelSummary s = summary_from_json(file);
+  EXPECT_EQ(to_json(s), file);
+  EXPECT_EQ(to_json(out.summary), file);
+  // the typed fields agree with what they describe
+  ASSERT_TRUE(s.split && s.rows && s.choices && s.eq17);
+  EXPECT_EQ(s.split->train.size() + s.split->validation.size() + s.split->test.size(), d.strokes.size());
+  EXPECT_EQ(s.best, out.model.best);
+  EXPECT_EQ(s.final_fits.size(), FinalFits::kCount);
+  EXPECT_EQ(s.row_settings().horizon, out.model.horizon);
+  EXPECT_FALSE(s.ablation.is_null());
+  for (const auto& [stage, r] : s.search_results) {
+    ASSERT_GE(r.pick_paper, 0) << stage;
+    EXPECT_EQ(r.points[static_cast<std::size_t>(r.pick_paper)].hidden, s.picks.at(stage).paper_rule);
+  }
+  // the test strokes the summary names are the split's, by id
+  const std::vector<int> test = test_strokes_of(d, s);
+  ASSERT_EQ(test.size(), s.split->test.size());
+  for (std::size_t k = 0; k < test.size(); ++k)
+    EXPECT_EQ(d.strokes[static_cast<std::size_t>(test[k])].id, s.split->test[k]);
+}
+
+TEST(Summary, OlderFilesReadAndWrongTypesAreNamed) {
+  // a version-1 summary: no choices, no sample period in rows (taken from lag_s / lag)
+  const nlohmann::json v1 = {
+      {"seed", 3},
+      {"rows", {{"horizon", 0.1}, {"lag", 4}, {"lag_s", 0.04}, {"flow_target", "lag"}}},
+      {"split", {{"train", {1, 2}}, {"validation", {3}}, {"test", {4, 99}}}}};
+  const ModelSummary s = summary_from_json(v1);
+  EXPECT_FALSE(s.choices.has_value());
+  ASSERT_TRUE(s.rows.has_value());
+  EXPECT_NEAR(s.rows->sample_period, 0.01, 1e-15);
+  EXPECT_EQ(s.row_settings().lag, 4);
+  const CampaignData d = make_campaign(synthetic_strokes(5, 1), rig::default_rig());
+  EXPECT_EQ(test_strokes_of(d, s), std::vector<int>{3});     // id 99 is not in the campaign
+  EXPECT_EQ(test_strokes_of(d, ModelSummary{}).size(), 5u);  // no split: every stroke
+  try {
+    summary_from_json({{"folds", "ten"}});
+    FAIL() << "accepted folds = \"ten\"";
+  } catch (const EvalError& e) {
+    EXPECT_NE(std::string(e.what()).find("summary.folds"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(summary_from_json({{"choices", {{"stage2_target", "sideways"}}}}), EvalError);
+}
+
+TEST(Train, StagesRunByHandGiveTrainModelsNetworks) {
+  // train_model is its stages in order: running them by hand gives the same
+  // picks, the same final networks and the same validation scores
+  const CampaignData d = make_campaign(synthetic_strokes(12, 9), rig::default_rig());
+  const TrainOptions t = tiny_options();
+  const auto whole = train_model(d, t);
+  Prepared p = prepare_training(d, t);
+  EXPECT_EQ(p.rows_train.size(), whole.summary.rows->train_rows);
+  const NodeSearches s = search_nodes(p, t);
+  for (const auto& [stage, h] : s.used) EXPECT_EQ(h, whole.summary.picks.at(stage).used) << stage;
+  ASSERT_TRUE(s.stage1_final.has_value());  // the paper's wiring: stage 1 fitted before stage 2's search
+  const FinalFits f = fit_finals(p, s, t);
+  for (std::size_t k = 0; k < FinalFits::kCount; ++k)
+    EXPECT_EQ(f.fits[k].result.train_mse, whole.summary.final_fits.at(FinalFits::names()[k]).train_mse)
+        << FinalFits::names()[k];
+  predict::Model m = whole.model;
+  m.cascade = {f.fits[0].net, f.fits[1].net, f.fits[2].net};
+  const Choice c = choose_best(d, m, p);
+  EXPECT_EQ(c.validation_rmse_um, whole.summary.validation_rmse_um);
+  EXPECT_EQ(fit_baselines(d, p).kinematic_n, whole.model.baselines.kinematic_n);
 }
