@@ -14,7 +14,7 @@ BackpropStep::BackpropStep(Mlp& net, const Dataset& data) : net_(net), data_(dat
 }
 
 double BackpropStep::evaluate(Rng* dropout_rng) {
-  return mse_gradient(net_, data_.inputs, data_.targets, ws_, grad_, dropout_rng);
+  return mse_gradient(net_, data_.inputs, data_.targets, ws_, grad_, dropout_rng, data_.weights);
 }
 
 void BackpropStep::apply(double step, double momentum) {
@@ -68,8 +68,8 @@ TrainResult train_backprop(Mlp& net, const Dataset& train, const Dataset* valida
 
   for (int it = 0;; ++it) {
     const double pass_mse = step.evaluate(dropout ? &rng : nullptr);
-    const double train_mse = dropout ? mse(net, train.inputs, train.targets, eval_ws) : pass_mse;
-    const double val_mse = validation ? mse(net, validation->inputs, validation->targets, eval_ws) : nan;
+    const double train_mse = dropout ? mse(net, train, eval_ws) : pass_mse;
+    const double val_mse = validation ? mse(net, *validation, eval_ws) : nan;
     res.train_history.push_back(train_mse);
     if (validation) res.val_history.push_back(val_mse);
     res.iterations = it;

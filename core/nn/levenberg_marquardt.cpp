@@ -41,7 +41,9 @@ TrainResult train_lm(Mlp& net, const Dataset& train, const Dataset* validation, 
   Eigen::VectorXd jte;
   Eigen::MatrixXd a;
   Eigen::VectorXd dp;
-  double perf = normal_equations(net, train.inputs, train.targets, config.block_rows, jtj, jte, ws) / count;
+  double perf =
+      normal_equations(net, train.inputs, train.targets, config.block_rows, jtj, jte, ws, train.weights) /
+      count;
   double mu = config.mu;
 
   TrainResult res;
@@ -50,7 +52,7 @@ TrainResult train_lm(Mlp& net, const Dataset& train, const Dataset* validation, 
   int fails = 0;
 
   for (int epoch = 0;; ++epoch) {
-    const double val_mse = validation ? mse(net, validation->inputs, validation->targets, eval_ws) : nan;
+    const double val_mse = validation ? mse(net, *validation, eval_ws) : nan;
     res.train_history.push_back(perf);
     if (validation) res.val_history.push_back(val_mse);
     res.iterations = epoch;
@@ -107,7 +109,7 @@ TrainResult train_lm(Mlp& net, const Dataset& train, const Dataset* validation, 
       if (llt.info() == Eigen::Success) {
         dp = llt.solve(jte);
         net.parameters() = p0 - dp;
-        const double perf2 = mse(net, train.inputs, train.targets, eval_ws);
+        const double perf2 = mse(net, train, eval_ws);
         if (perf2 < perf) {
           mu = std::max(mu * config.mu_dec, 1e-20);
           accepted = true;
@@ -117,7 +119,9 @@ TrainResult train_lm(Mlp& net, const Dataset& train, const Dataset* validation, 
       mu *= config.mu_inc;
     }
     if (accepted) {
-      perf = normal_equations(net, train.inputs, train.targets, config.block_rows, jtj, jte, ws) / count;
+      perf =
+          normal_equations(net, train.inputs, train.targets, config.block_rows, jtj, jte, ws, train.weights) /
+          count;
     } else {
       net.set_parameters(p0);
     }

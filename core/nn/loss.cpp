@@ -1,5 +1,6 @@
 #include "nn/loss.hpp"
 
+#include <cmath>
 #include <limits>
 
 #include <string>
@@ -24,6 +25,21 @@ void check_shapes(const Mlp& net, const Eigen::Ref<const Eigen::MatrixXd>& x,
                         std::to_string(x.cols()));
   }
   if (x.cols() == 0) throw TrainingError("no samples");
+}
+
+void check_weights(const Mlp& net, const Eigen::VectorXd& w) {
+  if (w.size() == 0) return;
+  if (w.size() != net.outputs())
+    throw TrainingError("output weights: expected " + std::to_string(net.outputs()) + ", got " +
+                        std::to_string(w.size()));
+  if (!(w.array() >= 0.0).all() || !w.allFinite())
+    throw TrainingError("output weights: every weight must be finite and >= 0");
+}
+
+// sum_k w_k sum_n e_kn^2 (unweighted when w is empty)
+double weighted_sse(const Eigen::MatrixXd& e, const Eigen::VectorXd& w) {
+  if (w.size() == 0) return e.squaredNorm();
+  return (e.array().square().rowwise().sum() * w.array()).sum();
 }
 
 void apply_dropout(Eigen::MatrixXd& a, double keep, Rng& rng) {
@@ -95,21 +111,29 @@ const Eigen::MatrixXd& forward_pass(const Mlp& net, const Eigen::Ref<const Eigen
 }
 
 double mse(const Mlp& net, const Eigen::Ref<const Eigen::MatrixXd>& x,
-           const Eigen::Ref<const Eigen::MatrixXd>& t, Workspace& ws) {
+           const Eigen::Ref<const Eigen::MatrixXd>& t, Workspace& ws, const Eigen::VectorXd& w) {
   check_shapes(net, x, t);
+  check_weights(net, w);
   const Eigen::MatrixXd& y = forward_pass(net, x, ws, nullptr);
-  return (y - t).squaredNorm() / static_cast<double>(t.size());
+  if (w.size() == 0) return (y - t).squaredNorm() / static_cast<double>(t.size());
+  return weighted_sse(y - t, w) / static_cast<double>(t.size());
+}
+
+double mse(const Mlp& net, const Dataset& d, Workspace& ws) {
+  return mse(net, d.inputs, d.targets, ws, d.weights);
 }
 
 double mse_gradient(const Mlp& net, const Eigen::Ref<const Eigen::MatrixXd>& x,
                     const Eigen::Ref<const Eigen::MatrixXd>& t, Workspace& ws, Eigen::VectorXd& grad,
-                    Rng* dropout_rng) {
+                    Rng* dropout_rng, const Eigen::VectorXd& w) {
   check_shapes(net, x, t);
+  check_weights(net, w);
   const Eigen::MatrixXd& y = forward_pass(net, x, ws, dropout_rng);
   Eigen::MatrixXd& d = ws.delta.back();
   d.noalias() = y - t;
-  const double e = d.squaredNorm() / static_cast<double>(t.size());
+  const double e = weighted_sse(d, w) / static_cast<double>(t.size());
   d *= 2.0 / static_cast<double>(t.size());
+  if (w.size() != 0) d.array().colwise() *= w.array();
   if (net.output_activation() == OutputActivation::Sigmoid) d.array() *= y.array() * (1.0 - y.array());
   backward(net, x, ws, grad);
   return e;
@@ -117,8 +141,9 @@ double mse_gradient(const Mlp& net, const Eigen::Ref<const Eigen::MatrixXd>& x,
 
 double normal_equations(const Mlp& net, const Eigen::Ref<const Eigen::MatrixXd>& x,
                         const Eigen::Ref<const Eigen::MatrixXd>& t, Eigen::Index block_rows,
-                        Eigen::MatrixXd& jtj, Eigen::VectorXd& jte, Workspace& ws) {
+                        Eigen::MatrixXd& jtj, Eigen::VectorXd& jte, Workspace& ws, const Eigen::VectorXd& w) {
   check_shapes(net, x, t);
+  check_weights(net, w);
   const Eigen::Index p = net.parameter_count();
   const Eigen::Index k_out = net.outputs();
   const Eigen::Index n = x.cols();
@@ -136,14 +161,16 @@ double normal_equations(const Mlp& net, const Eigen::Ref<const Eigen::MatrixXd>&
     ws.residual.resize(rows);
     for (Eigen::Index k = 0; k < k_out; ++k) {
       const Eigen::Index col0 = k * b;
-      ws.residual.segment(col0, b) = (y.row(k) - t.row(k).segment(start, b)).transpose();
+      // weighted rows: residual and Jacobian of output k scaled by sqrt(w_k)
+      const double sw = w.size() == 0 ? 1.0 : std::sqrt(w(k));
+      ws.residual.segment(col0, b) = sw * (y.row(k) - t.row(k).segment(start, b)).transpose();
       // Seed: d y_k / d z of the output layer, one row non-zero.
       Eigen::MatrixXd& dl = ws.delta.back();
       dl.setZero(k_out, b);
       if (net.output_activation() == OutputActivation::Sigmoid) {
-        dl.row(k) = (y.row(k).array() * (1.0 - y.row(k).array())).matrix();
+        dl.row(k) = (sw * y.row(k).array() * (1.0 - y.row(k).array())).matrix();
       } else {
-        dl.row(k).setOnes();
+        dl.row(k).setConstant(sw);
       }
       for (int l = layers - 1; l >= 0; --l) {
         const auto lu = static_cast<std::size_t>(l);
@@ -181,9 +208,8 @@ void finish_training(Mlp& net, TrainResult& res, bool restore, const Eigen::Vect
     net.set_parameters(best);
   else
     res.best_iteration = res.iterations;
-  res.train_mse = mse(net, train.inputs, train.targets, ws);
-  res.val_mse = validation ? mse(net, validation->inputs, validation->targets, ws)
-                           : std::numeric_limits<double>::quiet_NaN();
+  res.train_mse = mse(net, train, ws);
+  res.val_mse = validation ? mse(net, *validation, ws) : std::numeric_limits<double>::quiet_NaN();
   res.wall_seconds = wall_seconds;
 }
 

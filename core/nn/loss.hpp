@@ -1,8 +1,10 @@
 // The loss of every HydroCast trainer and its derivatives, written once.
 //
 // Loss: mean squared error over normalised targets,
-//   E = 1/(N*K) * sum_n sum_k (y_kn - t_kn)^2,
-// N samples, K outputs (the mean runs over samples and outputs).
+//   E = 1/(N*K) * sum_n sum_k w_k (y_kn - t_kn)^2,
+// N samples, K outputs (the mean runs over samples and outputs), w_k the
+// weight of output k (every w_k = 1 when no weights are given). With
+// weights, the residuals of Levenberg-Marquardt are sqrt(w_k) (y_kn - t_kn).
 // Gradient: dE/dp for every parameter in the order of Mlp::parameters().
 // Levenberg-Marquardt: residuals r = y - t, Jacobian J = dr/dp with one row per
 // (sample, output); J^T J and J^T r are accumulated over blocks of rows so
@@ -36,23 +38,27 @@ const Eigen::MatrixXd& forward_pass(const Mlp& net, const Eigen::Ref<const Eigen
                                     Rng* dropout_rng = nullptr);
 
 /// E at the current parameters (inference mode, no dropout).
+/// `w`: the outputs' weights (empty: all 1), also in the functions below.
 double mse(const Mlp& net, const Eigen::Ref<const Eigen::MatrixXd>& x,
-           const Eigen::Ref<const Eigen::MatrixXd>& t, Workspace& ws);
+           const Eigen::Ref<const Eigen::MatrixXd>& t, Workspace& ws, const Eigen::VectorXd& w = {});
+/// E of a dataset with its weights.
+double mse(const Mlp& net, const Dataset& d, Workspace& ws);
 
 /// E and dE/dp (written to grad, resized to parameter_count()). With a
 /// non-null dropout_rng the pass is a training pass with dropout, and E and
 /// the gradient are those of the thinned network.
 double mse_gradient(const Mlp& net, const Eigen::Ref<const Eigen::MatrixXd>& x,
                     const Eigen::Ref<const Eigen::MatrixXd>& t, Workspace& ws, Eigen::VectorXd& grad,
-                    Rng* dropout_rng = nullptr);
+                    Rng* dropout_rng = nullptr, const Eigen::VectorXd& w = {});
 
 /// Gauss-Newton quantities for Levenberg-Marquardt over all N*K residual
 /// rows: jtj = J^T J (full symmetric P x P), jte = J^T r (P), returns the sum
-/// of squared residuals. Rows are processed `block_rows` at a time
-/// (max(1, block_rows / K) samples per block). No dropout.
+/// of squared residuals (weighted: the rows of output k scaled by sqrt(w_k)). Rows are processed `block_rows`
+/// at a time (max(1, block_rows / K) samples per block). No dropout.
 double normal_equations(const Mlp& net, const Eigen::Ref<const Eigen::MatrixXd>& x,
                         const Eigen::Ref<const Eigen::MatrixXd>& t, Eigen::Index block_rows,
-                        Eigen::MatrixXd& jtj, Eigen::VectorXd& jte, Workspace& ws);
+                        Eigen::MatrixXd& jtj, Eigen::VectorXd& jte, Workspace& ws,
+                        const Eigen::VectorXd& w = {});
 
 /// The end of a training run, shared by the trainers: with `restore` the
 /// best weights are put back, else the last iteration's are the ones

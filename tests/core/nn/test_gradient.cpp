@@ -178,5 +178,60 @@ INSTANTIATE_TEST_SUITE_P(Shapes, NormalEquations,
                                            Case{3, {4, 3}, 2, OutputActivation::Sigmoid, 0.0},
                                            Case{2, {3}, 3, OutputActivation::Linear, 0.0}));
 
+// Weighted outputs: E_w = 1/(NK) sum_k w_k sum_n e_kn^2 equals the plain loss
+// of the targets and outputs scaled by sqrt(w_k) (a second computation), its
+// gradient matches finite differences of E_w, and the weighted normal
+// equations are those of the sqrt(w)-scaled Jacobian built by differences.
+TEST(WeightedLoss, EqualsScaledResidualsWithItsGradientAndNormalEquations) {
+  for (const Case& c :
+       {Case{3, {4}, 3, OutputActivation::Linear, 0.0}, Case{2, {3, 3}, 2, OutputActivation::Sigmoid, 0.0}}) {
+    Mlp net = make_net(c, 21);
+    Rng rng(22);
+    Eigen::MatrixXd x(c.inputs, 9), t(c.outputs, 9);
+    random_fill(x, rng, 0.0, 1.0);
+    random_fill(t, rng, 0.0, 1.0);
+    Eigen::VectorXd w(c.outputs);
+    for (int k = 0; k < c.outputs; ++k) w(k) = 0.25 + 1.5 * k;
+    Workspace ws;
+    const Eigen::MatrixXd y = net.forward(x);
+    const Eigen::MatrixXd e = (y - t).array().colwise() * w.array().sqrt();
+    const double expect = e.squaredNorm() / static_cast<double>(t.size());
+    EXPECT_NEAR(mse(net, x, t, ws, w), expect, 1e-14 * expect);
+    // all weights 1 is the unweighted loss, bit for bit
+    EXPECT_EQ(mse(net, x, t, ws, Eigen::VectorXd::Ones(c.outputs)), mse(net, x, t, ws));
+
+    Eigen::VectorXd grad;
+    EXPECT_NEAR(mse_gradient(net, x, t, ws, grad, nullptr, w), expect, 1e-14 * expect);
+    auto f = [&](const Eigen::VectorXd& p) {
+      Mlp m = net;
+      m.set_parameters(p);
+      Workspace w2;
+      return mse(m, x, t, w2, w);
+    };
+    for (Eigen::Index k = 0; k < net.parameter_count(); ++k)
+      EXPECT_LT(relative_error(grad[k], central_difference(f, net.parameters(), k, 1e-4)), 1e-6) << k;
+
+    const Eigen::MatrixXd j = fd_jacobian(net, x);
+    Eigen::MatrixXd jw = j;
+    Eigen::VectorXd r(x.cols() * c.outputs);
+    for (Eigen::Index s = 0; s < x.cols(); ++s)
+      for (int k = 0; k < c.outputs; ++k) {
+        const double sw = std::sqrt(w(k));
+        r(s * c.outputs + k) = sw * (y(k, s) - t(k, s));
+        jw.row(s * c.outputs + k) *= sw;
+      }
+    Eigen::MatrixXd jtj;
+    Eigen::VectorXd jte;
+    const double sse = normal_equations(net, x, t, 5, jtj, jte, ws, w);
+    EXPECT_NEAR(sse, r.squaredNorm(), 1e-12 * r.squaredNorm());
+    const Eigen::MatrixXd jtj_ref = jw.transpose() * jw;
+    EXPECT_LT((jtj - jtj_ref).cwiseAbs().maxCoeff(), 1e-9 * jtj_ref.cwiseAbs().maxCoeff());
+    EXPECT_LT((jte - jw.transpose() * r).cwiseAbs().maxCoeff(), 1e-9 * jte.cwiseAbs().maxCoeff());
+    // a weight vector of the wrong length or with a negative weight is refused
+    EXPECT_ANY_THROW(mse(net, x, t, ws, Eigen::VectorXd::Ones(c.outputs + 1)));
+    EXPECT_ANY_THROW(mse(net, x, t, ws, -Eigen::VectorXd::Ones(c.outputs)));
+  }
+}
+
 }  // namespace
 }  // namespace hydrocast::nn
