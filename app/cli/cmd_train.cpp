@@ -51,6 +51,14 @@ int cmd_train(const std::vector<std::string>& args) {
           "stage2-target", "NAME",
           "what stage 2 learns: change (each state's change over the horizon) or absolute (the next state)",
           "change")
+      .value("stage2-weights", "NAME",
+             "stage 2's loss and CV score: noise (each output weighed by 1 / its noise^2, estimated from the "
+             "training strokes) or equal (every output alike)",
+             "noise")
+      .value("single-inputs", "SET",
+             "the single BP network's inputs: paper (pn, pr, dp, T, qs, dx, x0, t1) or cascade (the raw "
+             "inputs the cascade sees: the same without the measured flow)",
+             "paper")
       .value("regime", "VAR", "ensemble gating variable: pn, T, qs (terciles on the training set)", "pn")
       .value("seed", "S", "random seed (split, folds, initial weights)", "1")
       .value("threads", "N", "worker threads (0: all cores)", "0")
@@ -98,6 +106,12 @@ int cmd_train(const std::vector<std::string>& args) {
   t.stage2_target = o.str("stage2-target");
   if (t.stage2_target != "change" && t.stage2_target != "absolute")
     throw UsageError("--stage2-target must be change or absolute");
+  t.stage2_weights = o.str("stage2-weights");
+  if (t.stage2_weights != "noise" && t.stage2_weights != "equal")
+    throw UsageError("--stage2-weights must be noise or equal");
+  t.single_inputs = o.str("single-inputs");
+  if (t.single_inputs != "paper" && t.single_inputs != "cascade")
+    throw UsageError("--single-inputs must be paper or cascade");
   if (t.stage2_flow != "predicted" && t.stage2_flow != "measured")
     throw UsageError("--stage2-flow must be predicted or measured");
   if (t.preset != "paper" && t.preset != "lm") throw UsageError("--preset must be paper or lm");

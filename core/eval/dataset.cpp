@@ -292,15 +292,66 @@ StageData stage3_data(const std::vector<Row>& rows, const RowSettings& rs) {
   return d;
 }
 
-StageData single_data(const std::vector<Row>& rows, const RowSettings& rs) {
-  StageData d = make(8, 1, rows.size(), {"pn", "pr", "dp", "T", "qs", "dx", "x0", "t1"}, {"x1"}, {7});
+StageData single_data(const std::vector<Row>& rows, const RowSettings& rs, bool with_flow) {
+  StageData d = with_flow
+                    ? make(8, 1, rows.size(), {"pn", "pr", "dp", "T", "qs", "dx", "x0", "t1"}, {"x1"}, {7})
+                    : make(7, 1, rows.size(), {"pn", "pr", "dp", "T", "dx", "x0", "t1"}, {"x1"}, {6});
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const Row& r = rows[k];
     const auto c = static_cast<Eigen::Index>(k);
-    d.x.col(c) << r.f.pn, r.f.pr, r.f.pn - r.f.pr, r.f.temp, r.f.qs, r.f.dx, r.f.x, rs.horizon;
+    if (with_flow)
+      d.x.col(c) << r.f.pn, r.f.pr, r.f.pn - r.f.pr, r.f.temp, r.f.qs, r.f.dx, r.f.x, rs.horizon;
+    else
+      d.x.col(c) << r.f.pn, r.f.pr, r.f.pn - r.f.pr, r.f.temp, r.f.dx, r.f.x, rs.horizon;
     d.y(0, c) = r.x1;
   }
   return d;
+}
+
+double noise_sd(const std::vector<const std::vector<double>*>& series) {
+  std::vector<double> d2;
+  for (const auto* s : series)
+    for (std::size_t i = 1; i + 1 < s->size(); ++i) {
+      const double v = (*s)[i + 1] - 2.0 * (*s)[i] + (*s)[i - 1];
+      if (std::isfinite(v)) d2.push_back(v);
+    }
+  if (d2.empty()) return 0.0;
+  auto mean_square = [&](double clip) {
+    double sum = 0;
+    std::size_t n = 0;
+    for (double v : d2)
+      if (std::abs(v) <= clip) sum += v * v, ++n;
+    return n ? sum / static_cast<double>(n) : 0.0;
+  };
+  const double ms = mean_square(INFINITY);
+  return std::sqrt(mean_square(5.0 * std::sqrt(ms)) / 6.0);
+}
+
+Eigen::VectorXd stage2_target_noise(const CampaignData& data, const std::vector<int>& strokes,
+                                    const RowSettings& rs) {
+  std::vector<std::vector<double>> dp(strokes.size()), ql(strokes.size());
+  std::vector<const std::vector<double>*> pn, pr, dps, temp, qs;
+  const double s0 = data.rig.piston_area();
+  const int w = samples_of(rs.window, data.sample_period, "window");
+  for (std::size_t k = 0; k < strokes.size(); ++k) {
+    const StrokeSeries& s = data.strokes[static_cast<std::size_t>(strokes[k])];
+    pn.push_back(&s.pn);
+    pr.push_back(&s.pr);
+    temp.push_back(&s.temp);
+    for (std::size_t i = 0; i < s.size(); ++i) dp[k].push_back(s.pn[i] - s.pr[i]);
+    dps.push_back(&dp[k]);
+    if (rs.flow_target == FlowTarget::Theoretical) {
+      for (std::size_t i = static_cast<std::size_t>(w); i < s.size(); ++i)
+        ql[k].push_back(
+            physics::theoretical_flow(s.x[i] - s.x[i - static_cast<std::size_t>(w)], s0, rs.window));
+      qs.push_back(&ql[k]);
+    } else {
+      qs.push_back(&s.qs);
+    }
+  }
+  Eigen::VectorXd n(5);
+  n << noise_sd(pn), noise_sd(pr), noise_sd(dps), noise_sd(temp), noise_sd(qs);
+  return n;
 }
 
 void check_not_constant(const StageData& d, const std::string& stage) {

@@ -115,12 +115,31 @@ struct StageData {
   Eigen::MatrixXd x, y;
   std::vector<std::string> in_names, out_names;
   std::vector<int> fixed;  ///< input rows constant by design
+  /// Noise of each target [SI] (empty: unknown). When set, fit_stage and the
+  /// node search weigh each output's error by 1 / noise^2 (docs/training.md
+  /// "Stage 2's loss").
+  Eigen::VectorXd target_noise;
 };
 StageData stage1_data(const std::vector<Row>& rows, const RowSettings& rs);
 StageData stage2_data(const std::vector<Row>& rows, const RowSettings& rs);
 /// Stage-3 rows; the target is x1 (the trainer makes it the change over x0).
 StageData stage3_data(const std::vector<Row>& rows, const RowSettings& rs);
-StageData single_data(const std::vector<Row>& rows, const RowSettings& rs);
+/// with_flow false: without the measured flow (predict::kSingleInputsNoFlow).
+StageData single_data(const std::vector<Row>& rows, const RowSettings& rs, bool with_flow = true);
+
+/// White-noise standard deviation of a sampled signal from its second
+/// differences: for y_i = s_i + e_i with s smooth and e white,
+/// var(y_{i+1} - 2 y_i + y_{i-1}) = 6 var(e). Pooled over the series; one
+/// pass of 5-sigma clipping drops the second differences of real steps.
+/// 0 when the series are constant or too short.
+double noise_sd(const std::vector<const std::vector<double>*>& series);
+
+/// The noise of stage 2's targets (pn1, pr1, dp1, T1, Qs1) [SI] over the
+/// given strokes, each from its own sampled series (dp = pn - pr; Qs1 the
+/// stage-1 target's series: lag-shifted or measured qs, or eq. 20's
+/// theoretical flow from the displacement).
+Eigen::VectorXd stage2_target_noise(const CampaignData& data, const std::vector<int>& strokes,
+                                    const RowSettings& rs);
 
 /// Throws EvalError naming the channel if a measured input that is not fixed
 /// by design is constant over the rows (it cannot be min-max scaled).

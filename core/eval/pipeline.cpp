@@ -46,7 +46,8 @@ std::vector<double> ensemble_batch(const predict::Ensemble& e, const std::vector
 
 std::vector<double> single_batch(const predict::ScaledNet& n, const std::vector<Row>& rows,
                                  const RowSettings& rs) {
-  const Eigen::MatrixXd y = predict_batch(n, single_data(rows, rs).x);
+  const Eigen::MatrixXd y =
+      predict_batch(n, single_data(rows, rs, n.net.inputs() == predict::kSingleInputs).x);
   return std::vector<double>(y.data(), y.data() + y.size());
 }
 

@@ -66,6 +66,7 @@ StageData select_strokes(const StageData& d, const std::vector<Row>& rows, const
   out.in_names = d.in_names;
   out.out_names = d.out_names;
   out.fixed = d.fixed;
+  out.target_noise = d.target_noise;
   out.x.resize(d.x.rows(), static_cast<Eigen::Index>(cols.size()));
   out.y.resize(d.y.rows(), static_cast<Eigen::Index>(cols.size()));
   for (std::size_t k = 0; k < cols.size(); ++k) {
@@ -83,6 +84,19 @@ Eigen::MatrixXd targets_of(const StageData& d, int residual_input) {
   return y;
 }
 }  // namespace
+
+Eigen::VectorXd output_weights(const StageData& d, const nn::MinMaxScaler& out) {
+  const Eigen::Index k = d.y.rows();
+  if (d.target_noise.size() != k) return {};
+  Eigen::VectorXd w(k);
+  for (Eigen::Index o = 0; o < k; ++o) {
+    // the noise in the network's (scaled) units
+    const double s = std::abs(out.transform_value(o, d.target_noise(o)) - out.transform_value(o, 0.0));
+    if (!(s > 0.0) || !std::isfinite(s)) return {};  // an output without measurable noise: equal weights
+    w(o) = 1.0 / (s * s);
+  }
+  return w * (static_cast<double>(k) / w.sum());
+}
 
 double paper_goal_mse(bool displacement_target, double target_range) {
   if (!displacement_target || !(target_range > 0.0)) return nn::kPaperGoalMse;
@@ -109,10 +123,12 @@ FitResult fit_stage(const StageData& train, const StageData* stop, const std::ve
     for (auto& n : on) n = "d" + n;
   s.out = nn::MinMaxScaler(y.rows(), on);
   s.out.fit(y);
-  nn::Dataset tr{s.in.transform(train.x), s.out.transform(y)};
+  const Eigen::VectorXd w = output_weights(train, s.out);
+  nn::Dataset tr{s.in.transform(train.x), s.out.transform(y), w};
   nn::Dataset va;
   const bool has_stop = stop && stop->x.cols() > 0;
-  if (has_stop) va = nn::Dataset{s.in.transform(stop->x), s.out.transform(targets_of(*stop, residual_input))};
+  if (has_stop)
+    va = nn::Dataset{s.in.transform(stop->x), s.out.transform(targets_of(*stop, residual_input)), w};
   s.net = nn::Mlp(static_cast<int>(train.x.rows()), hidden, static_cast<int>(train.y.rows()));
   if (spec.trainer == "lm") {
     f.result = nn::train_lm(s.net, tr, has_stop ? &va : nullptr, spec.lm, seed, progress);
@@ -223,17 +239,35 @@ StageSearch node_search(const std::string& stage, const StageData& data, const s
   std::atomic<bool> cancelled{false};
   std::mutex pm;
   const Eigen::MatrixXd y = targets_of(data, residual_input);
-  const auto fold_score = [&y](const std::vector<double>& r) {
-    // r: each output's SSE on the held-out fold, then its row count
-    const auto K = static_cast<std::size_t>(y.rows());
-    double score = 0;
+  // each output's weight in the score: 1 with unknown noise, else 1 / noise^2
+  // in range units (mean 1), as fit_stage weighs the loss
+  const auto K = static_cast<std::size_t>(y.rows());
+  std::vector<double> range(K), weight(K, 1.0);
+  for (std::size_t o = 0; o < K; ++o)
+    range[o] =
+        y.row(static_cast<Eigen::Index>(o)).maxCoeff() - y.row(static_cast<Eigen::Index>(o)).minCoeff();
+  if (data.target_noise.size() == static_cast<Eigen::Index>(K)) {
+    double sum = 0;
+    bool ok = true;
     for (std::size_t o = 0; o < K; ++o) {
-      const double range =
-          y.row(static_cast<Eigen::Index>(o)).maxCoeff() - y.row(static_cast<Eigen::Index>(o)).minCoeff();
-      const double rmse = std::sqrt(r[o] / std::max(r[K], 1.0));
-      score += (rmse / range) * (rmse / range) / static_cast<double>(K);
+      const double n = data.target_noise(static_cast<Eigen::Index>(o)) / range[o];
+      ok = ok && n > 0.0 && std::isfinite(n);
+      weight[o] = ok ? 1.0 / (n * n) : 1.0;
+      sum += weight[o];
     }
+    for (double& v : weight) v = ok ? v * static_cast<double>(K) / sum : 1.0;
+  }
+  const auto score_of = [&](const std::vector<double>& rmse) {
+    double score = 0;
+    for (std::size_t o = 0; o < K; ++o)
+      score += weight[o] * (rmse[o] / range[o]) * (rmse[o] / range[o]) / static_cast<double>(K);
     return score;
+  };
+  const auto fold_score = [&](const std::vector<double>& r) {
+    // r: each output's SSE on the held-out fold, then its row count
+    std::vector<double> rmse(K);
+    for (std::size_t o = 0; o < K; ++o) rmse[o] = std::sqrt(r[o] / std::max(r[K], 1.0));
+    return score_of(rmse);
   };
   parallel_for(nmine, s.threads, [&](int i) {
     if (cancelled) return;
@@ -268,7 +302,6 @@ StageSearch node_search(const std::string& stage, const StageData& data, const s
   for (int c = 0; c < nc; ++c) {
     CvPoint p;
     p.hidden = candidates[static_cast<std::size_t>(c)];
-    const auto K = static_cast<std::size_t>(y.rows());
     std::vector<double> sse(K, 0.0);
     double n = 0;
     for (int k = 0; k < s.folds; ++k) {
@@ -281,13 +314,8 @@ StageSearch node_search(const std::string& stage, const StageData& data, const s
       n += r[K];
       p.fold_rmse.push_back(fr);
     }
-    p.score = 0;
-    for (std::size_t o = 0; o < K; ++o) {
-      p.rmse.push_back(std::sqrt(sse[o] / std::max(n, 1.0)));
-      const double range =
-          y.row(static_cast<Eigen::Index>(o)).maxCoeff() - y.row(static_cast<Eigen::Index>(o)).minCoeff();
-      p.score += (p.rmse[o] / range) * (p.rmse[o] / range) / static_cast<double>(K);
-    }
+    for (std::size_t o = 0; o < K; ++o) p.rmse.push_back(std::sqrt(sse[o] / std::max(n, 1.0)));
+    p.score = score_of(p.rmse);
     out.points.push_back(p);
   }
   out.pick_paper = pick_paper(out.points, y.rows() > 1, s.rules);

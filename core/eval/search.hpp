@@ -59,6 +59,11 @@ FitResult fit_stage(const StageData& train, const StageData* stop, const std::ve
                     int residual_input, const TrainerSpec& spec, std::uint64_t seed,
                     const nn::ProgressFn& progress = {});
 
+/// The loss weight of each output of `d` in the scaled units of `out`:
+/// 1 / noise^2, normalised to mean 1; empty (equal weights) when d has no
+/// target noise or an output's noise is zero.
+Eigen::VectorXd output_weights(const StageData& d, const nn::MinMaxScaler& out);
+
 /// Raw outputs (outputs x rows) of a scaled network on raw inputs.
 Eigen::MatrixXd predict_batch(const predict::ScaledNet& net, const Eigen::MatrixXd& raw_x);
 
@@ -67,7 +72,10 @@ struct CvPoint {
   std::vector<int> hidden;
   std::vector<std::vector<double>> fold_rmse;  ///< [fold][output], SI units, held-out fold
   std::vector<double> rmse;                    ///< per output over all held-out rows, SI
-  double score = 0;  ///< mean over outputs of (rmse / output range)^2: normalised CV MSE
+  /// mean over outputs of w_o (rmse / output range)^2: normalised CV MSE, with
+  /// w_o = 1, or 1 / noise^2 in range units (mean 1) when the stage's targets
+  /// carry their noise (StageData::target_noise)
+  double score = 0;
   int total_nodes() const;
 };
 

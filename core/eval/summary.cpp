@@ -132,10 +132,13 @@ json to_json(const ModelSummary& s) {
                     {"stage2_flow", s.choices->stage2_flow},
                     {"stage2_target", s.choices->stage2_target},
                     {"stage3_inputs", s.choices->stage3_inputs},
-                    {"early_stopping", s.choices->early_stopping}};
+                    {"early_stopping", s.choices->early_stopping},
+                    {"single_inputs", s.choices->single_inputs}};
   j["stopping"] = {{"rule", s.stopping.rule},
                    {"early_stopping", s.stopping.early_stopping},
                    {"patience", s.stopping.patience}};
+  if (!s.stage2_weights.empty())
+    j["stage2_loss"] = {{"weights", s.stage2_weights}, {"noise", s.stage2_noise}};
   for (const auto& [stage, r] : s.search_results) j["search_results"][stage] = search_to_json(r);
   j["search_seconds"] = s.search_seconds;
   j["three_stage_search_seconds"] = s.three_stage_search_seconds;
@@ -238,12 +241,17 @@ ModelSummary summary_from_json(const json& j) {
     get(c, "stage2_target", t.stage2_target, "choices.");
     get(c, "stage3_inputs", t.stage3_inputs, "choices.");
     get(c, "early_stopping", t.early_stopping, "choices.");
+    get(c, "single_inputs", t.single_inputs, "choices.");
     s.choices = t;
   }
   if (j.contains("stopping")) {
     get(j["stopping"], "rule", s.stopping.rule, "stopping.");
     get(j["stopping"], "early_stopping", s.stopping.early_stopping, "stopping.");
     get(j["stopping"], "patience", s.stopping.patience, "stopping.");
+  }
+  if (j.contains("stage2_loss")) {
+    get(j["stage2_loss"], "weights", s.stage2_weights, "stage2_loss.");
+    get(j["stage2_loss"], "noise", s.stage2_noise, "stage2_loss.");
   }
   if (j.contains("search_results"))
     for (const auto& [stage, r] : j["search_results"].items())
@@ -316,6 +324,8 @@ void check_choices(const json& summary) {
       one_of("stage2_target", {"change", "absolute"});
     } else if (key == "stage3_inputs") {
       one_of("stage3_inputs", {"measured", "cascade"});
+    } else if (key == "single_inputs") {
+      one_of("single_inputs", {"paper", "cascade"});
     } else if (key == "slope_span") {
       if (!value.is_number() || value.get<double>() < 0.0)
         throw EvalError("the model's choices.slope_span is not a span >= 0 s");

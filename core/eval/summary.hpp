@@ -43,6 +43,8 @@ struct TrainChoices {
   std::string stage2_target = "absolute";  ///< "change" | "absolute" (version 1: absolute)
   std::string stage3_inputs = "measured";  ///< "measured" | "cascade"
   bool early_stopping = false;
+  std::string single_inputs =
+      "paper";  ///< "paper" | "cascade" (the single network without the measured flow)
 };
 
 struct StoppingSummary {
@@ -82,6 +84,10 @@ struct ModelSummary {
   int lm_epochs = 0, bp_max_iterations = 0;
   std::optional<TrainChoices> choices;  ///< none: a version-1 model (the paper's wiring throughout)
   StoppingSummary stopping;
+  /// Stage 2's loss weights: "noise" or "equal" (empty: a file from before
+  /// the choice, equal weights), and the noise of each target [SI] they came from.
+  std::string stage2_weights;
+  std::map<std::string, double> stage2_noise;
   std::map<std::string, StageSearch> search_results;  ///< by stage: stage1, stage2, stage3, single_bp
   double search_seconds = 0, three_stage_search_seconds = 0, train_seconds = 0;
   std::map<std::string, StagePicks> picks;  ///< by stage

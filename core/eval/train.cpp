@@ -88,8 +88,12 @@ nlohmann::json train_result_json(const nn::TrainResult& r) {
 
 }  // namespace
 
-StageSet stages_of(const std::vector<Row>& rows, const RowSettings& rs) {
-  return {stage1_data(rows, rs), stage2_data(rows, rs), stage3_data(rows, rs), single_data(rows, rs)};
+StageSet stages_of(const std::vector<Row>& rows, const RowSettings& rs, const Eigen::VectorXd& stage2_noise,
+                   bool single_flow) {
+  StageSet s{stage1_data(rows, rs), stage2_data(rows, rs), stage3_data(rows, rs),
+             single_data(rows, rs, single_flow)};
+  s.s2.target_noise = stage2_noise;
+  return s;
 }
 
 const std::array<const char*, FinalFits::kCount>& FinalFits::names() {
@@ -108,6 +112,11 @@ Prepared prepare_training(const CampaignData& data, const TrainOptions& opt) {
     throw EvalError("unknown stage-2 flow input '" + opt.stage2_flow + "' (predicted, measured)");
   if (opt.stage2_target != "change" && opt.stage2_target != "absolute")
     throw EvalError("unknown stage-2 target '" + opt.stage2_target + "' (change, absolute)");
+  if (opt.stage2_weights != "noise" && opt.stage2_weights != "equal")
+    throw EvalError("unknown stage-2 weights '" + opt.stage2_weights + "' (noise, equal)");
+  if (opt.single_inputs != "paper" && opt.single_inputs != "cascade")
+    throw EvalError("unknown single-network inputs '" + opt.single_inputs + "' (paper, cascade)");
+  p.single_flow = opt.single_inputs == "paper";
   p.folds = p.quick ? opt.quick_folds : opt.folds;
   p.split = split_strokes(static_cast<int>(data.strokes.size()), opt.seed);
   p.trainval = p.split.train;
@@ -132,7 +141,7 @@ Prepared prepare_training(const CampaignData& data, const TrainOptions& opt) {
         "no rows in the training or validation strokes: strokes shorter than the history, window and "
         "horizon");
   {
-    const StageSet all = stages_of(p.rows_train, p.rs);
+    const StageSet all = stages_of(p.rows_train, p.rs, {}, opt.single_inputs == "paper");
     check_not_constant(all.s1, "stage 1");
     check_not_constant(all.s2, "stage 2");
     check_not_constant(all.s3, "stage 3");
@@ -143,12 +152,14 @@ Prepared prepare_training(const CampaignData& data, const TrainOptions& opt) {
   p.rs_search.stride = p.quick ? std::max(opt.search_stride, opt.quick_search_stride) : opt.search_stride;
   p.search_cap = p.quick ? opt.quick_search_max_rows : opt.search_max_rows;
   p.rows_search = cap_rows(build_rows(data, p.trainval, p.rs_search), p.search_cap);
-  p.search_sets = stages_of(p.rows_search, p.rs);
+  // stage 2's target noise from the training strokes only
+  if (opt.stage2_weights == "noise") p.stage2_noise = stage2_target_noise(data, p.split.train, p.rs);
+  p.search_sets = stages_of(p.rows_search, p.rs, p.stage2_noise, p.single_flow);
   // final fits: a row budget of the training rows (baselines, regime
   // thresholds and the envelope use every training row)
   p.fit_cap = p.quick ? opt.quick_fit_max_rows : opt.fit_max_rows;
   p.rows_fit = cap_rows(p.rows_train, p.fit_cap);
-  p.fit_sets = stages_of(p.rows_fit, p.rs);
+  p.fit_sets = stages_of(p.rows_fit, p.rs, p.stage2_noise, p.single_flow);
   p.chained = opt.stage2_flow == "predicted";
   // stage 2 learns each state's change over the horizon (every output k over input k)
   p.stage2_residual = opt.stage2_target == "change" ? kResidualAll : -1;
@@ -254,7 +265,7 @@ FinalFits fit_finals(Prepared& p, const NodeSearches& s, const TrainOptions& opt
   for (std::size_t g = 0; g < 3; ++g) {
     if (reg_rows[g].size() < 10)
       throw EvalError("ensemble: too few training rows in regime " + std::to_string(g));
-    reg_sets[g] = stages_of(reg_rows[g], p.rs);
+    reg_sets[g] = stages_of(reg_rows[g], p.rs, p.stage2_noise, p.single_flow);
     std::set<int> st;
     for (const Row& r : reg_rows[g]) st.insert(r.stroke);
     reg_strokes[g].assign(st.begin(), st.end());
@@ -453,10 +464,14 @@ TrainOutput train_model(const CampaignData& data, const TrainOptions& opt) {
                              opt.stage2_flow,
                              opt.stage2_target,
                              p.chain3 ? "cascade" : "measured",
-                             p.search.trainer.bp.early_stopping};
+                             p.search.trainer.bp.early_stopping,
+                             opt.single_inputs};
   sum.stopping = {opt.preset == "paper" ? "goal or max iterations" : "lm", p.search.trainer.bp.early_stopping,
                   p.search.trainer.bp.patience};
   sum.rules = opt.rules;
+  sum.stage2_weights = opt.stage2_weights;
+  for (Eigen::Index k = 0; k < p.stage2_noise.size(); ++k)
+    sum.stage2_noise[p.fit_sets.s2.out_names[static_cast<std::size_t>(k)]] = p.stage2_noise(k);
 
   const NodeSearches s = search_nodes(p, opt, [&](double f, const std::string& what) {
     return !opt.progress || opt.progress(0.85 * f, what);

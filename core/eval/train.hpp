@@ -64,6 +64,15 @@ struct TrainOptions {
   /// Stage 2's outputs: "change" (each state's change over the horizon,
   /// default) or "absolute" (the next state itself, as version 1).
   std::string stage2_target = "change";
+  /// Stage 2's loss and CV score: "noise" (each output weighed by 1 / its
+  /// noise^2, the noise estimated from the training strokes: default) or
+  /// "equal" (every output alike, as version 1). docs/training.md "Stage 2's loss".
+  std::string stage2_weights = "noise";
+  /// The single BP network's inputs: "paper" (pn, pr, dp, T, qs, dx, x0, t1:
+  /// the paper's Table 2, default) or "cascade" (the raw inputs the cascade
+  /// sees: the same without the measured flow qs), so that single network
+  /// and cascade differ in architecture only. docs/training.md "A fair contest".
+  std::string single_inputs = "paper";
   PickRules rules;
   TrainerSpec trainer;
   /// Distributed node search (SearchSettings::rank, ranks, combine).
@@ -86,7 +95,10 @@ struct TrainOptions {
 struct StageSet {
   StageData s1, s2, s3, single;
 };
-StageSet stages_of(const std::vector<Row>& rows, const RowSettings& rs);
+/// `stage2_noise`: stage 2's target noise (StageData::target_noise; empty: equal weights).
+/// `single_flow`: the single network's inputs include the measured flow.
+StageSet stages_of(const std::vector<Row>& rows, const RowSettings& rs,
+                   const Eigen::VectorXd& stage2_noise = {}, bool single_flow = true);
 
 /// prepare_training's result: the split, the rows and how the stages are wired.
 struct Prepared {
@@ -106,7 +118,9 @@ struct Prepared {
   bool chained = true;   ///< stage 2 trained on stage 1's flow
   bool chain3 = false;   ///< stage 3 trained on the cascade's stage-2 outputs (theoretical flow target)
   int stage2_residual = kResidualAll;
-  SearchSettings search;  ///< folds, seed, trainer, rules, distribution
+  bool single_flow = true;       ///< the single network sees the measured flow (single_inputs "paper")
+  Eigen::VectorXd stage2_noise;  ///< stage 2's target noise [SI] (empty with stage2_weights "equal")
+  SearchSettings search;         ///< folds, seed, trainer, rules, distribution
 };
 Prepared prepare_training(const CampaignData& data, const TrainOptions& opt);
 

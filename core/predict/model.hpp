@@ -101,6 +101,10 @@ struct Ensemble {
 /// Single BP network (paper Table 2): the same external inputs at t0
 /// (pn, pr, dp, T, qs, dx, x0, t1) straight to x1.
 inline constexpr int kSingleInputs = 8;
+/// The single network on the cascade's raw inputs (train --single-inputs
+/// cascade): the same without the measured flow (pn, pr, dp, T, dx, x0, t1),
+/// so that single network and cascade differ in architecture only.
+inline constexpr int kSingleInputsNoFlow = 7;
 
 /// Physics and kinematic baselines, fitted on training strokes.
 struct Baselines {

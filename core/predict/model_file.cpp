@@ -132,6 +132,7 @@ json to_document(const Model& m) {
 
 struct StageShape {
   int inputs, outputs;
+  int alt_inputs = -1;  ///< a second accepted input count (-1: none)
 };
 
 ScaledNet scaled_from_json(const json& j, const std::string& path, StageShape shape) {
@@ -158,6 +159,7 @@ ScaledNet scaled_from_json(const json& j, const std::string& path, StageShape sh
   } catch (const std::exception& e) {
     rethrow_nested(pout, e);
   }
+  if (shape.alt_inputs >= 0 && s.net.inputs() == shape.alt_inputs) shape.inputs = shape.alt_inputs;
   if (s.net.inputs() != shape.inputs) {
     throw ModelFileError(pnet + ".inputs", "expected " + std::to_string(shape.inputs) + ", got " +
                                                std::to_string(s.net.inputs()));
@@ -316,10 +318,10 @@ Model from_document(const json& j, const LoadExpectations& expect) {
   const json& sbp = need(j, "single_bp", "");
   m.has_single_bp = !sbp.is_null();
   if (m.has_single_bp) {
-    m.single_bp = scaled_from_json(sbp, "single_bp", {kSingleInputs, 1});
+    m.single_bp = scaled_from_json(sbp, "single_bp", {kSingleInputs, 1, kSingleInputsNoFlow});
     if (m.single_bp.residual_all)
       throw ModelFileError("single_bp.residual_all", "only stage 2 learns the changes over its inputs");
-    check_fixed(m.single_bp, 7, m.horizon, "single_bp", "horizon");
+    check_fixed(m.single_bp, m.single_bp.net.inputs() - 1, m.horizon, "single_bp", "horizon");
   }
 
   const json& bl = need(j, "baselines", "");

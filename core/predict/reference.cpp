@@ -31,9 +31,12 @@ Eigen::VectorXd stage3_inputs(const Features& f, const std::array<double, 5>& s,
   return v;
 }
 
-Eigen::VectorXd single_inputs(const Features& f, double horizon) {
-  Eigen::VectorXd v(kSingleInputs);
-  v << f.pn, f.pr, f.pn - f.pr, f.temp, f.qs, f.dx, f.x, horizon;
+Eigen::VectorXd single_inputs(const Features& f, double horizon, bool with_flow) {
+  Eigen::VectorXd v(with_flow ? kSingleInputs : kSingleInputsNoFlow);
+  if (with_flow)
+    v << f.pn, f.pr, f.pn - f.pr, f.temp, f.qs, f.dx, f.x, horizon;
+  else
+    v << f.pn, f.pr, f.pn - f.pr, f.temp, f.dx, f.x, horizon;
   return v;
 }
 
@@ -51,7 +54,7 @@ double predict_cascade(const Cascade& c, const Features& f, double horizon, doub
 }
 
 double predict_single(const ScaledNet& net, const Features& f, double horizon) {
-  return predict_scaled(net, single_inputs(f, horizon))(0);
+  return predict_scaled(net, single_inputs(f, horizon, net.net.inputs() == kSingleInputs))(0);
 }
 
 double predict_ensemble(const Ensemble& e, const Features& f, double horizon, double window) {

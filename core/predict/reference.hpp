@@ -23,7 +23,8 @@ Eigen::VectorXd predict_scaled(const ScaledNet& s, const Eigen::Ref<const Eigen:
 Eigen::VectorXd stage1_inputs(const Features& f, double window);
 Eigen::VectorXd stage2_inputs(const Features& f, double qs0, double horizon);
 Eigen::VectorXd stage3_inputs(const Features& f, const std::array<double, 5>& state1, double horizon);
-Eigen::VectorXd single_inputs(const Features& f, double horizon);
+/// with_flow false: without the measured flow (kSingleInputsNoFlow).
+Eigen::VectorXd single_inputs(const Features& f, double horizon, bool with_flow = true);
 
 /// Every intermediate of one cascade prediction.
 struct CascadeTrace {

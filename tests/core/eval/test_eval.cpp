@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <set>
 
@@ -16,6 +17,7 @@
 #include "nn/errors.hpp"
 #include "nn/random.hpp"
 #include "physics/flow_balance.hpp"
+#include "predict/model_file.hpp"
 #include "predict/reference.hpp"
 
 using namespace hydrocast;
@@ -878,4 +880,110 @@ TEST(Train, StagesRunByHandGiveTrainModelsNetworks) {
   const Choice c = choose_best(d, m, p);
   EXPECT_EQ(c.validation_rmse_um, whole.summary.validation_rmse_um);
   EXPECT_EQ(fit_baselines(d, p).kinematic_n, whole.model.baselines.kinematic_n);
+}
+
+TEST(Stage2Loss, NoiseFromSecondDifferencesRecoversTheSensorNoise) {
+  // a smooth signal with a real step, plus white noise of known size
+  nn::Rng rng(31);
+  std::vector<std::vector<double>> s(4);
+  for (auto& v : s)
+    for (int i = 0; i < 3000; ++i)
+      v.push_back(2e6 + 3e5 * std::sin(i / 150.0) + (i > 1500 ? 5e5 : 0.0) +
+                  nn::uniform(rng, -1.7320508e4, 1.7320508e4));
+  std::vector<const std::vector<double>*> p;
+  for (auto& v : s) p.push_back(&v);
+  EXPECT_NEAR(noise_sd(p), 1e4, 0.03e4);
+  const std::vector<double> flat(100, 3.0);
+  EXPECT_EQ(noise_sd({&flat}), 0.0);
+  // the stage-2 targets of a campaign: the synthetic strokes' pressure noise is uniform +-5 kPa
+  const CampaignData d = make_campaign(synthetic_strokes(6, 2, 400), rig::default_rig());
+  const Eigen::VectorXd n = stage2_target_noise(d, {0, 1, 2, 3, 4, 5}, RowSettings{});
+  const double pn = 5e3 / std::sqrt(3.0);
+  EXPECT_NEAR(n(0), pn, 0.1 * pn);
+  EXPECT_NEAR(n(2), std::sqrt(2.0) * pn, 0.1 * std::sqrt(2.0) * pn);  // dp = pn - pr, independent noise
+  EXPECT_NEAR(n(3), 0.01 / std::sqrt(3.0), 0.1 * 0.01 / std::sqrt(3.0));
+}
+
+TEST(Stage2Loss, FitAndScoreWeighEachOutputByOneOverItsNoiseSquared) {
+  const CampaignData d = make_campaign(synthetic_strokes(10, 12), rig::default_rig());
+  const RowSettings rs;
+  const auto rows = build_rows(d, {0, 1, 2, 3, 4, 5, 6, 7, 8, 9}, rs);
+  StageData st = stage2_data(rows, rs);
+  st.target_noise = stage2_target_noise(d, {0, 1, 2, 3, 4, 5, 6, 7, 8, 9}, rs);
+  TrainerSpec spec;
+  spec.trainer = "lm";
+  spec.lm.epochs = 10;
+  const StageData a = select_strokes(st, rows, {0, 1, 2, 3, 4, 5, 6}),
+                  b = select_strokes(st, rows, {7, 8, 9});
+  const FitResult f = fit_stage(a, &b, {4}, kResidualAll, spec, 5);
+  // the reported validation MSE is the weighted one, recomputed in SI units:
+  // sum_k (e_k / noise_k)^2 / N, over sum_k 1 / (noise_k in scaled units)^2
+  const Eigen::MatrixXd p = predict_batch(f.net, b.x);
+  double num = 0, den = 0;
+  for (Eigen::Index k = 0; k < 5; ++k) {
+    const double nk = st.target_noise(k);
+    num += (p.row(k) - b.y.row(k)).squaredNorm() / (nk * nk);
+    const double ns = std::abs(f.net.out.transform_value(k, nk) - f.net.out.transform_value(k, 0.0));
+    den += 1.0 / (ns * ns);
+  }
+  const double expect = num / static_cast<double>(b.x.cols()) / den;
+  EXPECT_NEAR(f.result.val_mse, expect, 1e-9 * expect);
+  // without the noise, the unweighted MSE: a different number
+  StageData a0 = a, b0 = b;
+  a0.target_noise.resize(0);
+  b0.target_noise.resize(0);
+  const FitResult g = fit_stage(a0, &b0, {4}, kResidualAll, spec, 5);
+  EXPECT_GT(std::abs(g.result.val_mse - f.result.val_mse), 1e-3 * g.result.val_mse);
+  // the node search's score: the point's per-output RMSE weighed the same way
+  SearchSettings ss;
+  ss.folds = 2;
+  ss.trainer = spec;
+  ss.threads = 2;
+  const StageSearch s =
+      node_search("stage2", st, rows, {0, 1, 2, 3, 4, 5, 6, 7, 8, 9}, {{3, 3}}, kResidualAll, ss);
+  Eigen::MatrixXd y = st.y - st.x.topRows(5);
+  double wsum = 0, score = 0;
+  std::vector<double> w(5);
+  for (Eigen::Index k = 0; k < 5; ++k) {
+    const double r = y.row(k).maxCoeff() - y.row(k).minCoeff();
+    w[static_cast<std::size_t>(k)] = r * r / (st.target_noise(k) * st.target_noise(k));
+    wsum += w[static_cast<std::size_t>(k)];
+  }
+  for (Eigen::Index k = 0; k < 5; ++k) {
+    const double r = y.row(k).maxCoeff() - y.row(k).minCoeff();
+    const double e = s.points[0].rmse[static_cast<std::size_t>(k)] / r;
+    score += 5.0 * w[static_cast<std::size_t>(k)] / wsum * e * e / 5.0;
+  }
+  EXPECT_NEAR(s.points[0].score, score, 1e-12 * score);
+}
+
+TEST(Model, SingleNetworkOnTheCascadesRawInputs) {
+  // --single-inputs cascade: the single network without the measured flow,
+  // through the batch path, the reference predictor and the model file alike
+  const CampaignData d = make_campaign(synthetic_strokes(12, 13), rig::default_rig());
+  TrainOptions t = tiny_options();
+  t.single_inputs = "cascade";
+  const auto out = train_model(d, t);
+  const predict::ScaledNet& s = out.model.single_bp;
+  ASSERT_EQ(s.net.inputs(), predict::kSingleInputsNoFlow);
+  for (Eigen::Index c = 0; c < s.in.columns(); ++c) EXPECT_NE(s.in.name(c), "qs");
+  EXPECT_EQ(out.summary.choices->single_inputs, "cascade");
+  const RowSettings rs = row_settings_of(out.model);
+  const auto rows = build_rows(d, {0, 1}, rs);
+  const auto batch = single_batch(s, rows, rs);
+  const auto path = std::filesystem::temp_directory_path() / "hc-single-cascade-inputs.json";
+  predict::save_model(out.model, path.string());
+  const predict::Model back = predict::load_model(path.string());
+  std::filesystem::remove(path);
+  for (std::size_t k = 0; k < rows.size(); k += 5) {
+    const double one = predict::predict_single(s, rows[k].f, rs.horizon);
+    EXPECT_NEAR(one, batch[k], 1e-12);
+    EXPECT_EQ(predict::predict_single(back.single_bp, rows[k].f, rs.horizon), one);
+    // the measured flow does not enter
+    predict::Features f = rows[k].f;
+    f.qs *= 3.0;
+    EXPECT_EQ(predict::predict_single(s, f, rs.horizon), one);
+  }
+  t.single_inputs = "everything";
+  EXPECT_THROW(train_model(d, t), EvalError);
 }
