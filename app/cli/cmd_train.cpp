@@ -59,6 +59,10 @@ int cmd_train(const std::vector<std::string>& args) {
              "the single BP network's inputs: paper (pn, pr, dp, T, qs, dx, x0, t1) or cascade (the raw "
              "inputs the cascade sees: the same without the measured flow)",
              "paper")
+      .value("residual", "NAME",
+             "the single BP network's target: x0 (x1 - x0) or kinematic (x1 - (x0 + dx h / window), what "
+             "the kinematic extrapolation misses; use with --history)",
+             "x0")
       .value("regime", "VAR", "ensemble gating variable: pn, T, qs (terciles on the training set)", "pn")
       .value("seed", "S", "random seed (split, folds, initial weights)", "1")
       .value("threads", "N", "worker threads (0: all cores)", "0")
@@ -112,6 +116,8 @@ int cmd_train(const std::vector<std::string>& args) {
   t.single_inputs = o.str("single-inputs");
   if (t.single_inputs != "paper" && t.single_inputs != "cascade")
     throw UsageError("--single-inputs must be paper or cascade");
+  t.residual = o.str("residual");
+  if (t.residual != "x0" && t.residual != "kinematic") throw UsageError("--residual must be x0 or kinematic");
   if (t.stage2_flow != "predicted" && t.stage2_flow != "measured")
     throw UsageError("--stage2-flow must be predicted or measured");
   if (t.preset != "paper" && t.preset != "lm") throw UsageError("--preset must be paper or lm");

@@ -292,7 +292,7 @@ StageData stage3_data(const std::vector<Row>& rows, const RowSettings& rs) {
   return d;
 }
 
-StageData single_data(const std::vector<Row>& rows, const RowSettings& rs, bool with_flow) {
+StageData single_data(const std::vector<Row>& rows, const RowSettings& rs, bool with_flow, bool kinematic) {
   StageData d = with_flow
                     ? make(8, 1, rows.size(), {"pn", "pr", "dp", "T", "qs", "dx", "x0", "t1"}, {"x1"}, {7})
                     : make(7, 1, rows.size(), {"pn", "pr", "dp", "T", "dx", "x0", "t1"}, {"x1"}, {6});
@@ -304,6 +304,10 @@ StageData single_data(const std::vector<Row>& rows, const RowSettings& rs, bool 
     else
       d.x.col(c) << r.f.pn, r.f.pr, r.f.pn - r.f.pr, r.f.temp, r.f.dx, r.f.x, rs.horizon;
     d.y(0, c) = r.x1;
+  }
+  if (kinematic) {
+    d.slope_input = with_flow ? 5 : 4;  // dx
+    d.slope_gain = rs.horizon / rs.window;
   }
   return d;
 }

@@ -119,13 +119,20 @@ struct StageData {
   /// node search weigh each output's error by 1 / noise^2 (docs/training.md
   /// "Stage 2's loss").
   Eigen::VectorXd target_noise;
+  /// A displacement network's target over the kinematic extrapolation: the
+  /// residual input plus slope_gain x input slope_input (-1: none;
+  /// predict::ScaledNet::slope_input).
+  int slope_input = -1;
+  double slope_gain = 0.0;
 };
 StageData stage1_data(const std::vector<Row>& rows, const RowSettings& rs);
 StageData stage2_data(const std::vector<Row>& rows, const RowSettings& rs);
 /// Stage-3 rows; the target is x1 (the trainer makes it the change over x0).
 StageData stage3_data(const std::vector<Row>& rows, const RowSettings& rs);
 /// with_flow false: without the measured flow (predict::kSingleInputsNoFlow).
-StageData single_data(const std::vector<Row>& rows, const RowSettings& rs, bool with_flow = true);
+/// kinematic: the target over x0 + dx h / window (StageData::slope_input).
+StageData single_data(const std::vector<Row>& rows, const RowSettings& rs, bool with_flow = true,
+                      bool kinematic = false);
 
 /// White-noise standard deviation of a sampled signal from its second
 /// differences: for y_i = s_i + e_i with s smooth and e white,

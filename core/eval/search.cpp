@@ -67,6 +67,8 @@ StageData select_strokes(const StageData& d, const std::vector<Row>& rows, const
   out.out_names = d.out_names;
   out.fixed = d.fixed;
   out.target_noise = d.target_noise;
+  out.slope_input = d.slope_input;
+  out.slope_gain = d.slope_gain;
   out.x.resize(d.x.rows(), static_cast<Eigen::Index>(cols.size()));
   out.y.resize(d.y.rows(), static_cast<Eigen::Index>(cols.size()));
   for (std::size_t k = 0; k < cols.size(); ++k) {
@@ -80,6 +82,7 @@ namespace {
 Eigen::MatrixXd targets_of(const StageData& d, int residual_input) {
   Eigen::MatrixXd y = d.y;
   if (residual_input >= 0) y.row(0) -= d.x.row(residual_input);
+  if (residual_input >= 0 && d.slope_input >= 0) y.row(0) -= d.slope_gain * d.x.row(d.slope_input);
   if (residual_input == kResidualAll) y -= d.x.topRows(y.rows());
   return y;
 }
@@ -111,6 +114,10 @@ FitResult fit_stage(const StageData& train, const StageData* stop, const std::ve
   auto& s = f.net;
   s.residual_input = residual_input >= 0 ? residual_input : -1;
   s.residual_all = residual_input == kResidualAll;
+  if (residual_input >= 0 && train.slope_input >= 0) {
+    s.slope_input = train.slope_input;
+    s.slope_gain = train.slope_gain;
+  }
   if (s.residual_all && train.y.rows() > train.x.rows())
     throw EvalError("a change-over-input network needs an input for every output");
   s.in = nn::MinMaxScaler(train.x.rows(), train.in_names);
@@ -148,6 +155,7 @@ FitResult fit_stage(const StageData& train, const StageData* stop, const std::ve
 Eigen::MatrixXd predict_batch(const predict::ScaledNet& net, const Eigen::MatrixXd& raw_x) {
   Eigen::MatrixXd y = net.out.inverse_transform(net.net.forward(net.in.transform(raw_x)));
   if (net.residual_input >= 0) y.row(0) += raw_x.row(net.residual_input);
+  if (net.slope_input >= 0) y.row(0) += net.slope_gain * raw_x.row(net.slope_input);
   if (net.residual_all) y += raw_x.topRows(y.rows());
   return y;
 }

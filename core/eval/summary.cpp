@@ -133,7 +133,8 @@ json to_json(const ModelSummary& s) {
                     {"stage2_target", s.choices->stage2_target},
                     {"stage3_inputs", s.choices->stage3_inputs},
                     {"early_stopping", s.choices->early_stopping},
-                    {"single_inputs", s.choices->single_inputs}};
+                    {"single_inputs", s.choices->single_inputs},
+                    {"residual", s.choices->residual}};
   j["stopping"] = {{"rule", s.stopping.rule},
                    {"early_stopping", s.stopping.early_stopping},
                    {"patience", s.stopping.patience}};
@@ -242,6 +243,7 @@ ModelSummary summary_from_json(const json& j) {
     get(c, "stage3_inputs", t.stage3_inputs, "choices.");
     get(c, "early_stopping", t.early_stopping, "choices.");
     get(c, "single_inputs", t.single_inputs, "choices.");
+    get(c, "residual", t.residual, "choices.");
     s.choices = t;
   }
   if (j.contains("stopping")) {
@@ -324,6 +326,8 @@ void check_choices(const json& summary) {
       one_of("stage2_target", {"change", "absolute"});
     } else if (key == "stage3_inputs") {
       one_of("stage3_inputs", {"measured", "cascade"});
+    } else if (key == "residual") {
+      one_of("residual", {"x0", "kinematic"});
     } else if (key == "single_inputs") {
       one_of("single_inputs", {"paper", "cascade"});
     } else if (key == "slope_span") {

@@ -43,8 +43,9 @@ struct TrainChoices {
   std::string stage2_target = "absolute";  ///< "change" | "absolute" (version 1: absolute)
   std::string stage3_inputs = "measured";  ///< "measured" | "cascade"
   bool early_stopping = false;
-  std::string single_inputs =
-      "paper";  ///< "paper" | "cascade" (the single network without the measured flow)
+  /// the single network's inputs: "paper" | "cascade" (without the measured flow)
+  std::string single_inputs = "paper";
+  std::string residual = "x0";  ///< the single network's target: "x0" | "kinematic"
 };
 
 struct StoppingSummary {

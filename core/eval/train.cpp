@@ -89,9 +89,9 @@ nlohmann::json train_result_json(const nn::TrainResult& r) {
 }  // namespace
 
 StageSet stages_of(const std::vector<Row>& rows, const RowSettings& rs, const Eigen::VectorXd& stage2_noise,
-                   bool single_flow) {
+                   bool single_flow, bool single_kinematic) {
   StageSet s{stage1_data(rows, rs), stage2_data(rows, rs), stage3_data(rows, rs),
-             single_data(rows, rs, single_flow)};
+             single_data(rows, rs, single_flow, single_kinematic)};
   s.s2.target_noise = stage2_noise;
   return s;
 }
@@ -117,6 +117,9 @@ Prepared prepare_training(const CampaignData& data, const TrainOptions& opt) {
   if (opt.single_inputs != "paper" && opt.single_inputs != "cascade")
     throw EvalError("unknown single-network inputs '" + opt.single_inputs + "' (paper, cascade)");
   p.single_flow = opt.single_inputs == "paper";
+  if (opt.residual != "x0" && opt.residual != "kinematic")
+    throw EvalError("unknown residual '" + opt.residual + "' (x0, kinematic)");
+  p.single_kinematic = opt.residual == "kinematic";
   p.folds = p.quick ? opt.quick_folds : opt.folds;
   p.split = split_strokes(static_cast<int>(data.strokes.size()), opt.seed);
   p.trainval = p.split.train;
@@ -154,12 +157,12 @@ Prepared prepare_training(const CampaignData& data, const TrainOptions& opt) {
   p.rows_search = cap_rows(build_rows(data, p.trainval, p.rs_search), p.search_cap);
   // stage 2's target noise from the training strokes only
   if (opt.stage2_weights == "noise") p.stage2_noise = stage2_target_noise(data, p.split.train, p.rs);
-  p.search_sets = stages_of(p.rows_search, p.rs, p.stage2_noise, p.single_flow);
+  p.search_sets = stages_of(p.rows_search, p.rs, p.stage2_noise, p.single_flow, p.single_kinematic);
   // final fits: a row budget of the training rows (baselines, regime
   // thresholds and the envelope use every training row)
   p.fit_cap = p.quick ? opt.quick_fit_max_rows : opt.fit_max_rows;
   p.rows_fit = cap_rows(p.rows_train, p.fit_cap);
-  p.fit_sets = stages_of(p.rows_fit, p.rs, p.stage2_noise, p.single_flow);
+  p.fit_sets = stages_of(p.rows_fit, p.rs, p.stage2_noise, p.single_flow, p.single_kinematic);
   p.chained = opt.stage2_flow == "predicted";
   // stage 2 learns each state's change over the horizon (every output k over input k)
   p.stage2_residual = opt.stage2_target == "change" ? kResidualAll : -1;
@@ -265,7 +268,7 @@ FinalFits fit_finals(Prepared& p, const NodeSearches& s, const TrainOptions& opt
   for (std::size_t g = 0; g < 3; ++g) {
     if (reg_rows[g].size() < 10)
       throw EvalError("ensemble: too few training rows in regime " + std::to_string(g));
-    reg_sets[g] = stages_of(reg_rows[g], p.rs, p.stage2_noise, p.single_flow);
+    reg_sets[g] = stages_of(reg_rows[g], p.rs, p.stage2_noise, p.single_flow, p.single_kinematic);
     std::set<int> st;
     for (const Row& r : reg_rows[g]) st.insert(r.stroke);
     reg_strokes[g].assign(st.begin(), st.end());
@@ -465,7 +468,8 @@ TrainOutput train_model(const CampaignData& data, const TrainOptions& opt) {
                              opt.stage2_target,
                              p.chain3 ? "cascade" : "measured",
                              p.search.trainer.bp.early_stopping,
-                             opt.single_inputs};
+                             opt.single_inputs,
+                             opt.residual};
   sum.stopping = {opt.preset == "paper" ? "goal or max iterations" : "lm", p.search.trainer.bp.early_stopping,
                   p.search.trainer.bp.patience};
   sum.rules = opt.rules;

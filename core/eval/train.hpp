@@ -73,6 +73,10 @@ struct TrainOptions {
   /// sees: the same without the measured flow qs), so that single network
   /// and cascade differ in architecture only. docs/training.md "A fair contest".
   std::string single_inputs = "paper";
+  /// The single network's target: "x0" (x1 - x0, default) or "kinematic"
+  /// (x1 - (x0 + dx h / window): what the kinematic extrapolation misses).
+  /// Stage 3 has no displacement-history input, so it keeps x1 - x0.
+  std::string residual = "x0";
   PickRules rules;
   TrainerSpec trainer;
   /// Distributed node search (SearchSettings::rank, ranks, combine).
@@ -96,9 +100,11 @@ struct StageSet {
   StageData s1, s2, s3, single;
 };
 /// `stage2_noise`: stage 2's target noise (StageData::target_noise; empty: equal weights).
-/// `single_flow`: the single network's inputs include the measured flow.
+/// `single_flow`: the single network's inputs include the measured flow;
+/// `single_kinematic`: its target is over the kinematic extrapolation.
 StageSet stages_of(const std::vector<Row>& rows, const RowSettings& rs,
-                   const Eigen::VectorXd& stage2_noise = {}, bool single_flow = true);
+                   const Eigen::VectorXd& stage2_noise = {}, bool single_flow = true,
+                   bool single_kinematic = false);
 
 /// prepare_training's result: the split, the rows and how the stages are wired.
 struct Prepared {
@@ -118,9 +124,10 @@ struct Prepared {
   bool chained = true;   ///< stage 2 trained on stage 1's flow
   bool chain3 = false;   ///< stage 3 trained on the cascade's stage-2 outputs (theoretical flow target)
   int stage2_residual = kResidualAll;
-  bool single_flow = true;       ///< the single network sees the measured flow (single_inputs "paper")
-  Eigen::VectorXd stage2_noise;  ///< stage 2's target noise [SI] (empty with stage2_weights "equal")
-  SearchSettings search;         ///< folds, seed, trainer, rules, distribution
+  bool single_kinematic = false;  ///< the single network learns over the kinematic extrapolation
+  bool single_flow = true;        ///< the single network sees the measured flow (single_inputs "paper")
+  Eigen::VectorXd stage2_noise;   ///< stage 2's target noise [SI] (empty with stage2_weights "equal")
+  SearchSettings search;          ///< folds, seed, trainer, rules, distribution
 };
 Prepared prepare_training(const CampaignData& data, const TrainOptions& opt);
 

@@ -100,6 +100,9 @@ std::vector<fs::path> export_csv(const Model& m, const fs::path& dir) {
          << (n.net->net.output_activation() == nn::OutputActivation::Sigmoid ? "sigmoid" : "linear") << '\n';
     meta << n.name << ".residual_input," << n.net->residual_input << '\n';
     meta << n.name << ".residual_all," << (n.net->residual_all ? 1 : 0) << '\n';
+    if (n.net->slope_input >= 0)
+      meta << n.name << ".residual_slope_input," << n.net->slope_input << '\n'
+           << n.name << ".residual_slope_gain," << num(n.net->slope_gain) << '\n';
   }
   if (m.has_ensemble) {
     meta << "gating_variable," << m.ensemble.rule.variable << '\n';

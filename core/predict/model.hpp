@@ -31,6 +31,12 @@ struct ScaledNet {
   /// pn1 - pn, pr1 - pr, dp1 - dp, T1 - T, Qs1 - Qs; docs/training.md
   /// "Stage 2's target"), so the prediction is input[k] + output k.
   bool residual_all = false;
+  /// With residual_input >= 0: output 0 is also over slope_gain x raw input
+  /// slope_input (-1: none). The single network with --residual kinematic
+  /// learns x1 - (x0 + dx h / window), the change over the kinematic
+  /// extrapolation (docs/training.md "Displacement target").
+  int slope_input = -1;
+  double slope_gain = 0.0;
 };
 
 /// Inputs and outputs of each stage, in this order (docs/method.md's table):

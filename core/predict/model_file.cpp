@@ -63,16 +63,17 @@ bool close(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::
 
 json scaled_to_json(const ScaledNet& s, const std::string& path) {
   try {
-    if (s.residual_all)  // written only when set: files of absolute-output networks stay as they were
-      return {{"net", nn::to_json(s.net)},
+    json j = {{"net", nn::to_json(s.net)},
               {"in", s.in.to_json()},
               {"out", s.out.to_json()},
-              {"residual_input", s.residual_input},
-              {"residual_all", true}};
-    return {{"net", nn::to_json(s.net)},
-            {"in", s.in.to_json()},
-            {"out", s.out.to_json()},
-            {"residual_input", s.residual_input}};
+              {"residual_input", s.residual_input}};
+    // written only when set: files of networks without them stay as they were
+    if (s.residual_all) j["residual_all"] = true;
+    if (s.slope_input >= 0) {
+      j["residual_slope_input"] = s.slope_input;
+      j["residual_slope_gain"] = s.slope_gain;
+    }
+    return j;
   } catch (const std::exception& e) {
     throw ModelFileError(path, e.what());
   }
@@ -189,6 +190,19 @@ ScaledNet scaled_from_json(const json& j, const std::string& path, StageShape sh
       throw ModelFileError(path + ".residual_all", "more outputs than inputs");
     s.residual_all = it->get<bool>();
   }
+  if (const auto it = j.find("residual_slope_input"); it != j.end()) {
+    if (!it->is_number_integer() || it->get<long long>() < 0 || it->get<long long>() >= shape.inputs)
+      throw ModelFileError(path + ".residual_slope_input",
+                           "expected an input index below " + std::to_string(shape.inputs));
+    if (s.residual_input < 0)
+      throw ModelFileError(path + ".residual_slope_input", "needs a residual_input (the displacement x0)");
+    const auto g = j.find("residual_slope_gain");
+    if (g == j.end() || !g->is_number() || !std::isfinite(g->get<double>()))
+      throw ModelFileError(path + ".residual_slope_gain",
+                           "expected a finite number with residual_slope_input");
+    s.slope_input = static_cast<int>(it->get<long long>());
+    s.slope_gain = g->get<double>();
+  }
   for (Eigen::Index c = 0; c < s.out.columns(); ++c) {
     if (s.out.fixed(c)) {
       throw ModelFileError(pout + ".columns[" + std::to_string(c) + "].fixed", "an output cannot be fixed");
@@ -220,6 +234,10 @@ Cascade cascade_from_json(const json& j, const std::string& path, double horizon
     throw ModelFileError(path + ".stage1.residual_all", "only stage 2 learns the changes over its inputs");
   if (c.stage3.residual_all)
     throw ModelFileError(path + ".stage3.residual_all", "only stage 2 learns the changes over its inputs");
+  for (const auto& [s, n] : {std::pair{&c.stage1, "stage1"}, {&c.stage2, "stage2"}, {&c.stage3, "stage3"}})
+    if (s->slope_input >= 0)
+      throw ModelFileError(path + "." + n + ".residual_slope_input",
+                           "only the single network learns over the kinematic extrapolation");
   return c;
 }
 

@@ -8,6 +8,7 @@ Eigen::VectorXd predict_scaled(const ScaledNet& s, const Eigen::Ref<const Eigen:
   Eigen::MatrixXd y = s.net.forward_one(x.col(0));
   Eigen::VectorXd out = s.out.inverse_transform(y).col(0);
   if (s.residual_input >= 0) out(0) += raw_inputs(s.residual_input);
+  if (s.slope_input >= 0) out(0) += s.slope_gain * raw_inputs(s.slope_input);
   if (s.residual_all)
     for (Eigen::Index k = 0; k < out.size(); ++k) out(k) += raw_inputs(k);
   return out;

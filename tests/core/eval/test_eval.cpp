@@ -776,7 +776,8 @@ TEST(Evaluate, RefusesAModelWhoseChoicesItCannotReproduce) {
     return std::string("(accepted)");
   };
   EXPECT_NE(refused("stage2_flow", "oracle").find("stage2_flow = oracle"), std::string::npos);
-  EXPECT_NE(refused("residual", "kinematic").find("'residual'"), std::string::npos);
+  EXPECT_NE(refused("stage3_history", 20).find("'stage3_history'"), std::string::npos);
+  EXPECT_NE(refused("residual", "quadratic").find("residual = quadratic"), std::string::npos);
   EXPECT_NE(refused("slope_span", -1).find("slope_span"), std::string::npos);
 }
 
@@ -986,4 +987,42 @@ TEST(Model, SingleNetworkOnTheCascadesRawInputs) {
   }
   t.single_inputs = "everything";
   EXPECT_THROW(train_model(d, t), EvalError);
+}
+
+TEST(Model, SingleNetworkOverTheKinematicExtrapolation) {
+  // --residual kinematic: the single network learns x1 - (x0 + dx h / window).
+  // On strokes at constant speed the kinematic extrapolation is nearly the
+  // target, so the output scaler spans far less than x1 - x0 does; an output
+  // of zero change gives exactly x0 + dx h / window (checked by setting the
+  // last layer to the scaler's zero), and the file keeps the choice.
+  const CampaignData d = make_campaign(synthetic_strokes(12, 14), rig::default_rig());
+  TrainOptions t = tiny_options();
+  const auto plain = train_model(d, t);
+  t.residual = "kinematic";
+  const auto out = train_model(d, t);
+  const predict::ScaledNet& s = out.model.single_bp;
+  ASSERT_EQ(s.slope_input, 5);
+  const RowSettings rs = row_settings_of(out.model);
+  EXPECT_DOUBLE_EQ(s.slope_gain, rs.horizon / rs.window);
+  const auto& p = plain.model.single_bp;
+  EXPECT_LT(s.out.max(0) - s.out.min(0), 0.5 * (p.out.max(0) - p.out.min(0)));
+  const auto rows = build_rows(d, {0, 1}, rs);
+  const auto batch = single_batch(s, rows, rs);
+  predict::ScaledNet zero = s;
+  const int last = zero.net.layer_count() - 1;
+  zero.net.weights(last).setZero();
+  zero.net.bias(last).setConstant(zero.out.transform_value(0, 0.0));
+  const auto path = std::filesystem::temp_directory_path() / "hc-single-kinematic.json";
+  predict::save_model(out.model, path.string());
+  const predict::Model back = predict::load_model(path.string());
+  std::filesystem::remove(path);
+  EXPECT_EQ(back.single_bp.slope_input, s.slope_input);
+  for (std::size_t k = 0; k < rows.size(); k += 5) {
+    const double one = predict::predict_single(s, rows[k].f, rs.horizon);
+    EXPECT_NEAR(one, batch[k], 1e-12);
+    EXPECT_EQ(predict::predict_single(back.single_bp, rows[k].f, rs.horizon), one);
+    EXPECT_NEAR(predict::predict_single(zero, rows[k].f, rs.horizon),
+                rows[k].f.x + rows[k].f.dx * rs.horizon / rs.window, 1e-12);
+  }
+  EXPECT_EQ(out.summary.choices->residual, "kinematic");
 }
