@@ -121,13 +121,16 @@ int cmd_acquire(const std::vector<std::string>& args) {
   if (flow > 0) {
     // once streaming: set the flow, and extend cylinder 12 half a second later
     // (the stroke detector wants to see the piston at rest first)
-    QObject::connect(&link, &io::Source::stateChanged, [&link, flow](io::LinkState s, const QString&) {
-      if (s != io::LinkState::streaming) return;
-      link.send(daq::SetValve8{0, static_cast<int32_t>(std::lround(flow * 1000))});
-      QTimer::singleShot(500, &link, [&link] {
-        link.send(daq::SetDirectionalValve{0, 7, daq::ValvePosition::extend});
-      });
-    });
+    QObject::connect(&link, &io::Source::stateChanged,
+                     [&link, &session, flow](io::LinkState s, const QString&) {
+                       if (s != io::LinkState::streaming) return;
+                       link.send(daq::SetValve8{0, static_cast<int32_t>(std::lround(flow * 1000))});
+                       QTimer::singleShot(500, &link, [&link, &session] {
+                         const daq::Frame extend = daq::SetDirectionalValve{0, 7, daq::ValvePosition::extend};
+                         link.send(extend);
+                         session.note_command(extend);  // the stroke's phases start at the command
+                       });
+                     });
   }
   const double seconds = o.num("seconds");
   if (seconds > 0) QTimer::singleShot(static_cast<int>(seconds * 1000), &app, [&] { app.exit(0); });

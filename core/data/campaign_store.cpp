@@ -657,6 +657,30 @@ void CampaignStore::append_samples(std::optional<int64_t> stroke_id, std::span<c
   tx.commit();
 }
 
+void CampaignStore::set_phases(int64_t stroke_id, std::span<const Sample> samples) {
+  if (samples.empty()) return;
+  Transaction tx(*this);
+  {
+    Use s(impl_->stmt("UPDATE samples SET phase = ?1 WHERE stroke_id = ?2 AND t = ?3 AND seq = ?4"));
+    for (const Sample& x : samples) {
+      if (x.phase == Phase::unknown) {
+        sqlite3_bind_null(*s, 1);
+      } else {
+        sqlite3_bind_int(*s, 1, static_cast<int>(x.phase));
+      }
+      sqlite3_bind_int64(*s, 2, stroke_id);
+      sqlite3_bind_double(*s, 3, x.t);
+      sqlite3_bind_int64(*s, 4, static_cast<sqlite3_int64>(x.seq));
+      if (sqlite3_step(*s) != SQLITE_DONE) impl_->fail("cannot set phases");
+      sqlite3_reset(*s);
+      if (sqlite3_changes(impl_->db.get()) != 1)
+        throw StoreError(impl_->where() + ": stroke " + std::to_string(stroke_id) +
+                         " has no sample at t = " + std::to_string(x.t) + " s, seq " + std::to_string(x.seq));
+    }
+  }
+  tx.commit();
+}
+
 std::vector<Sample> CampaignStore::unassigned_samples() const {
   std::vector<Sample> out;
   Use s(impl_->stmt("SELECT " HC_SAMPLE_COLUMNS

@@ -85,6 +85,11 @@ class CampaignStore {
   /// acquisition (samples of no stroke). NaN channels are stored as NULL.
   /// Samples are returned in the order they were appended.
   void append_samples(std::optional<int64_t> stroke_id, std::span<const Sample> samples);
+  /// Sets the phase of a stroke's stored samples to those of `samples`, each
+  /// found by its device time and sequence number (the acquisition labels a
+  /// stroke once it is complete, after its samples were written). Throws
+  /// StoreError for a sample that is not in the stroke.
+  void set_phases(int64_t stroke_id, std::span<const Sample> samples);
   /// Samples that belong to no stroke, in the order appended.
   std::vector<Sample> unassigned_samples() const;
   /// Number of samples: of one stroke, or of the whole file with std::nullopt.

@@ -29,6 +29,29 @@ std::vector<double> measured_speed(const std::vector<Sample>& s, double window) 
   return v;
 }
 
+PhaseMarks marks_from_motion(const std::vector<Sample>& s, const PhaseRule& rule) {
+  PhaseMarks m;
+  if (s.size() < 3) return m;
+  m.t_command = s.front().t;
+  const std::vector<double> v = measured_speed(s, rule.speed_window);
+  std::vector<double> ref;
+  for (size_t i = 0; i < s.size(); ++i)
+    if (s[i].t >= m.t_command + rule.speed_window && std::isfinite(v[i])) ref.push_back(v[i]);
+  if (ref.empty()) return m;
+  std::nth_element(ref.begin(), ref.begin() + static_cast<long>(ref.size() / 2), ref.end());
+  const double steady = ref[ref.size() / 2];
+  if (!(std::abs(steady) > 0.0)) return m;
+  const double tol = rule.speed_tolerance * std::abs(steady);
+  if (!std::isfinite(v.back()) || std::abs(v.back()) > tol) return m;  // not at rest at the end
+  for (size_t i = s.size(); i-- > 0;) {
+    if (std::isfinite(v[i]) && std::abs(v[i] - steady) <= tol) {
+      if (i + 1 < s.size()) m.t_close = s[i + 1].t;
+      break;
+    }
+  }
+  return m;
+}
+
 double label_phases(std::vector<Sample>& s, const PhaseMarks& m, const PhaseRule& rule) {
   for (auto& x : s)
     x.phase = std::isfinite(m.t_command) && x.t < m.t_command ? Phase::unknown : Phase::steady;

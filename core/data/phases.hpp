@@ -36,6 +36,15 @@ struct PhaseRule {
 /// (NaN where fewer than three finite samples).
 std::vector<double> measured_speed(const std::vector<Sample>& samples, double window);
 
+/// Marks of a stroke recorded without its commands (acquired by a DAQ that
+/// does not report the valve): the command at the first sample (the stroke
+/// detector starts a stroke when the piston leaves rest), and, when the
+/// stroke ends at rest, the close at the first sample after the last one
+/// whose measured speed is within the tolerance of the steady speed (so
+/// `stopping` runs from where the piston begins to decelerate); no
+/// disturbances (they are not known without the runner's schedule).
+PhaseMarks marks_from_motion(const std::vector<Sample>& samples, const PhaseRule& rule = {});
+
 /// Sets every sample's phase. Returns the steady speed the startup was judged
 /// against [m/s]: the median measured speed from the command to the first
 /// disturbance or the close command (NaN when there is no motion to judge).

@@ -1,6 +1,10 @@
 #include "io/acquisition_session.hpp"
 
 #include <QDateTime>
+#include <cmath>
+#include <variant>
+
+#include "data/phases.hpp"
 
 namespace hydrocast::io {
 
@@ -24,8 +28,11 @@ void AcquisitionSession::on_samples(const SampleBatch& b) {
   if (finished_) return;
   counts_.received += b.samples.size();
   for (const Sample& s : b.samples) {
+    last_t_ = s.t;
     const StrokeDetector::Step step = detector_.feed(s);
     if (step == StrokeDetector::Step::started) {
+      open_ = Open{{s}, command_t_ <= s.t ? command_t_ : kNaN, kNaN};
+      command_t_ = kNaN;
       // the stroke's id is known once begin_stroke ran: it is created at commit
       Run r;
       r.stroke = -static_cast<int64_t>(runs_.size()) - 1;  // placeholder, replaced in commit()
@@ -36,7 +43,14 @@ void AcquisitionSession::on_samples(const SampleBatch& b) {
     }
     if (runs_.empty() || runs_.back().stroke != open_stroke_) runs_.push_back(Run{open_stroke_, {}});
     runs_.back().samples.push_back(s);
+    if (open_stroke_) open_.samples.push_back(s);
     if (step == StrokeDetector::Step::finished && open_stroke_) {
+      PhaseMarks m = marks_from_motion(open_.samples);
+      if (std::isfinite(open_.t_command)) m.t_command = open_.t_command;
+      if (std::isfinite(open_.t_close)) m.t_close = open_.t_close;
+      label_phases(open_.samples, m);
+      labelled_.push_back({*open_stroke_, std::move(open_.samples)});
+      open_ = {};
       finishes_.push_back({*open_stroke_, StrokeStatus::complete, {}});
       open_stroke_.reset();
     }
@@ -49,14 +63,25 @@ void AcquisitionSession::on_state(LinkState s, const QString& detail) {
   if (open_stroke_) {
     finishes_.push_back({*open_stroke_, StrokeStatus::aborted, "link lost: " + detail.toStdString()});
     open_stroke_.reset();
+    open_ = {};
   }
   commit();
 }
 
 void AcquisitionSession::on_event(const Event& e) { events_.push_back(e); }
 
+void AcquisitionSession::note_command(const daq::Frame& command) {
+  const auto* v = std::get_if<daq::SetDirectionalValve>(&command);
+  if (!v || v->valve != 7) return;
+  if (v->position == daq::ValvePosition::centre) {
+    if (open_stroke_) open_.t_close = last_t_;
+  } else {
+    command_t_ = last_t_;
+  }
+}
+
 void AcquisitionSession::commit() {
-  if (runs_.empty() && events_.empty() && finishes_.empty()) return;
+  if (runs_.empty() && events_.empty() && finishes_.empty() && labelled_.empty()) return;
   CampaignStore::Transaction tx(store_);
   // placeholders (negative) -> real stroke ids
   std::vector<std::pair<int64_t, int64_t>> ids;
@@ -77,6 +102,7 @@ void AcquisitionSession::commit() {
     if (r.stroke) r.stroke = real(*r.stroke);
     store_.append_samples(r.stroke, r.samples);
   }
+  for (const Labelled& l : labelled_) store_.set_phases(real(l.id), l.samples);
   for (Finish& f : finishes_) {
     f.id = real(f.id);
     store_.finish_stroke(f.id, f.status, f.reason);
@@ -94,6 +120,7 @@ void AcquisitionSession::commit() {
   runs_.clear();
   if (open_stroke_) runs_.push_back(Run{open_stroke_, {}});
   finishes_.clear();
+  labelled_.clear();
   events_.clear();
 }
 
@@ -103,6 +130,7 @@ void AcquisitionSession::finish(const std::string& reason) {
   if (open_stroke_) {
     finishes_.push_back({*open_stroke_, StrokeStatus::aborted, reason});
     open_stroke_.reset();
+    open_ = {};
   }
   commit();
   finished_ = true;

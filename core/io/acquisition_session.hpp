@@ -2,7 +2,9 @@
 // measured displacement, and writes samples, strokes and events to the
 // campaign store in batches (one transaction every `commit_ms`, WAL mode),
 // keeping each sample's epoch and sequence number. A stroke cut by a lost
-// link, or still open when the session ends, is marked aborted.
+// link, or still open when the session ends, is marked aborted. A complete
+// stroke's samples get their phases (data/phases.hpp) from the commands the
+// session was told of (note_command) and the measured displacement.
 #pragma once
 
 #include <QObject>
@@ -10,6 +12,7 @@
 #include <optional>
 #include <vector>
 
+#include "daq/frame.hpp"
 #include "data/campaign_store.hpp"
 #include "io/source.hpp"
 #include "io/stroke_detector.hpp"
@@ -34,6 +37,11 @@ class AcquisitionSession : public QObject {
   const SessionCounts& counts() const { return counts_; }
   /// Writes what is pending now (also done by the timer).
   void commit();
+  /// A command sent to the rig, at the device time of the last sample
+  /// received: valve 7 extend or retract marks the next stroke's command,
+  /// valve 7 centre the open stroke's close. A stroke without a noted command
+  /// gets its marks from its motion alone (marks_from_motion).
+  void note_command(const daq::Frame& command);
 
  private:
   void on_samples(const SampleBatch& b);
@@ -56,6 +64,17 @@ class AcquisitionSession : public QObject {
     std::string reason;
   };
   std::vector<Finish> finishes_;
+  double last_t_ = kNaN;     // device time of the last sample
+  double command_t_ = kNaN;  // last extend/retract command not yet taken by a stroke
+  struct Open {
+    std::vector<Sample> samples;  // the open stroke's samples, for its phases
+    double t_command = kNaN, t_close = kNaN;
+  } open_;
+  struct Labelled {
+    int64_t id;
+    std::vector<Sample> samples;
+  };
+  std::vector<Labelled> labelled_;  // complete strokes whose phases are written at the next commit
   SessionCounts counts_;
   bool finished_ = false;
 };

@@ -156,3 +156,55 @@ TEST(AcquisitionSession, StoresEverySampleAndMarksALinkLossAborted) {
   EXPECT_EQ(seqs.size(), 10000u);
   std::filesystem::remove(path);
 }
+
+TEST(AcquisitionSession, CompleteStrokesGetTheirPhasesFromCommandsOrMotion) {
+  int argc = 1;
+  char n[] = "t";
+  char* argv[] = {n, nullptr};
+  QCoreApplication app(argc, argv);
+  const std::string path = fresh("phases");
+  {
+    CampaignStore store = CampaignStore::create(path);
+    MockTransport mock;
+    AcquisitionSession session(store, mock, 100000);
+    mock.start();
+    // stroke 1 with its commands: extend at 0.9 s (before the motion at 1 s), centre at 2.9 s
+    auto a = stroke_profile(1, 0, 0.0);
+    mock.push({a.begin(), a.begin() + 901});
+    session.note_command(daq::SetDirectionalValve{0, 7, daq::ValvePosition::extend});
+    mock.push({a.begin() + 901, a.begin() + 2901});
+    session.note_command(daq::SetDirectionalValve{0, 17, daq::ValvePosition::centre});  // another valve
+    session.note_command(daq::SetDirectionalValve{0, 7, daq::ValvePosition::centre});
+    mock.push({a.begin() + 2901, a.end()});
+    // stroke 2 without any command: marks from the motion alone
+    mock.push(stroke_profile(1, 4000, 4.0));
+    session.finish();
+  }
+  CampaignStore store = CampaignStore::open(path);
+  const auto strokes = store.strokes(true);
+  ASSERT_EQ(strokes.size(), 2u);
+  auto phase_at = [](const Stroke& s, double t) {
+    for (const auto& x : s.samples)
+      if (x.t >= t - 1e-9) return x.phase;
+    return Phase::unknown;
+  };
+  for (int k = 0; k < 2; ++k) {
+    const Stroke& s = strokes[static_cast<std::size_t>(k)];
+    const double t0 = 4.0 * k;
+    ASSERT_EQ(s.status, StrokeStatus::complete);
+    EXPECT_EQ(s.samples.front().phase, Phase::startup) << k;  // the LS speed still sees the rest
+    EXPECT_EQ(phase_at(s, t0 + 2.0), Phase::steady) << k;
+    EXPECT_EQ(phase_at(s, t0 + 3.1), Phase::stopping) << k;
+  }
+  // with the close command noted, stopping starts at it; from the motion, where the speed drops
+  EXPECT_EQ(phase_at(strokes[0], 2.95), Phase::stopping);
+  EXPECT_EQ(phase_at(strokes[1], 6.95), Phase::steady);
+  // every stored sample of a complete stroke has a phase
+  for (const auto& st : strokes)
+    for (const auto& x : st.samples) EXPECT_NE(x.phase, Phase::unknown);
+  // a sample that is not in the stroke is an error, not a silent no-op
+  Sample stray = strokes[0].samples.front();
+  stray.seq = 999999;
+  EXPECT_THROW(store.set_phases(strokes[0].id, std::vector<Sample>{stray}), StoreError);
+  std::filesystem::remove(path);
+}
