@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "numeric/line_fit.hpp"
+
 namespace hydrocast {
 
 std::vector<double> measured_speed(const std::vector<Sample>& s, double window) {
@@ -10,21 +12,10 @@ std::vector<double> measured_speed(const std::vector<Sample>& s, double window) 
   size_t first = 0;
   for (size_t i = 0; i < s.size(); ++i) {
     while (first < i && s[first].t < s[i].t - window - 1e-9) ++first;
-    double st = 0, sx = 0, stt = 0, stx = 0;
-    int n = 0;
-    for (size_t j = first; j <= i; ++j) {
-      const double x = s[j].measured.x;
-      if (!std::isfinite(x)) continue;
-      const double t = s[j].t - s[i].t;
-      st += t;
-      sx += x;
-      stt += t * t;
-      stx += t * x;
-      ++n;
-    }
-    if (n < 3) continue;
-    const double den = n * stt - st * st;
-    if (den > 0.0) v[i] = (n * stx - st * sx) / den;
+    const numeric::LineFit f = numeric::fit_line(
+        i - first + 1, [&](size_t j) { return s[first + j].t - s[i].t; },
+        [&](size_t j) { return s[first + j].measured.x; });
+    if (f.n >= 3) v[i] = f.slope;
   }
   return v;
 }

@@ -1,7 +1,7 @@
 # core/eval: stage datasets, stroke splits, node search, baselines, metrics, training and evaluation.
 hc_core_library(hc_eval
   SOURCES dataset.cpp split.cpp metrics.cpp baselines.cpp search.cpp summary.cpp train.cpp pipeline.cpp
-  DEPS hc_predict hc_nn hc_data hc_rig hc_physics Threads::Threads)
+  DEPS hc_predict hc_nn hc_data hc_rig hc_physics hc_numeric Threads::Threads)
 target_sources(hc_eval PRIVATE positioning.cpp)
 # Distributed node search under MPI (OpenMPI from Debian), optional.
 if(HC_WITH_MPI)

@@ -3,6 +3,8 @@
 #include <Eigen/Dense>
 #include <cmath>
 
+#include "numeric/least_squares.hpp"
+#include "numeric/line_fit.hpp"
 #include "physics/flow_balance.hpp"
 #include "rig/rig_model.hpp"
 
@@ -10,16 +12,10 @@ namespace hydrocast::eval {
 
 double kinematic_predict(const StrokeSeries& s, int i, int n, double period, double horizon) {
   if (n < 2 || i - n + 1 < 0) throw EvalError("kinematic fit: not enough samples before t0");
-  const double km = 0.5 * (n - 1);
-  double sxy = 0, sxx = 0, mx = 0;
-  for (int k = 0; k < n; ++k) mx += s.x[static_cast<std::size_t>(i - n + 1 + k)];
-  mx /= n;
-  for (int k = 0; k < n; ++k) {
-    sxy += (k - km) * (s.x[static_cast<std::size_t>(i - n + 1 + k)] - mx);
-    sxx += (k - km) * (k - km);
-  }
-  const double v = sxy / sxx / period;
-  return s.x[static_cast<std::size_t>(i)] + v * horizon;
+  const std::size_t first = static_cast<std::size_t>(i - n + 1);
+  const numeric::LineFit f =
+      numeric::fit_line(std::span<const double>(s.x.data() + first, static_cast<std::size_t>(n)));
+  return s.x[static_cast<std::size_t>(i)] + f.slope / period * horizon;
 }
 
 int fit_kinematic_n(const CampaignData& d, const std::vector<Row>& rows, const std::vector<int>& candidates,
@@ -52,13 +48,7 @@ Eq17Fit fit_eq17(const CampaignData& d, const std::vector<Row>& rows, const RowS
     a(k, 1) = -h * r.f.pr;
     a(k, 2) = -(s0 * r.x1 + v0) * (r.pn1 - r.f.pn);
   }
-  Eigen::Vector3d scale;
-  for (int c = 0; c < 3; ++c) {
-    scale(c) = a.col(c).norm();
-    if (!(scale(c) > 0)) scale(c) = 1;
-    a.col(c) /= scale(c);
-  }
-  const Eigen::Vector3d th = a.colPivHouseholderQr().solve(y).cwiseQuotient(scale);
+  const Eigen::VectorXd th = numeric::least_squares(a, y).w;
   Eq17Fit f;
   if (std::isfinite(th(2)) && th(2) > 0 && std::isfinite(th(0)) && std::isfinite(th(1))) {
     f.k1 = th(0);
@@ -75,8 +65,8 @@ Eq17Fit fit_eq17(const CampaignData& d, const std::vector<Row>& rows, const RowS
   f.eb_identified = false;
   if (!(f.eb > 0) || !std::isfinite(f.eb))
     throw EvalError("eq. 17 fit: the rig file's bulk modulus is not positive");
-  const Eigen::VectorXd y2 = y - a.col(2) * (scale(2) / f.eb);
-  const Eigen::Vector2d th2 = a.leftCols(2).colPivHouseholderQr().solve(y2).cwiseQuotient(scale.head(2));
+  const Eigen::VectorXd y2 = y - a.col(2) / f.eb;
+  const Eigen::VectorXd th2 = numeric::least_squares(a.leftCols(2), y2).w;
   if (!std::isfinite(th2(0)) || !std::isfinite(th2(1)))
     throw EvalError("eq. 17 fit: K1 and K2 are not finite");
   f.k1 = th2(0);

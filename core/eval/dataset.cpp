@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "data/campaign_store.hpp"
+#include "numeric/line_fit.hpp"
 #include "physics/flow_balance.hpp"
 
 namespace hydrocast::eval {
@@ -186,17 +187,9 @@ std::vector<Row> build_rows(const CampaignData& data, const std::vector<int>& st
 namespace {
 // Removes the least-squares line over the index from v.
 void detrend(std::vector<double>& v) {
-  const double n = static_cast<double>(v.size());
-  double mt = (n - 1) / 2, mv = 0, stv = 0, stt = 0;
-  for (double a : v) mv += a;
-  mv /= n;
-  for (std::size_t k = 0; k < v.size(); ++k) {
-    const double dt = static_cast<double>(k) - mt;
-    stv += dt * (v[k] - mv);
-    stt += dt * dt;
-  }
-  const double b = stt > 0 ? stv / stt : 0.0;
-  for (std::size_t k = 0; k < v.size(); ++k) v[k] -= mv + b * (static_cast<double>(k) - mt);
+  const numeric::LineFit f = numeric::fit_line(v);
+  if (!f.ok()) return;
+  for (std::size_t k = 0; k < v.size(); ++k) v[k] -= f.at(static_cast<double>(k));
 }
 }  // namespace
 

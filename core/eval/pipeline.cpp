@@ -10,6 +10,7 @@
 #include "eval/metrics.hpp"
 #include "eval/split.hpp"
 #include "nn/random.hpp"
+#include "numeric/line_fit.hpp"
 #include "predict/latency.hpp"
 #include "predict/runtime_table.hpp"
 
@@ -108,17 +109,10 @@ std::vector<Row> cap_rows(const std::vector<Row>& rows, std::size_t max) {
 }
 
 double loglog_slope(const std::vector<double>& levels, const std::vector<double>& errors) {
-  const std::size_t n = levels.size();
-  double mx = 0, my = 0;
-  for (std::size_t i = 0; i < n; ++i) mx += std::log(levels[i]), my += std::log(errors[i]);
-  mx /= static_cast<double>(n);
-  my /= static_cast<double>(n);
-  double sxy = 0, sxx = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    sxy += (std::log(levels[i]) - mx) * (std::log(errors[i]) - my);
-    sxx += (std::log(levels[i]) - mx) * (std::log(levels[i]) - mx);
-  }
-  return sxy / sxx;
+  return numeric::fit_line(
+             std::min(levels.size(), errors.size()), [&](std::size_t i) { return std::log(levels[i]); },
+             [&](std::size_t i) { return std::log(errors[i]); })
+      .slope;
 }
 
 RowSettings row_settings_of(const predict::Model& m) {

@@ -16,6 +16,8 @@
 
 #include "eval/dataset.hpp"
 #include "eval/summary.hpp"
+#include "numeric/least_squares.hpp"
+#include "numeric/line_fit.hpp"
 #include "predict/reference.hpp"
 #include "rig/campaign_runner.hpp"
 #include "rig/random.hpp"
@@ -186,23 +188,11 @@ std::pair<double, double> fit_last(const History& h, int n) {
   if (m < 2) return {0.0, h.x.empty() ? 0.0 : h.x.back()};
   const std::size_t first = h.size() - static_cast<std::size_t>(m);
   // abscissa in samples relative to the last sample: -(m-1) .. 0
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  int cnt = 0;
-  for (int i = 0; i < m; ++i) {
-    const double y = h.x[first + static_cast<std::size_t>(i)];
-    if (!std::isfinite(y)) continue;
-    const double a = static_cast<double>(i - (m - 1));
-    sx += a;
-    sy += y;
-    sxx += a * a;
-    sxy += a * y;
-    ++cnt;
-  }
-  if (cnt < 2) return {0.0, h.x.back()};
-  const double den = cnt * sxx - sx * sx;
-  const double slope = (cnt * sxy - sx * sy) / den;  // per sample
-  const double icpt = (sy - slope * sx) / cnt;       // value at a = 0 (the last sample)
-  return {slope / h.period, icpt};
+  const numeric::LineFit f = numeric::fit_line(
+      static_cast<std::size_t>(m), [&](std::size_t i) { return static_cast<double>(i) - (m - 1); },
+      [&](std::size_t i) { return h.x[first + i]; });
+  if (!f.ok()) return {0.0, h.x.back()};
+  return {f.slope / h.period, f.intercept};  // per second; the value at the last sample
 }
 
 }  // namespace
@@ -329,10 +319,9 @@ DelayMap fit_delay_map(const std::vector<CalibrationPoint>& points) {
     dmin = std::min(dmin, points[i].delay());
     dmax = std::max(dmax, points[i].delay());
   }
-  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
-  if (qr.rank() < DelayMap::kFeatures) return m;
-  const Eigen::VectorXd w = qr.solve(b);
-  if (!w.allFinite()) return m;
+  const numeric::LinearFit fit = numeric::least_squares(a, b);
+  if (fit.rank < DelayMap::kFeatures || !fit.ok()) return m;
+  const Eigen::VectorXd& w = fit.w;
   m.w.assign(w.data(), w.data() + w.size());
   // no extrapolation beyond the delays seen, widened by a quarter of their range
   const double pad = 0.25 * (dmax - dmin);

@@ -14,6 +14,7 @@
 
 #include "nn/min_max_scaler.hpp"
 #include "nn/mlp.hpp"
+#include "numeric/line_fit.hpp"
 
 namespace hydrocast::predict {
 
@@ -76,17 +77,10 @@ template <class XAt>
 double dx_feature_of(const XAt& x_at, std::size_t i, double period, double window, double slope_span) {
   const std::size_t back = dx_samples_back(period, window, slope_span);
   if (!(slope_span > 0.0)) return x_at(i) - x_at(i - back);
-  const std::size_t n = back + 1;
-  const double kc = 0.5 * static_cast<double>(back);
-  double mean = 0.0, sxy = 0.0, sxx = 0.0;
-  for (std::size_t k = 0; k < n; ++k) mean += x_at(i - back + k);
-  mean /= static_cast<double>(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const double d = static_cast<double>(k) - kc;
-    sxy += d * (x_at(i - back + k) - mean);
-    sxx += d * d;
-  }
-  return sxy / sxx * (window / period);  // m per sample, times the window's samples
+  const numeric::LineFit f = numeric::fit_line(
+      back + 1, [](std::size_t k) { return static_cast<double>(k); },
+      [&](std::size_t k) { return x_at(i - back + k); });
+  return f.slope * (window / period);  // m per sample, times the window's samples
 }
 
 /// Gating of the ensemble: regime = 0 (low) if value < thresholds[0],

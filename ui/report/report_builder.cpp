@@ -14,6 +14,7 @@
 #include "eval/dataset.hpp"
 #include "eval/pipeline.hpp"
 #include "eval/summary.hpp"
+#include "numeric/line_fit.hpp"
 #include "predict/model_file.hpp"
 #include "report/report.hpp"
 
@@ -654,13 +655,10 @@ Section scatter_section(const eval::CampaignData& data, const predict::Model& m,
 
 /// Least-squares slope of y over x (0 for fewer than two points).
 double ls_slope(const std::vector<double>& x, const std::vector<double>& y, std::size_t a, std::size_t b) {
-  const double n = static_cast<double>(b - a);
-  if (n < 2) return 0.0;
-  double mx = 0, my = 0;
-  for (std::size_t i = a; i < b; ++i) mx += x[i] / n, my += y[i] / n;
-  double sxy = 0, sxx = 0;
-  for (std::size_t i = a; i < b; ++i) sxy += (x[i] - mx) * (y[i] - my), sxx += (x[i] - mx) * (x[i] - mx);
-  return sxx > 0 ? sxy / sxx : 0.0;
+  if (b <= a) return 0.0;
+  const numeric::LineFit f = numeric::fit_line(std::span<const double>(x.data() + a, b - a),
+                                               std::span<const double>(y.data() + a, b - a));
+  return f.ok() ? f.slope : 0.0;
 }
 
 double median_of(std::vector<double> v) {
