@@ -3,47 +3,33 @@
 #include <iterator>
 #include <stdexcept>
 
+#include "common/enum_names.hpp"
+
 namespace hydrocast {
 
-std::string_view to_string(StrokeStatus s) {
-  switch (s) {
-    case StrokeStatus::recording:
-      return "recording";
-    case StrokeStatus::complete:
-      return "complete";
-    case StrokeStatus::aborted:
-      return "aborted";
-    case StrokeStatus::rejected:
-      return "rejected";
-  }
-  return "recording";
-}
-
-StrokeStatus stroke_status_from_string(std::string_view s) {
-  if (s == "recording") return StrokeStatus::recording;
-  if (s == "complete") return StrokeStatus::complete;
-  if (s == "aborted") return StrokeStatus::aborted;
-  if (s == "rejected") return StrokeStatus::rejected;
-  throw std::invalid_argument("unknown stroke status '" + std::string(s) + "'");
-}
-
 namespace {
-constexpr std::string_view kPhaseNames[kPhaseCount] = {"unknown", "startup", "steady", "disturbed",
-                                                       "stopping"};
+constexpr EnumNames<StrokeStatus, 4> kStrokeStatusNames{{{{StrokeStatus::recording, "recording"},
+                                                          {StrokeStatus::complete, "complete"},
+                                                          {StrokeStatus::aborted, "aborted"},
+                                                          {StrokeStatus::rejected, "rejected"}}}};
+constexpr EnumNames<Phase, kPhaseCount> kPhaseNames{{{{Phase::unknown, "unknown"},
+                                                      {Phase::startup, "startup"},
+                                                      {Phase::steady, "steady"},
+                                                      {Phase::disturbed, "disturbed"},
+                                                      {Phase::stopping, "stopping"}}}};
 }  // namespace
 
-std::string_view to_string(Phase p) {
-  const auto i = static_cast<size_t>(p);
-  return i < std::size(kPhaseNames) ? kPhaseNames[i] : kPhaseNames[0];
+std::string_view to_string(StrokeStatus s) { return kStrokeStatusNames.name(s); }
+
+StrokeStatus stroke_status_from_string(std::string_view s) {
+  return kStrokeStatusNames.parse<std::invalid_argument>(s, "stroke status");
 }
+
+std::string_view to_string(Phase p) { return kPhaseNames.name(p); }
 
 Phase phase_from_string(std::string_view s) {
   if (s.empty()) return Phase::unknown;
-  for (size_t i = 0; i < std::size(kPhaseNames); ++i) {
-    if (kPhaseNames[i] == s) return static_cast<Phase>(i);
-  }
-  throw std::invalid_argument("unknown phase '" + std::string(s) +
-                              "' (startup, steady, disturbed, stopping or unknown)");
+  return kPhaseNames.parse<std::invalid_argument>(s, "phase");
 }
 
 }  // namespace hydrocast

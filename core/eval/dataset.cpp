@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "common/enum_names.hpp"
 #include "data/campaign_store.hpp"
 #include "numeric/line_fit.hpp"
 #include "physics/flow_balance.hpp"
@@ -85,24 +86,17 @@ CampaignData make_campaign(const std::vector<Stroke>& strokes, const rig::RigCon
   return d;
 }
 
+namespace {
+constexpr EnumNames<FlowTarget, 3> kFlowTargetNames{{{{FlowTarget::LagShifted, "lag"},
+                                                      {FlowTarget::Measured, "measured"},
+                                                      {FlowTarget::Theoretical, "theoretical"}}}};
+}  // namespace
+
 FlowTarget flow_target_from_string(const std::string& s) {
-  if (s == "lag") return FlowTarget::LagShifted;
-  if (s == "measured") return FlowTarget::Measured;
-  if (s == "theoretical") return FlowTarget::Theoretical;
-  throw EvalError("unknown flow target '" + s + "' (lag, measured, theoretical)");
+  return kFlowTargetNames.parse<EvalError>(s, "flow target");
 }
 
-const char* to_string(FlowTarget t) {
-  switch (t) {
-    case FlowTarget::LagShifted:
-      return "lag";
-    case FlowTarget::Measured:
-      return "measured";
-    case FlowTarget::Theoretical:
-      return "theoretical";
-  }
-  return "?";
-}
+const char* to_string(FlowTarget t) { return kFlowTargetNames.name(t).data(); }
 
 int samples_of(double seconds, double period, const char* what) {
   const double n = seconds / period;

@@ -14,6 +14,7 @@
 #include <thread>
 #include <tuple>
 
+#include "common/enum_names.hpp"
 #include "eval/dataset.hpp"
 #include "eval/summary.hpp"
 #include "numeric/least_squares.hpp"
@@ -332,17 +333,12 @@ DelayMap fit_delay_map(const std::vector<CalibrationPoint>& points) {
 
 // --- strategies -------------------------------------------------------------
 
-const char* to_string(Strategy s) {
-  switch (s) {
-    case Strategy::naive:
-      return "naive";
-    case Strategy::kinematic:
-      return "kinematic";
-    case Strategy::model:
-      return "model";
-  }
-  return "?";
-}
+namespace {
+constexpr EnumNames<Strategy, 3> kStrategyNames{
+    {{{Strategy::naive, "naive"}, {Strategy::kinematic, "kinematic"}, {Strategy::model, "model"}}}};
+}  // namespace
+
+const char* to_string(Strategy s) { return kStrategyNames.name(s).data(); }
 
 StrategySpec naive_strategy() {
   StrategySpec s;

@@ -2,6 +2,8 @@
 
 #include <QDateTime>
 
+#include "common/enum_names.hpp"
+
 namespace hydrocast::io {
 namespace {
 const int kRegistered = [] {
@@ -13,23 +15,16 @@ const int kRegistered = [] {
 }();
 }  // namespace
 
-const char* to_string(LinkState s) {
-  switch (s) {
-    case LinkState::closed:
-      return "closed";
-    case LinkState::connecting:
-      return "connecting";
-    case LinkState::identifying:
-      return "identifying";
-    case LinkState::streaming:
-      return "streaming";
-    case LinkState::lost:
-      return "lost";
-    case LinkState::failed:
-      return "failed";
-  }
-  return "?";
-}
+namespace {
+constexpr EnumNames<LinkState, 6> kLinkStateNames{{{{LinkState::closed, "closed"},
+                                                    {LinkState::connecting, "connecting"},
+                                                    {LinkState::identifying, "identifying"},
+                                                    {LinkState::streaming, "streaming"},
+                                                    {LinkState::lost, "lost"},
+                                                    {LinkState::failed, "failed"}}}};
+}  // namespace
+
+const char* to_string(LinkState s) { return kLinkStateNames.name(s).data(); }
 
 void SourceWorker::set_state(LinkState s, const QString& detail) {
   if (s == state_) return;

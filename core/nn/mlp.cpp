@@ -3,31 +3,22 @@
 #include <cmath>
 #include <string>
 
+#include "common/enum_names.hpp"
 #include "nn/errors.hpp"
 
 namespace hydrocast::nn {
 
-std::string_view to_string(OutputActivation a) {
-  switch (a) {
-    case OutputActivation::Linear:
-      return "linear";
-    case OutputActivation::Sigmoid:
-      return "sigmoid";
-  }
-  return "?";
-}
+namespace {
+constexpr EnumNames<OutputActivation, 2> kOutputActivationNames{
+    {{{OutputActivation::Linear, "linear"}, {OutputActivation::Sigmoid, "sigmoid"}}}};
+constexpr EnumNames<InitScheme, 3> kInitSchemeNames{{{{InitScheme::Uniform01, "uniform01"},
+                                                      {InitScheme::Xavier, "xavier"},
+                                                      {InitScheme::NguyenWidrow, "nguyen_widrow"}}}};
+}  // namespace
 
-std::string_view to_string(InitScheme s) {
-  switch (s) {
-    case InitScheme::Uniform01:
-      return "uniform01";
-    case InitScheme::Xavier:
-      return "xavier";
-    case InitScheme::NguyenWidrow:
-      return "nguyen_widrow";
-  }
-  return "?";
-}
+std::string_view to_string(OutputActivation a) { return kOutputActivationNames.name(a); }
+
+std::string_view to_string(InitScheme s) { return kInitSchemeNames.name(s); }
 
 Mlp::Mlp(int inputs, std::vector<int> hidden, int outputs, OutputActivation output)
     : inputs_(inputs), outputs_(outputs), hidden_(std::move(hidden)), output_(output) {

@@ -1,25 +1,19 @@
 #include "nn/training.hpp"
 
+#include "common/enum_names.hpp"
+
 namespace hydrocast::nn {
 
-std::string_view to_string(StopReason r) {
-  switch (r) {
-    case StopReason::Goal:
-      return "goal";
-    case StopReason::MaxIterations:
-      return "max_iterations";
-    case StopReason::ValidationStop:
-      return "validation_stop";
-    case StopReason::MinGradient:
-      return "min_gradient";
-    case StopReason::MuMax:
-      return "mu_max";
-    case StopReason::NonFinite:
-      return "non_finite";
-    case StopReason::Cancelled:
-      return "cancelled";
-  }
-  return "?";
-}
+namespace {
+constexpr EnumNames<StopReason, 7> kStopReasonNames{{{{StopReason::Goal, "goal"},
+                                                      {StopReason::MaxIterations, "max_iterations"},
+                                                      {StopReason::ValidationStop, "validation_stop"},
+                                                      {StopReason::MinGradient, "min_gradient"},
+                                                      {StopReason::MuMax, "mu_max"},
+                                                      {StopReason::NonFinite, "non_finite"},
+                                                      {StopReason::Cancelled, "cancelled"}}}};
+}  // namespace
+
+std::string_view to_string(StopReason r) { return kStopReasonNames.name(r); }
 
 }  // namespace hydrocast::nn

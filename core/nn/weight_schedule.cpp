@@ -3,21 +3,18 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/enum_names.hpp"
+
 namespace hydrocast::nn {
 
-std::string_view to_string(WeightSchedule s) {
-  switch (s) {
-    case WeightSchedule::Constant:
-      return "constant";
-    case WeightSchedule::Linear:
-      return "linear";
-    case WeightSchedule::Sigmoid:
-      return "sigmoid";
-    case WeightSchedule::Exponential:
-      return "exponential";
-  }
-  return "?";
-}
+namespace {
+constexpr EnumNames<WeightSchedule, 4> kWeightScheduleNames{{{{WeightSchedule::Constant, "constant"},
+                                                              {WeightSchedule::Linear, "linear"},
+                                                              {WeightSchedule::Sigmoid, "sigmoid"},
+                                                              {WeightSchedule::Exponential, "exponential"}}}};
+}  // namespace
+
+std::string_view to_string(WeightSchedule s) { return kWeightScheduleNames.name(s); }
 
 double omega_sigmoid(double t, double t_max, double w_max, double w_min) {
   return w_min + (w_max - w_min) / (1.0 + std::exp(10.0 * t / t_max - 5.0));

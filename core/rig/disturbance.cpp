@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "common/enum_names.hpp"
 #include "rig/random.hpp"
 
 namespace hydrocast::rig {
@@ -17,8 +18,14 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kRandomComponents = 32;
 constexpr double kFadeIn = 0.05;  // s, raised-cosine fade-in of the oscillating loads
 
-constexpr std::string_view kScenarioNames[kScenarioCount] = {
-    "steady", "load_step_up", "load_step_down", "load_ramp", "load_sinusoid", "load_random", "flow_step"};
+constexpr EnumNames<ScenarioKind, kScenarioCount> kScenarioNames{
+    {{{ScenarioKind::steady, "steady"},
+      {ScenarioKind::load_step_up, "load_step_up"},
+      {ScenarioKind::load_step_down, "load_step_down"},
+      {ScenarioKind::load_ramp, "load_ramp"},
+      {ScenarioKind::load_sinusoid, "load_sinusoid"},
+      {ScenarioKind::load_random, "load_random"},
+      {ScenarioKind::flow_step, "flow_step"}}}};
 
 /// Raised-cosine rise from 0 to 1 over [0, width].
 double rise(double tau, double width) {
@@ -35,26 +42,21 @@ std::string fmt(const char* f, double a, double b = 0, double c = 0) {
 
 }  // namespace
 
-std::string_view to_string(ScenarioKind k) {
-  const int i = static_cast<int>(k);
-  return i >= 0 && i < kScenarioCount ? kScenarioNames[i] : kScenarioNames[0];
-}
+std::string_view to_string(ScenarioKind k) { return kScenarioNames.name(k); }
 
 ScenarioKind scenario_from_string(std::string_view s) {
-  for (int i = 0; i < kScenarioCount; ++i) {
-    if (kScenarioNames[i] == s) return static_cast<ScenarioKind>(i);
-  }
-  std::string all;
-  for (auto n : kScenarioNames) all += (all.empty() ? "" : ", ") + std::string(n);
-  throw std::invalid_argument("unknown scenario '" + std::string(s) + "' (" + all + ")");
+  return kScenarioNames.parse<std::invalid_argument>(s, "scenario");
 }
 
-std::string_view to_string(LoadPath p) { return p == LoadPath::force ? "force" : "relief25"; }
+namespace {
+constexpr EnumNames<LoadPath, 2> kLoadPathNames{
+    {{{LoadPath::relief25, "relief25"}, {LoadPath::force, "force"}}}};
+}  // namespace
+
+std::string_view to_string(LoadPath p) { return kLoadPathNames.name(p); }
 
 LoadPath load_path_from_string(std::string_view s) {
-  if (s == "relief25") return LoadPath::relief25;
-  if (s == "force") return LoadPath::force;
-  throw std::invalid_argument("unknown load path '" + std::string(s) + "' (relief25 or force)");
+  return kLoadPathNames.parse<std::invalid_argument>(s, "load path");
 }
 
 double Disturbance::settle_time() const {

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <system_error>
 
+#include "common/enum_names.hpp"
 #include "data/campaign_store.hpp"
 #include "data/csv.hpp"
 #include "predict/export.hpp"
@@ -12,11 +13,13 @@ namespace hydrocast::report {
 
 namespace fs = std::filesystem;
 
+namespace {
+constexpr EnumNames<WeightFormat, 3> kWeightFormatNames{
+    {{{WeightFormat::json, "json"}, {WeightFormat::csv, "csv"}, {WeightFormat::c, "c"}}}};
+}  // namespace
+
 WeightFormat weight_format_from_string(const std::string& s) {
-  if (s == "json") return WeightFormat::json;
-  if (s == "csv") return WeightFormat::csv;
-  if (s == "c") return WeightFormat::c;
-  throw ReportError("weight export format: expected json, csv or c, got '" + s + "'");
+  return kWeightFormatNames.parse<ReportError>(s, "weight export format");
 }
 
 std::vector<fs::path> export_weights(const predict::Model& m, WeightFormat format, const fs::path& dir,

@@ -1,10 +1,13 @@
 // The shared least-squares fits against analytic lines and planted solutions,
-// with the one NaN policy (non-finite points left out) and far-from-origin data.
+// with the one NaN policy (non-finite points left out) and far-from-origin
+// data; the enum name tables round trip.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
+#include "common/enum_names.hpp"
 #include "numeric/least_squares.hpp"
 #include "numeric/line_fit.hpp"
 
@@ -77,4 +80,23 @@ TEST(LeastSquares, RecoversPlantedParametersOfDisparateScale) {
   EXPECT_EQ(least_squares(d, b).rank, 1);  // one independent column
   EXPECT_FALSE(least_squares(Eigen::MatrixXd(0, 2), Eigen::VectorXd(0)).ok());
   EXPECT_THROW(least_squares(a, Eigen::VectorXd(3)), std::invalid_argument);
+}
+
+namespace {
+enum class Colour { red, green, blue };
+constexpr hydrocast::EnumNames<Colour, 3> kColours{
+    {{{Colour::red, "red"}, {Colour::green, "green"}, {Colour::blue, "blue"}}}};
+}  // namespace
+
+TEST(EnumNames, NamesParseBackAndErrorsListTheNames) {
+  for (Colour c : {Colour::red, Colour::green, Colour::blue})
+    EXPECT_EQ(kColours.parse<std::invalid_argument>(kColours.name(c), "colour"), c);
+  static_assert(kColours.name(Colour::blue) == "blue");
+  EXPECT_FALSE(kColours.find("mauve").has_value());
+  try {
+    kColours.parse<std::invalid_argument>("mauve", "colour");
+    FAIL() << "parsed mauve";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "unknown colour 'mauve' (red, green, blue)");
+  }
 }
