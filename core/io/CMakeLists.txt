@@ -15,11 +15,10 @@ hc_core_library(hc_io
   SOURCES
     source.hpp source.cpp
     calibration.cpp
-    stroke_detector.cpp
     serial_line_transport.hpp serial_line_transport.cpp
     simulated_source.hpp simulated_source.cpp
     replay_source.hpp replay_source.cpp
-    mock_transport.hpp stroke_detector.hpp calibration.hpp ports.hpp
+    mock_transport.hpp calibration.hpp ports.hpp
     acquisition_session.hpp acquisition_session.cpp
     ports.cpp
     modbus_map.hpp modbus_map.cpp ${CMAKE_CURRENT_BINARY_DIR}/modbus_maps_embedded.cpp

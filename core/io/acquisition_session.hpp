@@ -14,8 +14,8 @@
 
 #include "daq/frame.hpp"
 #include "data/campaign_store.hpp"
+#include "data/stroke_detector.hpp"
 #include "io/source.hpp"
-#include "io/stroke_detector.hpp"
 
 namespace hydrocast::io {
 

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "data/phases.hpp"
+#include "data/stroke_detector.hpp"
 #include "physics/orifice.hpp"
 #include "rig/random.hpp"
 
@@ -229,21 +230,28 @@ RecordedStroke run_stroke(SimulatedRig& rig, const Condition& c, const Protocol&
 
   retract_and_set_flow(rig, c, dt, &ev);
   RigInputs u = rig.inputs();
+  // the one rule of the wizard and the acquisition too, fed from the rest on (its rest position)
+  StrokeDetector detector;
+  auto rest_sample = [&] {
+    const Sample s = rig.next_sample(dt);
+    detector.feed(s);
+    return s;
+  };
   const double t_rest = rig.time();
   double last_temp = c.temp_c;
-  while (rig.time() - t_rest < p.rest_time) last_temp = rig.next_sample(dt).measured.temp;
+  while (rig.time() - t_rest < p.rest_time) last_temp = rest_sample().measured.temp;
   // the operator waits for the oil temperature to come back to its set point
   const double t_wait = rig.time();
   while (std::isfinite(last_temp) && std::abs(last_temp - c.temp_c) > p.temp_tolerance &&
          rig.time() - t_wait < 300.0)
-    last_temp = rig.next_sample(dt).measured.temp;
+    last_temp = rest_sample().measured.temp;
 
   // whole strokes: the rest before the command is recorded too (the predictor's history at the command)
   std::vector<Sample> rec;
   rec.reserve(static_cast<size_t>((20.0 + p.pre_command) * p.sample_rate));
   if (p.whole_stroke) {
     const int n_pre = static_cast<int>(std::lround(p.pre_command * p.sample_rate));
-    for (int k = 0; k < n_pre; ++k) rec.push_back(rig.next_sample(dt));
+    for (int k = 0; k < n_pre; ++k) rec.push_back(rest_sample());
   }
 
   // step 5: extend cylinder 12, record
@@ -256,16 +264,12 @@ RecordedStroke run_stroke(SimulatedRig& rig, const Condition& c, const Protocol&
   DisturbanceSchedule sched;
   PhaseMarks marks;
   marks.t_command = t_command;
-  const size_t n_before = rec.size();
   const double t_start = rig.time();
-  const int win = std::max(3, static_cast<int>(std::lround(0.05 * p.sample_rate)));
-  double x_rest = NAN;
+  detector.expect_motion();
   bool moving = false, closed = false;
-  double slow_since = -1;
   while (rig.time() - t_start < p.stroke_timeout) {
     Sample s = rig.next_sample(dt);
     rec.push_back(s);
-    if (std::isnan(x_rest) && std::isfinite(s.measured.x)) x_rest = s.measured.x;
     for (auto it = pending.begin(); it != pending.end();) {
       if (std::isnan(it->at_position) || (std::isfinite(s.measured.x) && s.measured.x >= it->at_position)) {
         start_disturbance(rig, c, *it, sched);
@@ -283,20 +287,10 @@ RecordedStroke run_stroke(SimulatedRig& rig, const Condition& c, const Protocol&
       marks.t_close = s.t;
       ev.push_back(make_event(s.t, "command", "directional valve 7 to centre", amb));
     }
-    const size_t n = rec.size() - n_before;
-    if (!moving && std::isfinite(s.measured.x) && s.measured.x > x_rest + 0.2e-3) moving = true;
-    if (moving && n > static_cast<size_t>(win) && (closed || !p.whole_stroke)) {
-      const double xa = rec[n_before + n - 1 - win].measured.x, xb = s.measured.x;
-      if (std::isfinite(xa) && std::isfinite(xb)) {
-        const double speed = (xb - xa) / (win * dt);
-        if (std::abs(speed) < 0.5e-3) {
-          if (slow_since < 0) slow_since = s.t;
-          if (s.t - slow_since >= 0.2) break;
-        } else {
-          slow_since = -1;
-        }
-      }
-    }
+    const StrokeDetector::Step step = detector.feed(s);
+    if (step == StrokeDetector::Step::started) moving = true;
+    // a whole stroke ends at rest after the close command (a stall before it is not its end)
+    if (step == StrokeDetector::Step::finished && (closed || !p.whole_stroke)) break;
   }
   if (!closed) {
     u.valve7 = 0;

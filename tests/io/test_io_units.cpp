@@ -6,10 +6,13 @@
 #include <filesystem>
 
 #include "data/campaign_store.hpp"
+#include "data/stroke_detector.hpp"
 #include "io/acquisition_session.hpp"
 #include "io/calibration.hpp"
 #include "io/mock_transport.hpp"
-#include "io/stroke_detector.hpp"
+#include "rig/campaign_runner.hpp"
+#include "rig/protocol.hpp"
+#include "rig/simulated_rig.hpp"
 
 using namespace hydrocast;
 using namespace hydrocast::io;
@@ -206,5 +209,62 @@ TEST(AcquisitionSession, CompleteStrokesGetTheirPhasesFromCommandsOrMotion) {
   Sample stray = strokes[0].samples.front();
   stray.seq = 999999;
   EXPECT_THROW(store.set_phases(strokes[0].id, std::vector<Sample>{stray}), StoreError);
+  std::filesystem::remove(path);
+}
+
+TEST(StrokeDetector, RunnerWizardAndAcquisitionCutTheSameStroke) {
+  // one whole stroke of the twin, recorded by the protocol runner with 0.5 s
+  // of rest before its extend command; the wizard's path (every sample fed,
+  // expect_motion at the command) and the acquisition (armed by stillness,
+  // through a mock source) cut the same samples from that recording
+  rig::Protocol p =
+      rig::load_protocol_file(std::string(HC_SOURCE_DIR) + "/resources/protocols/disturbed.json");
+  ASSERT_TRUE(p.whole_stroke);
+  p.pre_command = 0.5;
+  rig::SimulatedRig twin(rig::default_rig(), 11, 30.0, 4e6);
+  Condition c;
+  c.load_pa = 4e6;
+  c.flow_m3s = 5.0e-3 / 60.0;
+  c.temp_c = 30.0;
+  const rig::RecordedStroke r = rig::run_stroke(twin, c, p);
+  ASSERT_EQ(r.stroke.status, StrokeStatus::complete) << r.stroke.reason;
+  const std::vector<Sample>& rec = r.stroke.samples;
+  const std::size_t n_pre = static_cast<std::size_t>(std::lround(p.pre_command * p.sample_rate));
+  ASSERT_GT(rec.size(), n_pre + 100);
+
+  StrokeDetector wizard;  // fed from the rest on, as the wizard feeds every sample
+  std::size_t start = 0, stop = 0;
+  for (std::size_t i = 0; i < rec.size(); ++i) {
+    if (i == n_pre) wizard.expect_motion();
+    const auto step = wizard.feed(rec[i]);
+    if (step == StrokeDetector::Step::started && start == 0) start = i;
+    if (step == StrokeDetector::Step::finished) stop = i;
+  }
+  ASSERT_GT(start, n_pre);
+  EXPECT_EQ(stop, rec.size() - 1);  // the runner's recording ends at the detector's stop
+
+  int argc = 1;
+  char n[] = "t";
+  char* argv[] = {n, nullptr};
+  QCoreApplication app(argc, argv);
+  const std::string path = fresh("same-strokes");
+  {
+    CampaignStore store = CampaignStore::create(path);
+    MockTransport mock;
+    AcquisitionSession session(store, mock, 100000);
+    mock.start();
+    std::vector<Sample> numbered = rec;
+    for (std::size_t i = 0; i < numbered.size(); ++i) numbered[i].seq = static_cast<uint32_t>(i);
+    mock.push(numbered);
+    session.finish();
+  }
+  const CampaignStore store = CampaignStore::open(path);
+  const auto strokes = store.strokes(true);
+  ASSERT_EQ(strokes.size(), 1u);
+  EXPECT_EQ(strokes[0].status, StrokeStatus::complete);
+  ASSERT_FALSE(strokes[0].samples.empty());
+  EXPECT_EQ(strokes[0].samples.front().t, rec[start].t);
+  EXPECT_EQ(strokes[0].samples.back().t, rec[stop].t);
+  EXPECT_EQ(strokes[0].samples.size(), stop - start + 1);
   std::filesystem::remove(path);
 }

@@ -105,7 +105,7 @@ double ExperimentRun::etaSeconds() const {
 void ExperimentRun::enter(Phase p) {
   phase_ = p;
   t_phase_ = -1.0;
-  still_since_ = slow_since_ = -1.0;
+  still_since_ = -1.0;
   emit changed();
 }
 
@@ -330,10 +330,10 @@ void ExperimentRun::onSamples(const SampleBatch& batch) {
     emit changed();
     return;
   }
-  const double dt = 1.0 / proto_.sample_rate;
-  const int win = std::max(3, static_cast<int>(std::lround(0.05 * proto_.sample_rate)));
   for (const Sample& s : batch) {
     if (t_phase_ < 0) t_phase_ = s.t;
+    // the detector sees every sample, so that its rest position is the protocol runner's
+    const StrokeDetector::Step step = detector_.feed(s);
     const double x = s.measured.x;
     if (phase_ == Phase::retract) {
       if (std::isfinite(x) && x < kRetractedX) {
@@ -373,7 +373,7 @@ void ExperimentRun::onSamples(const SampleBatch& batch) {
         rec_.clear();
         rec_.reserve(static_cast<size_t>(20.0 * proto_.sample_rate));
         moving_ = false;
-        x_rest_ = kNaN;
+        detector_.expect_motion();
         stroke_id_ = store_.begin_stroke(*c, s.t);
         t_command_ = s.t;
         act(u, tr("directional valve 7 to extend"));
@@ -381,21 +381,8 @@ void ExperimentRun::onSamples(const SampleBatch& batch) {
       }
     } else if (phase_ == Phase::extend) {
       rec_.push_back(s);
-      if (std::isnan(x_rest_) && std::isfinite(x)) x_rest_ = x;
-      const size_t n = rec_.size();
-      if (!moving_ && std::isfinite(x) && x > x_rest_ + 0.2e-3) moving_ = true;
-      bool stop = s.t - t_phase_ >= proto_.stroke_timeout;
-      if (moving_ && n > static_cast<size_t>(win)) {
-        const double xa = rec_[n - 1 - static_cast<size_t>(win)].measured.x;
-        if (std::isfinite(xa) && std::isfinite(x)) {
-          if ((x - xa) / (win * dt) < 0.5e-3) {
-            if (slow_since_ < 0) slow_since_ = s.t;
-            if (s.t - slow_since_ >= 0.2) stop = true;
-          } else {
-            slow_since_ = -1;
-          }
-        }
-      }
+      if (step == StrokeDetector::Step::started) moving_ = true;
+      const bool stop = s.t - t_phase_ >= proto_.stroke_timeout || step == StrokeDetector::Step::finished;
       if (stop) {
         finishStroke();
         break;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "data/campaign_store.hpp"
+#include "data/stroke_detector.hpp"
 #include "rig/protocol.hpp"
 #include "rig/rig_config.hpp"
 #include "sources/sample_source.hpp"
@@ -115,8 +116,8 @@ class ExperimentRun : public QObject {
   bool link_paused_ = false;
   QString pause_reason_, last_result_;
   Watch watch_;
-  double t_now_ = 0.0, t_phase_ = -1.0, still_since_ = -1.0, slow_since_ = -1.0;
-  double x_rest_ = kNaN;
+  double t_now_ = 0.0, t_phase_ = -1.0, still_since_ = -1.0;
+  StrokeDetector detector_;  ///< the protocol runner's and the acquisition's rule
   double t_command_ = kNaN;  ///< device time of the stroke's extend command (its phases start there)
   bool moving_ = false;
   std::optional<int64_t> stroke_id_;

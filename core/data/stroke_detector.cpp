@@ -1,13 +1,20 @@
-#include "io/stroke_detector.hpp"
+#include "data/stroke_detector.hpp"
 
+#include <algorithm>
 #include <cmath>
 
-namespace hydrocast::io {
+namespace hydrocast {
 
 void StrokeDetector::reset() {
   hist_.clear();
+  rest_.clear();
   armed_ = moving_ = false;
   x_rest_ = slow_since_ = still_since_ = kNaN;
+}
+
+void StrokeDetector::expect_motion() {
+  if (moving_) return;
+  armed_ = true;
 }
 
 StrokeDetector::Step StrokeDetector::feed(const Sample& s) {
@@ -26,6 +33,7 @@ StrokeDetector::Step StrokeDetector::feed(const Sample& s) {
       if (std::isnan(slow_since_)) slow_since_ = s.t;
       if (s.t - slow_since_ >= stop_time) {
         moving_ = false;
+        rest_.clear();
         x_rest_ = x;
         still_since_ = s.t;
         slow_since_ = kNaN;
@@ -36,20 +44,24 @@ StrokeDetector::Step StrokeDetector::feed(const Sample& s) {
     }
     return Step::none;
   }
+  // the rest: the lowest slow position of the last still_time (following a retraction down)
+  if (slow) rest_.push_back({s.t, x});
+  while (!rest_.empty() && rest_.front().t < s.t - still_time) rest_.pop_front();
+  if (!rest_.empty()) {
+    x_rest_ = rest_.front().x;
+    for (const Rest& r : rest_) x_rest_ = std::min(x_rest_, r.x);
+  } else if (std::isnan(x_rest_)) {
+    x_rest_ = x;
+  }
   if (!armed_) {
     if (slow) {
       if (std::isnan(still_since_)) still_since_ = s.t;
-      if (s.t - still_since_ >= still_time) {
-        armed_ = true;
-        x_rest_ = x;
-      }
+      if (s.t - still_since_ >= still_time) armed_ = true;
     } else {
       still_since_ = kNaN;
     }
     return Step::none;
   }
-  if (slow && x < x_rest_ + 0.5 * start_threshold) x_rest_ = std::min(x_rest_, x);
-  if (x < x_rest_) x_rest_ = x;  // retraction: follow it down
   if (x > x_rest_ + start_threshold && speed > stop_speed) {
     moving_ = true;
     slow_since_ = kNaN;
@@ -58,4 +70,4 @@ StrokeDetector::Step StrokeDetector::feed(const Sample& s) {
   return Step::none;
 }
 
-}  // namespace hydrocast::io
+}  // namespace hydrocast
