@@ -1484,6 +1484,74 @@
         <source>single BP, one layer</source>
         <translation>einfaches BP-Netz, eine Schicht</translation>
     </message>
+    <message>
+        <source>Inputs and targets</source>
+        <translation>Eingänge und Ziele</translation>
+    </message>
+    <message>
+        <source>two-point (paper)</source>
+        <translation>Zweipunkt (Artikel)</translation>
+    </message>
+    <message>
+        <source> samples</source>
+        <translation> Abtastwerte</translation>
+    </message>
+    <message>
+        <source>The displacement change dx from the least-squares slope over the last N samples, as the kinematic baseline fits it; the paper uses the two-point change over the window</source>
+        <translation>Die Wegänderung dx aus der Ausgleichsgeraden über die letzten N Abtastwerte, wie die kinematische Basislinie sie anpasst; der Artikel nimmt die Zweipunkt-Änderung über das Fenster</translation>
+    </message>
+    <message>
+        <source>Displacement history:</source>
+        <translation>Weg-Vorgeschichte:</translation>
+    </message>
+    <message>
+        <source>Stage 2 learns:</source>
+        <translation>Stufe 2 lernt:</translation>
+    </message>
+    <message>
+        <source>each state&apos;s change over the horizon</source>
+        <translation>die Änderung jedes Zustands über den Horizont</translation>
+    </message>
+    <message>
+        <source>the next state itself (version 1)</source>
+        <translation>den nächsten Zustand selbst (Version 1)</translation>
+    </message>
+    <message>
+        <source>Stage 2 loss:</source>
+        <translation>Verlust der Stufe 2:</translation>
+    </message>
+    <message>
+        <source>each output weighed by its noise</source>
+        <translation>jeder Ausgang nach seinem Rauschen gewichtet</translation>
+    </message>
+    <message>
+        <source>every output alike (version 1)</source>
+        <translation>alle Ausgänge gleich (Version 1)</translation>
+    </message>
+    <message>
+        <source>Single BP inputs:</source>
+        <translation>Eingänge des Einzelnetzes:</translation>
+    </message>
+    <message>
+        <source>the paper&apos;s (with the measured flow)</source>
+        <translation>die des Artikels (mit dem gemessenen Volumenstrom)</translation>
+    </message>
+    <message>
+        <source>the cascade&apos;s (without the measured flow)</source>
+        <translation>die der Kaskade (ohne den gemessenen Volumenstrom)</translation>
+    </message>
+    <message>
+        <source>Single BP learns:</source>
+        <translation>Das Einzelnetz lernt:</translation>
+    </message>
+    <message>
+        <source>the change x1 − x0 (paper)</source>
+        <translation>die Änderung x1 − x0 (Artikel)</translation>
+    </message>
+    <message>
+        <source>x1 over the kinematic extrapolation</source>
+        <translation>x1 gegenüber der kinematischen Extrapolation</translation>
+    </message>
 </context>
 <context>
     <name>hydrocast::ui::Units</name>

@@ -1484,6 +1484,74 @@
         <source>single BP, one layer</source>
         <translation>单 BP 网络，单隐含层</translation>
     </message>
+    <message>
+        <source>Inputs and targets</source>
+        <translation>输入与目标</translation>
+    </message>
+    <message>
+        <source>two-point (paper)</source>
+        <translation>两点差分（论文）</translation>
+    </message>
+    <message>
+        <source> samples</source>
+        <translation> 个采样</translation>
+    </message>
+    <message>
+        <source>The displacement change dx from the least-squares slope over the last N samples, as the kinematic baseline fits it; the paper uses the two-point change over the window</source>
+        <translation>位移变化 dx 取最近 N 个采样的最小二乘斜率，与运动学基线的拟合相同；论文使用窗口内的两点变化</translation>
+    </message>
+    <message>
+        <source>Displacement history:</source>
+        <translation>位移历史：</translation>
+    </message>
+    <message>
+        <source>Stage 2 learns:</source>
+        <translation>第 2 级学习：</translation>
+    </message>
+    <message>
+        <source>each state&apos;s change over the horizon</source>
+        <translation>各状态在预测时长内的变化</translation>
+    </message>
+    <message>
+        <source>the next state itself (version 1)</source>
+        <translation>下一状态本身（第 1 版）</translation>
+    </message>
+    <message>
+        <source>Stage 2 loss:</source>
+        <translation>第 2 级损失：</translation>
+    </message>
+    <message>
+        <source>each output weighed by its noise</source>
+        <translation>各输出按其噪声加权</translation>
+    </message>
+    <message>
+        <source>every output alike (version 1)</source>
+        <translation>各输出同等（第 1 版）</translation>
+    </message>
+    <message>
+        <source>Single BP inputs:</source>
+        <translation>单网络输入：</translation>
+    </message>
+    <message>
+        <source>the paper&apos;s (with the measured flow)</source>
+        <translation>论文的输入（含实测流量）</translation>
+    </message>
+    <message>
+        <source>the cascade&apos;s (without the measured flow)</source>
+        <translation>级联的输入（不含实测流量）</translation>
+    </message>
+    <message>
+        <source>Single BP learns:</source>
+        <translation>单网络学习：</translation>
+    </message>
+    <message>
+        <source>the change x1 − x0 (paper)</source>
+        <translation>变化量 x1 − x0（论文）</translation>
+    </message>
+    <message>
+        <source>x1 over the kinematic extrapolation</source>
+        <translation>x1 相对运动学外推的偏差</translation>
+    </message>
 </context>
 <context>
     <name>hydrocast::ui::Units</name>

@@ -198,11 +198,8 @@ int cmd_train(const std::vector<std::string>& args) {
   const eval::CampaignData data = eval::load_campaign(o.str("campaign"));
   {
     const long n = o.integer("history");
-    if (n < 0 || n == 1) throw UsageError("--history must be 0 or at least 2 samples");
-    if (n >= 2) {
-      t.rows.slope_span = static_cast<double>(n - 1) * data.sample_period;
-      t.rows.history = std::max(t.rows.history, static_cast<int>(n));
-    }
+    if (n < 0 || n == 1 || n > 10000) throw UsageError("--history must be 0 or 2 to 10000 samples");
+    t.history_samples = static_cast<int>(n);
   }
   eval::TrainOutput r = eval::train_model(data, t);
   bar.done();

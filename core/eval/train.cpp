@@ -132,6 +132,13 @@ Prepared prepare_training(const CampaignData& data, const TrainOptions& opt) {
                     " for train + validation)");
 
   p.rs = opt.rows;
+  if (opt.history_samples < 0 || opt.history_samples == 1)
+    throw EvalError("the history must be 0 (two-point dx) or at least 2 samples, not " +
+                    std::to_string(opt.history_samples));
+  if (opt.history_samples >= 2) {
+    p.rs.slope_span = static_cast<double>(opt.history_samples - 1) * data.sample_period;
+    p.rs.history = std::max(p.rs.history, opt.history_samples);
+  }
   if (p.rs.flow_target == FlowTarget::LagShifted) {
     p.lag = identify_flow_lag_detail(data, p.split.train, p.rs.max_lag, opt.min_lag_correlation);
     p.rs.lag = p.lag.lag;

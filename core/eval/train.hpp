@@ -77,6 +77,11 @@ struct TrainOptions {
   /// (x1 - (x0 + dx h / window): what the kinematic extrapolation misses).
   /// Stage 3 has no displacement-history input, so it keeps x1 - x0.
   std::string residual = "x0";
+  /// The dx feature from the least-squares slope over the last N samples,
+  /// as the kinematic baseline fits it (0: the paper's two-point change;
+  /// N >= 2): sets rows.slope_span = (N - 1) x the campaign's sample period
+  /// and rows.history >= N. docs/training.md "History".
+  int history_samples = 0;
   PickRules rules;
   TrainerSpec trainer;
   /// Distributed node search (SearchSettings::rank, ranks, combine).

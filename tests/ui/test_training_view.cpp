@@ -10,6 +10,7 @@
 #include <QProcess>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -105,6 +106,32 @@ class TestTrainingView : public QObject {
     QVERIFY(!QFile::exists(model + ".part"));
     QVERIFY(v.trainButton()->isEnabled());
     QVERIFY(v.statusLabel()->text().contains("cancel", Qt::CaseInsensitive));
+  }
+
+  void contestOptionsReachTheRequest() {
+    // the fair-contest options of docs/training.md are in the form and in the request, paper's by default
+    TrainingView v;
+    auto* history = v.findChild<QSpinBox*>(QStringLiteral("history-samples"));
+    QVERIFY(history);
+    QCOMPARE(v.request().options.history_samples, 0);  // two-point, the paper's
+    QCOMPARE(v.request().options.stage2_target, std::string("change"));
+    QCOMPARE(v.request().options.stage2_weights, std::string("noise"));
+    QCOMPARE(v.request().options.single_inputs, std::string("paper"));
+    QCOMPARE(v.request().options.residual, std::string("x0"));
+    history->setValue(20);
+    QCOMPARE(v.request().options.history_samples, 20);
+    for (QComboBox* b : v.findChildren<QComboBox*>()) {
+      for (const char* want : {"absolute", "equal", "cascade", "kinematic"}) {
+        const int i = b->findData(QString::fromLatin1(want));
+        if (i >= 0) b->setCurrentIndex(i);
+      }
+    }
+    const eval::TrainOptions o = v.request().options;
+    QCOMPARE(o.stage2_target, std::string("absolute"));
+    QCOMPARE(o.stage2_weights, std::string("equal"));
+    QCOMPARE(o.single_inputs, std::string("cascade"));
+    QCOMPARE(o.residual, std::string("kinematic"));
+    QCOMPARE(o.search, std::string("quick"));  // the other boxes keep their choice
   }
 
   void quickSearchFillsCurvesAndWritesModel() {

@@ -137,6 +137,37 @@ TrainingView::TrainingView(QWidget* parent) : QWidget(parent) {
   fs->addRow(tr("Trainer:"), preset_);
   form->addWidget(search);
 
+  // inputs and targets of the contest (docs/training.md "A fair contest")
+  auto* contest = new QGroupBox(tr("Inputs and targets"), form_box);
+  auto* fc = new QFormLayout(contest);
+  history_ = new QSpinBox(contest);
+  history_->setObjectName(QStringLiteral("history-samples"));
+  history_->setRange(1, 200);
+  history_->setValue(1);
+  history_->setSpecialValueText(tr("two-point (paper)"));
+  history_->setSuffix(tr(" samples"));
+  history_->setToolTip(
+      tr("The displacement change dx from the least-squares slope over the last N samples, as the kinematic "
+         "baseline fits it; the paper uses the two-point change over the window"));
+  // the minimum (1, shown as two-point) is no slope: 2 samples and up are a slope
+  fc->addRow(tr("Displacement history:"), history_);
+  auto combo = [&](const QString& label, std::initializer_list<std::pair<QString, QString>> items) {
+    auto* b = new QComboBox(contest);
+    for (const auto& [text, data] : items) b->addItem(text, data);
+    fc->addRow(label, b);
+    return b;
+  };
+  stage2_target_ = combo(tr("Stage 2 learns:"), {{tr("each state's change over the horizon"), "change"},
+                                                 {tr("the next state itself (version 1)"), "absolute"}});
+  stage2_weights_ = combo(tr("Stage 2 loss:"), {{tr("each output weighed by its noise"), "noise"},
+                                                {tr("every output alike (version 1)"), "equal"}});
+  single_inputs_ =
+      combo(tr("Single BP inputs:"), {{tr("the paper's (with the measured flow)"), "paper"},
+                                      {tr("the cascade's (without the measured flow)"), "cascade"}});
+  residual_ = combo(tr("Single BP learns:"),
+                    {{tr("the change x1 \u2212 x0 (paper)"), "x0"}, {tr("x1 over the kinematic extrapolation"), "kinematic"}});
+  form->addWidget(contest);
+
   auto* buttons = new QHBoxLayout();
   train_ = new QPushButton(tr("Train"), form_box);
   train_->setObjectName(QStringLiteral("train-button"));
@@ -271,6 +302,11 @@ TrainingRequest TrainingView::request() const {
   o.folds = folds_->value();
   o.seed = static_cast<std::uint64_t>(seed_->value());
   o.rows.horizon = horizon_->value() / 1000.0;
+  o.history_samples = history_->value() >= 2 ? history_->value() : 0;
+  o.stage2_target = stage2_target_->currentData().toString().toStdString();
+  o.stage2_weights = stage2_weights_->currentData().toString().toStdString();
+  o.single_inputs = single_inputs_->currentData().toString().toStdString();
+  o.residual = residual_->currentData().toString().toStdString();
   const bool quick = o.search == "quick";
   const char* names[3] = {"stage1", "stage2", "stage3"};
   for (int i = 0; i < 3; ++i) o.stage_grids[names[i]] = grid(lo_[i]->value(), hi_[i]->value(), quick);

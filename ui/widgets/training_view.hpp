@@ -63,6 +63,11 @@ class TrainingView : public QWidget {
   QSpinBox* folds_ = nullptr;
   QSpinBox* seed_ = nullptr;
   QDoubleSpinBox* horizon_ = nullptr;
+  QSpinBox* history_ = nullptr;
+  QComboBox* stage2_target_ = nullptr;
+  QComboBox* stage2_weights_ = nullptr;
+  QComboBox* single_inputs_ = nullptr;
+  QComboBox* residual_ = nullptr;
   QSpinBox* lo_[3] = {nullptr, nullptr, nullptr};
   QSpinBox* hi_[3] = {nullptr, nullptr, nullptr};
   QPushButton* train_ = nullptr;

@@ -1026,3 +1026,16 @@ TEST(Model, SingleNetworkOverTheKinematicExtrapolation) {
   }
   EXPECT_EQ(out.summary.choices->residual, "kinematic");
 }
+
+TEST(Model, HistoryOptionGivesTheSlopeSpanOfItsSamples) {
+  // TrainOptions::history_samples (train --history, the training view's
+  // "Displacement history") sets the dx slope over N samples of the campaign
+  const CampaignData d = make_campaign(synthetic_strokes(12, 15), rig::default_rig());
+  TrainOptions t = tiny_options();
+  t.history_samples = 20;
+  const auto out = train_model(d, t);
+  EXPECT_NEAR(out.model.slope_span, 19 * d.sample_period, 1e-12);
+  EXPECT_GE(row_settings_of(out.model).history, 20);
+  t.history_samples = 1;
+  EXPECT_THROW(train_model(d, t), EvalError);
+}
