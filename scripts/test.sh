@@ -27,9 +27,16 @@ start=$(date +%s)
 
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "${LAUNCHER[@]}" >/dev/null
 cmake --build build -j "$JOBS"
+# the sanitizer tree: -O1 with line tables only (what ASan and UBSan need for their reports; about 0.4 x
+# the compile time of -O2 -g), and only the executables of its tests (no CLI, no end-to-end tests)
 cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHC_SANITIZE=ON -DHC_WITH_QT=OFF \
-  -DHC_WITH_MPI=OFF -DHC_BENCH=OFF "${LAUNCHER[@]}" >/dev/null
-cmake --build build/asan -j "$JOBS"
+  -DHC_WITH_MPI=OFF -DHC_BENCH=OFF -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" "${LAUNCHER[@]}" >/dev/null
+ASAN_TARGETS=()
+while read -r t; do
+  if ninja -C build/asan -t query "$t" >/dev/null 2>&1; then ASAN_TARGETS+=("$t"); fi
+done < <(ctest --test-dir build/asan -L '^core$' -LE '^(soak|bench|fuzz)$' -N | sed -n 's/^ *Test *#[0-9]*: *//p')
+cmake --build build/asan -j "$JOBS" --target "${ASAN_TARGETS[@]}"
 echo "test.sh: build took $(( $(date +%s) - start )) s"
 
 export QT_QPA_PLATFORM=offscreen
