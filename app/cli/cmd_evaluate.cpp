@@ -58,11 +58,20 @@ int cmd_evaluate(const std::vector<std::string>& args) {
                          predict::dx_feature(s.x.data(), i, data.sample_period, m.window, m.slope_span)});
     }
     if (!feats.empty()) {
+      // the app's (fast) mode, and the exact mode beside it, in the same run
       const predict::LatencyFigures lat = predict::measure_latency(m, feats);
-      j["latency_ns"] = {{"median", lat.median},
+      const predict::LatencyFigures ex = predict::measure_latency(m, feats, predict::ExpMode::Exact);
+      j["latency_ns"] = {{"mode", predict::kAppExpMode == predict::ExpMode::Fast ? "fast" : "exact"},
+                         {"median", lat.median},
                          {"p99", lat.p99},
                          {"chained_median", lat.chained_median},
-                         {"fann_median", lat.fann_median}};
+                         {"chained_p99", lat.chained_p99},
+                         {"exact_median", ex.median},
+                         {"exact_p99", ex.p99},
+                         {"exact_chained_median", ex.chained_median},
+                         {"exact_chained_p99", ex.chained_p99},
+                         {"fann_median", lat.fann_median},
+                         {"fann_chained_median", lat.fann_chained_median}};
     }
   }
   j["runtime"] = eval::runtime_tables_json(data, m);
@@ -98,11 +107,16 @@ int cmd_evaluate(const std::vector<std::string>& args) {
       std::printf("\n");
     }
   }
-  if (j.contains("latency_ns"))
+  if (j.contains("latency_ns")) {
+    const auto& l = j["latency_ns"];
     std::printf(
-        "latency of one prediction: median %.0f ns, p99 %.0f ns, chained median %.0f ns; FANN %.0f ns\n",
-        j["latency_ns"]["median"].get<double>(), j["latency_ns"]["p99"].get<double>(),
-        j["latency_ns"]["chained_median"].get<double>(), j["latency_ns"]["fann_median"].get<double>());
+        "latency of one prediction (%s mode): median %.0f ns, p99 %.0f ns, chained median %.0f ns (p99 %.0f);"
+        " exact mode: median %.0f ns, chained median %.0f ns (p99 %.0f); FANN %.0f ns\n",
+        l["mode"].get<std::string>().c_str(), l["median"].get<double>(), l["p99"].get<double>(),
+        l["chained_median"].get<double>(), l["chained_p99"].get<double>(), l["exact_median"].get<double>(),
+        l["exact_chained_median"].get<double>(), l["exact_chained_p99"].get<double>(),
+        l["fann_median"].get<double>());
+  }
   for (const char* which : {"cascade", "ensemble"}) {
     if (!j["runtime"].contains(which)) continue;
     const auto& rt = j["runtime"][which];

@@ -76,7 +76,9 @@ TEST(TrainEvaluate, QuickLmModelEvaluatesEveryModelOnTheTestStrokes) {
     }
   }
   ASSERT_TRUE(j.contains("latency_ns"));
-  for (const char* k : {"median", "p99", "chained_median", "fann_median"}) {
+  EXPECT_EQ(j["latency_ns"]["mode"], "fast");
+  for (const char* k : {"median", "p99", "chained_median", "chained_p99", "exact_median", "exact_p99",
+                        "exact_chained_median", "exact_chained_p99", "fann_median"}) {
     ASSERT_TRUE(j["latency_ns"][k].is_number()) << "latency_ns." << k;
     EXPECT_GT(j["latency_ns"][k].get<double>(), 0.0) << "latency_ns." << k;
     EXPECT_LT(j["latency_ns"][k].get<double>(), 1e6) << "latency_ns." << k;
