@@ -41,6 +41,25 @@ std::string fresh(const std::string& name) {
   return p.string();
 }
 
+/// The Qt core application of a session test (one per test).
+struct CoreApp {
+  int argc = 1;
+  char name[2] = "t";
+  char* argv[2] = {name, nullptr};
+  QCoreApplication app{argc, argv};
+};
+
+/// A fresh store at `path`, a mock source and an acquisition session on them, the source started.
+struct SessionRig {
+  explicit SessionRig(const std::string& path)
+      : store(CampaignStore::create(path)), session(store, mock, 100000) {
+    mock.start();
+  }
+  CampaignStore store;
+  MockTransport mock;
+  AcquisitionSession session;
+};
+
 }  // namespace
 
 TEST(ArrivalLatency, ExcessOverTheFastestArrivalPerEpoch) {
@@ -119,16 +138,12 @@ TEST(Calibration, ZeroSpanTareAnd4to20mA) {
 }
 
 TEST(AcquisitionSession, StoresEverySampleAndMarksALinkLossAborted) {
-  int argc = 1;
-  char n[] = "t";
-  char* argv[] = {n, nullptr};
-  QCoreApplication app(argc, argv);
+  CoreApp qt;
   const std::string path = fresh("session");
   {
-    CampaignStore store = CampaignStore::create(path);
-    MockTransport mock;
-    AcquisitionSession session(store, mock, 100000);
-    mock.start();
+    SessionRig setup(path);
+    MockTransport& mock = setup.mock;
+    AcquisitionSession& session = setup.session;
     const auto a = stroke_profile(1, 0, 0.0);
     mock.push(a);  // one complete stroke
     auto b = stroke_profile(1, 4000, 4.0);
@@ -161,16 +176,12 @@ TEST(AcquisitionSession, StoresEverySampleAndMarksALinkLossAborted) {
 }
 
 TEST(AcquisitionSession, CompleteStrokesGetTheirPhasesFromCommandsOrMotion) {
-  int argc = 1;
-  char n[] = "t";
-  char* argv[] = {n, nullptr};
-  QCoreApplication app(argc, argv);
+  CoreApp qt;
   const std::string path = fresh("phases");
   {
-    CampaignStore store = CampaignStore::create(path);
-    MockTransport mock;
-    AcquisitionSession session(store, mock, 100000);
-    mock.start();
+    SessionRig setup(path);
+    MockTransport& mock = setup.mock;
+    AcquisitionSession& session = setup.session;
     // stroke 1 with its commands: extend at 0.9 s (before the motion at 1 s), centre at 2.9 s
     auto a = stroke_profile(1, 0, 0.0);
     mock.push({a.begin(), a.begin() + 901});
@@ -243,16 +254,12 @@ TEST(StrokeDetector, RunnerWizardAndAcquisitionCutTheSameStroke) {
   ASSERT_GT(start, n_pre);
   EXPECT_EQ(stop, rec.size() - 1);  // the runner's recording ends at the detector's stop
 
-  int argc = 1;
-  char n[] = "t";
-  char* argv[] = {n, nullptr};
-  QCoreApplication app(argc, argv);
+  CoreApp qt;
   const std::string path = fresh("same-strokes");
   {
-    CampaignStore store = CampaignStore::create(path);
-    MockTransport mock;
-    AcquisitionSession session(store, mock, 100000);
-    mock.start();
+    SessionRig setup(path);
+    MockTransport& mock = setup.mock;
+    AcquisitionSession& session = setup.session;
     std::vector<Sample> numbered = rec;
     for (std::size_t i = 0; i < numbered.size(); ++i) numbered[i].seq = static_cast<uint32_t>(i);
     mock.push(numbered);
