@@ -244,13 +244,14 @@ TEST(Report, HtmlHasEverySectionTableAndChart) {
   const Html h = parse_html(slurp(f.html));
   ASSERT_EQ(h.error, "") << "the HTML is not well-formed";
   // "phases": the paper protocol's strokes are labelled too (startup, steady)
+  // what matters first (the verdict and the curves), the rig and the data behind them after
   const std::vector<std::string> sections = {
-      "rig",    "campaign", "model",           "metrics",    "regimes", "phases",
-      "curves", "scatter",  "characteristics", "robustness", "runtime", "positioning"};
+      "verdict",  "curves", "metrics",         "regimes",    "phases",  "scatter",    "rig",
+      "campaign", "model",  "characteristics", "robustness", "runtime", "positioning"};
   EXPECT_EQ(h.sections, sections);
   EXPECT_EQ(h.section_titles.size(), sections.size());
-  for (const char* id : {"rig-geometry", "sensors", "campaign-conditions", "model-settings", "picks",
-                         "pairs-stage2-table", "metrics", "metrics-measured", "regimes-table",
+  for (const char* id : {"verdict", "rig-geometry", "sensors", "campaign-conditions", "model-settings",
+                         "picks", "pairs-stage2-table", "metrics", "metrics-measured", "regimes-table",
                          "robustness-table", "runtime-cascade", "runtime-ensemble", "positioning-measured",
                          "positioning-true", "phases-table", "phases-table-true"}) {
     const HtmlTable* t = find_table(h, id);

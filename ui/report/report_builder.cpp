@@ -388,6 +388,51 @@ Section model_section(const predict::Model& m, const eval::ModelSummary& sum,
   return s;
 }
 
+/// The first section: what the model is worth, in one table and one line
+/// (the best model on validation against the kinematic extrapolation and the
+/// physics oracle, on the test strokes).
+Section verdict_section(const json& ev) {
+  Section s{QStringLiteral("verdict"), QStringLiteral("Verdict"), {}};
+  const std::string best = ev["best"].get<std::string>();
+  const bool truth = ev.value("truth_available", false);
+  Table t{
+      QStringLiteral("verdict"),
+      QStringLiteral("The best model on the validation strokes beside the baselines, on the test strokes"),
+      {"model", "RMSE µm, measured", "RMSE µm, true", "RMSE % stroke, measured", "max µm, measured"},
+      {}};
+  // the best, then the paper's contest (cascade, single BP) and the baselines
+  std::vector<std::string> rows = {best};
+  for (const char* n : {"cascade", "single_bp", "kinematic", "oracle"})
+    if (best != n && ev["models"].contains(n)) rows.push_back(n);
+  for (const auto& n : rows) {
+    const std::string base = "/models/" + n;
+    t.rows.push_back({text_cell(model_label(n), n == best), eval_cell(ev, base + "/measured/rmse_um", "%.2f"),
+                      truth ? eval_cell(ev, base + "/rmse_um", "%.2f") : text_cell(QStringLiteral("–")),
+                      eval_cell(ev, base + "/measured/rmse_pct_stroke", "%.5f"),
+                      eval_cell(ev, base + "/measured/max_um", "%.1f")});
+  }
+  s.blocks.push_back(table_block(t));
+  const json::json_pointer bm("/models/" + best + "/measured/rmse_um"),
+      km("/models/kinematic/measured/rmse_um");
+  const double res = ev["sensor"]["resolution_um"].get<double>();
+  if (best == "kinematic" && ev.contains(km))
+    s.blocks.push_back(
+        para(QString("No learned model beats the kinematic extrapolation x0 + v·h on the validation "
+                     "strokes: it predicts the measured displacement one horizon ahead with %1 µm "
+                     "RMSE; the displacement sensor resolves %2 µm. The curves follow; the rig and "
+                     "the data behind them after.")
+                 .arg(fmt(ev.at(km).get<double>(), "%.2f"), fmt(res, "%.1f"))));
+  else if (ev.contains(bm) && ev.contains(km) && ev.at(km).get<double>() > 0)
+    s.blocks.push_back(
+        para(QString("%1 predicts the measured displacement one horizon ahead with %2 µm RMSE, %3 × "
+                     "the kinematic extrapolation x0 + v·h (%4 µm); the displacement sensor "
+                     "resolves %5 µm. The curves follow; the rig and the data behind them after.")
+                 .arg(model_label(best), fmt(ev.at(bm).get<double>(), "%.2f"),
+                      fmt(ev.at(bm).get<double>() / ev.at(km).get<double>(), "%.2f"),
+                      fmt(ev.at(km).get<double>(), "%.2f"), fmt(res, "%.1f"))));
+  return s;
+}
+
 Section metrics_section(const json& ev) {
   Section s{QStringLiteral("metrics"), QStringLiteral("Metrics on the test strokes"), {}};
   const auto& sn = ev["sensor"];
@@ -1036,18 +1081,21 @@ Report build_report(const ReportInputs& in) {
                                           .arg(data.rig.cylinder.rod * 1e3, 0, 'f', 1)
                                           .arg(data.rig.cylinder.stroke * 1e3, 0, 'f', 1)},
              {"horizon", QString("%1 ms").arg(m.horizon * 1e3, 0, 'f', 0)}};
-  step(0.4, "rig and campaign");
-  r.sections.push_back(rig_section(data, sensors));
-  r.sections.push_back(campaign_section(in.campaign, all, data, meta));
-  r.sections.push_back(model_section(m, sum, in.model));
+  // what matters first: the verdict and the predicted-against-measured curves; the rig, the data
+  // and the model's training after the results
+  r.sections.push_back(verdict_section(ev));
+  step(0.4, "curves");
+  r.sections.push_back(curves_section(data, m, test, rs, in.plotted_strokes));
   r.sections.push_back(metrics_section(ev));
   r.sections.push_back(regimes_section(ev, m));
   if ((ev.contains("phases") && !ev["phases"].empty()) ||
       (ev.contains("scenarios") && !ev["scenarios"].empty()))
     r.sections.push_back(phases_section(ev));
-  step(0.5, "curves");
-  r.sections.push_back(curves_section(data, m, test, rs, in.plotted_strokes));
   r.sections.push_back(scatter_section(data, m, test, rs, in.max_scatter_points));
+  step(0.5, "rig and campaign");
+  r.sections.push_back(rig_section(data, sensors));
+  r.sections.push_back(campaign_section(in.campaign, all, data, meta));
+  r.sections.push_back(model_section(m, sum, in.model));
   r.sections.push_back(characteristics_section(data));
   r.sections.push_back(robustness_section(ev));
   step(0.7, "runtime");
