@@ -29,7 +29,12 @@ if command -v ccache >/dev/null 2>&1; then
   LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 fi
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "${LAUNCHER[@]}" >/dev/null
-cmake --build build -j "$(nproc)"
+# only what the app and the demo run (no tests, no benchmarks): the app, the CLI, the rig device
+TARGETS=()
+for t in hydrocast hydrocast-cli hydrocast-rig; do
+  if ninja -C build -t query "$t" >/dev/null 2>&1; then TARGETS+=("$t"); fi
+done
+cmake --build build -j "$(nproc)" --target "${TARGETS[@]}"
 BIN=build/bin
 
 if [ "$DEMO" -eq 0 ] && [ -x "$BIN/hydrocast" ]; then
