@@ -264,34 +264,7 @@ int cmd_position(const std::vector<std::string>& args) {
   const eval::LoadTerciles terciles = eval::LoadTerciles::of(loads);
   nlohmann::json sum = eval::summarize(runs, terciles);
   if (disturbed) {
-    // the approaches with a disturbance in their last 200 ms, summarised as the whole
-    std::vector<eval::PositioningRun> dr;
-    for (const auto& r : runs)
-      if (!r.scenario.empty()) dr.push_back(r);
-    nlohmann::json d = dr.empty() ? nlohmann::json::object() : eval::summarize(dr, terciles);
-    nlohmann::json block = {{"runs_per_strategy", dr.size() / std::max<std::size_t>(1, strategies.size())}};
-    for (const char* k : {"strategies", "true", "checks", "regimes"})
-      if (d.contains(k)) block[k] = d[k];
-    std::map<std::string, int> per;
-    for (const auto& r : dr)
-      if (r.strategy == eval::Strategy::naive) ++per[r.scenario];
-    block["scenarios"] = per;
-    if (d.contains("strategies") && d["strategies"].contains("model") &&
-        d["strategies"].contains("kinematic"))
-      block["model_over_kinematic"] = d["strategies"]["model"]["mean_mm"].get<double>() /
-                                      d["strategies"]["kinematic"]["mean_mm"].get<double>();
-    // never worse than naive, per condition
-    if (d.contains("conditions")) {
-      int worse = 0, n = 0;
-      for (const auto& c : d["conditions"]) {
-        if (!c.contains("model_mean_mm")) continue;
-        ++n;
-        if (c["model_mean_mm"].get<double>() > c["naive_mean_mm"].get<double>()) ++worse;
-      }
-      block["conditions"] = n;
-      block["model_worse_than_naive_conditions"] = worse;
-    }
-    sum["disturbed"] = block;
+    sum["disturbed"] = eval::summarize_disturbed(runs, terciles, strategies.size());
     sum["disturbance_note"] =
         "each approach of a disturbed condition meets its test stroke's scenario (size drawn from the "
         "protocol's mix) with the onset in the last 200 ms before the target";

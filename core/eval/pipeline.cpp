@@ -16,16 +16,20 @@
 
 namespace hydrocast::eval {
 
+Eigen::MatrixXd chain_stage3(const predict::ScaledNet& s1, const predict::ScaledNet& s2, const StageData& d1,
+                             const StageData& d2, StageData& d3) {
+  Eigen::MatrixXd x2 = d2.x;
+  x2.row(4) = predict_batch(s1, d1.x).row(0);
+  Eigen::MatrixXd st = predict_batch(s2, x2);
+  d3.x.topRows(5) = st;
+  d3.x.row(5) = st.row(0) - d2.x.row(0);
+  return st;
+}
+
 std::vector<double> cascade_batch(const predict::Cascade& c, const std::vector<Row>& rows,
                                   const RowSettings& rs) {
-  const StageData d1 = stage1_data(rows, rs);
-  const Eigen::MatrixXd q0 = predict_batch(c.stage1, d1.x);
-  StageData d2 = stage2_data(rows, rs);
-  d2.x.row(4) = q0.row(0);
-  const Eigen::MatrixXd s = predict_batch(c.stage2, d2.x);
   StageData d3 = stage3_data(rows, rs);
-  d3.x.topRows(5) = s;
-  d3.x.row(5) = s.row(0) - d2.x.row(0);
+  chain_stage3(c.stage1, c.stage2, stage1_data(rows, rs), stage2_data(rows, rs), d3);
   const Eigen::MatrixXd x1 = predict_batch(c.stage3, d3.x);
   return std::vector<double>(x1.data(), x1.data() + x1.size());
 }
@@ -54,13 +58,7 @@ std::vector<double> single_batch(const predict::ScaledNet& n, const std::vector<
 
 std::vector<double> robustness(const predict::Cascade& c, const std::vector<Row>& all_rows,
                                const RowSettings& rs, const RobustnessOptions& o) {
-  std::vector<Row> rows = all_rows;
-  if (rows.size() > o.max_rows) {
-    std::vector<Row> sub;
-    const double step = static_cast<double>(rows.size()) / static_cast<double>(o.max_rows);
-    for (std::size_t k = 0; k < o.max_rows; ++k) sub.push_back(rows[static_cast<std::size_t>(k * step)]);
-    rows = sub;
-  }
+  const std::vector<Row> rows = cap_rows(all_rows, o.max_rows);
   if (rows.empty()) throw EvalError("robustness: no rows");
   const StageData d1 = stage1_data(rows, rs);
   const Eigen::MatrixXd q0 = predict_batch(c.stage1, d1.x);

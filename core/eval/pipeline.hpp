@@ -37,6 +37,12 @@ std::vector<Row> cap_rows(const std::vector<Row>& rows, std::size_t max);
 /// Least-squares slope of log(error) against log(level).
 double loglog_slope(const std::vector<double>& levels, const std::vector<double>& errors);
 
+/// Stage 3's raw inputs as the cascade feeds them, written into d3: stage 1's
+/// flow in place of stage 2's measured Qs input (d2 itself unchanged), then
+/// stage 2's outputs and their change of cap pressure. Returns stage 2's outputs.
+Eigen::MatrixXd chain_stage3(const predict::ScaledNet& s1, const predict::ScaledNet& s2, const StageData& d1,
+                             const StageData& d2, StageData& d3);
+
 /// Cascade displacement predictions for rows, batched.
 std::vector<double> cascade_batch(const predict::Cascade& c, const std::vector<Row>& rows,
                                   const RowSettings& rs);

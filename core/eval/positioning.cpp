@@ -70,14 +70,7 @@ void TwinPlant::arm_disturbance(const rig::Disturbance& d) { impl_->pending.push
 
 PlantSample TwinPlant::sample(double dt) {
   const Sample s = impl_->rig->next_sample(dt);
-  for (auto it = impl_->pending.begin(); it != impl_->pending.end();) {
-    if (std::isnan(it->at_position) || (std::isfinite(s.measured.x) && s.measured.x >= it->at_position)) {
-      rig::start_disturbance(*impl_->rig, impl_->condition, *it, impl_->schedule);
-      it = impl_->pending.erase(it);
-    } else {
-      ++it;
-    }
-  }
+  rig::start_due_disturbances(*impl_->rig, impl_->condition, impl_->pending, impl_->schedule, s);
   PlantSample p;
   p.t = s.t;
   p.measured = s.measured;
@@ -846,6 +839,37 @@ nlohmann::json summarize(const std::vector<PositioningRun>& runs, const LoadTerc
                    {"conditions_compared", compared}};
   }
   return j;
+}
+
+nlohmann::json summarize_disturbed(const std::vector<PositioningRun>& runs, const LoadTerciles& terciles,
+                                   std::size_t strategies) {
+  // the approaches with a disturbance in their last 200 ms, summarised as the whole
+  std::vector<PositioningRun> dr;
+  for (const auto& r : runs)
+    if (!r.scenario.empty()) dr.push_back(r);
+  const nlohmann::json d = dr.empty() ? nlohmann::json::object() : summarize(dr, terciles);
+  nlohmann::json block = {{"runs_per_strategy", dr.size() / std::max<std::size_t>(1, strategies)}};
+  for (const char* k : {"strategies", "true", "checks", "regimes"})
+    if (d.contains(k)) block[k] = d[k];
+  std::map<std::string, int> per;
+  for (const auto& r : dr)
+    if (r.strategy == Strategy::naive) ++per[r.scenario];
+  block["scenarios"] = per;
+  if (d.contains("strategies") && d["strategies"].contains("model") && d["strategies"].contains("kinematic"))
+    block["model_over_kinematic"] = d["strategies"]["model"]["mean_mm"].get<double>() /
+                                    d["strategies"]["kinematic"]["mean_mm"].get<double>();
+  // never worse than naive, per condition
+  if (d.contains("conditions")) {
+    int worse = 0, n = 0;
+    for (const auto& c : d["conditions"]) {
+      if (!c.contains("model_mean_mm")) continue;
+      ++n;
+      if (c["model_mean_mm"].get<double>() > c["naive_mean_mm"].get<double>()) ++worse;
+    }
+    block["conditions"] = n;
+    block["model_worse_than_naive_conditions"] = worse;
+  }
+  return block;
 }
 
 std::function<rig::Scenario(const Condition&, double, std::uint64_t)> approach_disturbances(

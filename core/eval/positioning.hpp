@@ -344,6 +344,14 @@ std::vector<PositioningRun> run_experiment(
 /// checks of docs/positioning.md.
 nlohmann::json summarize(const std::vector<PositioningRun>& runs, const LoadTerciles& terciles);
 
+/// The "disturbed" block of `position --json` (docs/positioning.md, "Under
+/// disturbances"): the runs that met a disturbance (PositioningRun::scenario
+/// set) summarised as the whole ("strategies", "true", "checks", "regimes"),
+/// their count per strategy and per scenario, "model_over_kinematic" (ratio
+/// of mean |stop error|) and the conditions where the model is worse than naive.
+nlohmann::json summarize_disturbed(const std::vector<PositioningRun>& runs, const LoadTerciles& terciles,
+                                   std::size_t strategies);
+
 /// Every condition of the campaign strokes whose indices are given, distinct,
 /// in matrix order, thinned evenly to at most max_count (0: all).
 std::vector<Condition> conditions_of(const std::vector<Condition>& all, int max_count);

@@ -88,17 +88,22 @@ Eigen::MatrixXd targets_of(const StageData& d, int residual_input) {
 }
 }  // namespace
 
+Eigen::VectorXd inverse_noise_weights(const Eigen::VectorXd& s) {
+  Eigen::VectorXd w(s.size());
+  for (Eigen::Index o = 0; o < s.size(); ++o) {
+    if (!(s(o) > 0.0) || !std::isfinite(s(o))) return {};  // an output without measurable noise
+    w(o) = 1.0 / (s(o) * s(o));
+  }
+  return w * (static_cast<double>(s.size()) / w.sum());
+}
+
 Eigen::VectorXd output_weights(const StageData& d, const nn::MinMaxScaler& out) {
   const Eigen::Index k = d.y.rows();
   if (d.target_noise.size() != k) return {};
-  Eigen::VectorXd w(k);
-  for (Eigen::Index o = 0; o < k; ++o) {
-    // the noise in the network's (scaled) units
-    const double s = std::abs(out.transform_value(o, d.target_noise(o)) - out.transform_value(o, 0.0));
-    if (!(s > 0.0) || !std::isfinite(s)) return {};  // an output without measurable noise: equal weights
-    w(o) = 1.0 / (s * s);
-  }
-  return w * (static_cast<double>(k) / w.sum());
+  Eigen::VectorXd s(k);  // the noise in the network's (scaled) units
+  for (Eigen::Index o = 0; o < k; ++o)
+    s(o) = std::abs(out.transform_value(o, d.target_noise(o)) - out.transform_value(o, 0.0));
+  return inverse_noise_weights(s);
 }
 
 double paper_goal_mse(bool displacement_target, double target_range) {
@@ -255,15 +260,11 @@ StageSearch node_search(const std::string& stage, const StageData& data, const s
     range[o] =
         y.row(static_cast<Eigen::Index>(o)).maxCoeff() - y.row(static_cast<Eigen::Index>(o)).minCoeff();
   if (data.target_noise.size() == static_cast<Eigen::Index>(K)) {
-    double sum = 0;
-    bool ok = true;
-    for (std::size_t o = 0; o < K; ++o) {
-      const double n = data.target_noise(static_cast<Eigen::Index>(o)) / range[o];
-      ok = ok && n > 0.0 && std::isfinite(n);
-      weight[o] = ok ? 1.0 / (n * n) : 1.0;
-      sum += weight[o];
-    }
-    for (double& v : weight) v = ok ? v * static_cast<double>(K) / sum : 1.0;
+    Eigen::VectorXd s(data.target_noise.size());  // the noise in range units
+    for (std::size_t o = 0; o < K; ++o)
+      s(static_cast<Eigen::Index>(o)) = data.target_noise(static_cast<Eigen::Index>(o)) / range[o];
+    const Eigen::VectorXd w = inverse_noise_weights(s);
+    for (std::size_t o = 0; o < K && w.size() > 0; ++o) weight[o] = w(static_cast<Eigen::Index>(o));
   }
   const auto score_of = [&](const std::vector<double>& rmse) {
     double score = 0;

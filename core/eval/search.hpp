@@ -59,9 +59,12 @@ FitResult fit_stage(const StageData& train, const StageData* stop, const std::ve
                     int residual_input, const TrainerSpec& spec, std::uint64_t seed,
                     const nn::ProgressFn& progress = {});
 
-/// The loss weight of each output of `d` in the scaled units of `out`:
-/// 1 / noise^2, normalised to mean 1; empty (equal weights) when d has no
-/// target noise or an output's noise is zero.
+/// Weights 1 / s_k^2 of outputs whose noise is s_k (in whatever units the
+/// errors are compared in), normalised to mean 1; empty (equal weights) when
+/// an s_k is zero or not finite.
+Eigen::VectorXd inverse_noise_weights(const Eigen::VectorXd& s);
+/// The loss weight of each output of `d` in the scaled units of `out`
+/// (inverse_noise_weights); empty when d has no target noise.
 Eigen::VectorXd output_weights(const StageData& d, const nn::MinMaxScaler& out);
 
 /// Raw outputs (outputs x rows) of a scaled network on raw inputs.

@@ -19,7 +19,16 @@ void get(const json& j, const char* key, T& v, const std::string& where) {
   }
 }
 
-json search_to_json(const StageSearch& s) { return search_json(s); }
+// a flow target at `key` (default "lag"), an error naming it when it is not one
+FlowTarget flow_target_at(const json& j, const std::string& where) {
+  std::string ft = "lag";
+  get(j, "flow_target", ft, where);
+  try {
+    return flow_target_from_string(ft);
+  } catch (const std::exception&) {
+    throw EvalError("the model's summary." + where + "flow_target '" + ft + "' is not a flow target");
+  }
+}
 
 StageSearch search_from_json(const std::string& stage, const json& j) {
   StageSearch s;
@@ -140,7 +149,7 @@ json to_json(const ModelSummary& s) {
                    {"patience", s.stopping.patience}};
   if (!s.stage2_weights.empty())
     j["stage2_loss"] = {{"weights", s.stage2_weights}, {"noise", s.stage2_noise}};
-  for (const auto& [stage, r] : s.search_results) j["search_results"][stage] = search_to_json(r);
+  for (const auto& [stage, r] : s.search_results) j["search_results"][stage] = search_json(r);
   j["search_seconds"] = s.search_seconds;
   j["three_stage_search_seconds"] = s.three_stage_search_seconds;
   if (!s.picks.empty()) {
@@ -193,13 +202,7 @@ ModelSummary summary_from_json(const json& j) {
     get(r, "slope_span", rs.slope_span, "rows.");
     get(r, "lag", rs.lag, "rows.");
     get(r, "max_lag", rs.max_lag, "rows.");
-    std::string ft = "lag";
-    get(r, "flow_target", ft, "rows.");
-    try {
-      rs.flow_target = flow_target_from_string(ft);
-    } catch (const std::exception&) {
-      throw EvalError("the model's summary.rows.flow_target '" + ft + "' is not a flow target");
-    }
+    rs.flow_target = flow_target_at(r, "rows.");
     get(r, "search_stride", o.search_stride, "rows.");
     get(r, "search_stride_used", o.search_stride_used, "rows.");
     get(r, "train_rows", o.train_rows, "rows.");
@@ -234,9 +237,7 @@ ModelSummary summary_from_json(const json& j) {
   if (j.contains("choices")) {
     const json& c = j["choices"];
     TrainChoices t;
-    std::string ft = "lag";
-    get(c, "flow_target", ft, "choices.");
-    t.flow_target = flow_target_from_string(ft);
+    t.flow_target = flow_target_at(c, "choices.");
     get(c, "slope_span", t.slope_span, "choices.");
     get(c, "stage2_flow", t.stage2_flow, "choices.");
     get(c, "stage2_target", t.stage2_target, "choices.");

@@ -57,11 +57,7 @@ FitResult fit_final(const StageData& d, const std::vector<Row>& rows, const std:
 
 /// Stage 3's inputs from the cascade itself (stage 1 -> stage 2), as cascade_batch feeds them.
 void chain_stage3_inputs(StageSet& S, const predict::ScaledNet& s1, const predict::ScaledNet& s2) {
-  Eigen::MatrixXd x2 = S.s2.x;
-  x2.row(4) = predict_batch(s1, S.s1.x).row(0);
-  const Eigen::MatrixXd st = predict_batch(s2, x2);
-  S.s3.x.topRows(5) = st;
-  S.s3.x.row(5) = st.row(0) - S.s2.x.row(0);
+  chain_stage3(s1, s2, S.s1, S.s2, S.s3);
 }
 
 /// Stage 2's flow input from a fitted stage 1, as at prediction.

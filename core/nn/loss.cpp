@@ -36,8 +36,9 @@ void check_weights(const Mlp& net, const Eigen::VectorXd& w) {
     throw TrainingError("output weights: every weight must be finite and >= 0");
 }
 
-// sum_k w_k sum_n e_kn^2 (unweighted when w is empty)
-double weighted_sse(const Eigen::MatrixXd& e, const Eigen::VectorXd& w) {
+// sum_k w_k sum_n e_kn^2 (unweighted when w is empty), on an expression: no temporary matrix
+template <class E>
+double weighted_sse(const Eigen::MatrixBase<E>& e, const Eigen::VectorXd& w) {
   if (w.size() == 0) return e.squaredNorm();
   return (e.array().square().rowwise().sum() * w.array()).sum();
 }
@@ -115,7 +116,6 @@ double mse(const Mlp& net, const Eigen::Ref<const Eigen::MatrixXd>& x,
   check_shapes(net, x, t);
   check_weights(net, w);
   const Eigen::MatrixXd& y = forward_pass(net, x, ws, nullptr);
-  if (w.size() == 0) return (y - t).squaredNorm() / static_cast<double>(t.size());
   return weighted_sse(y - t, w) / static_cast<double>(t.size());
 }
 

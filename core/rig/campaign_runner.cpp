@@ -207,6 +207,22 @@ void start_disturbance(SimulatedRig& rig, const Condition& c, const Disturbance&
   rig.simulator().set_disturbances(sched);
 }
 
+std::vector<Disturbance> start_due_disturbances(SimulatedRig& rig, const Condition& c,
+                                                std::vector<Disturbance>& pending, DisturbanceSchedule& sched,
+                                                const Sample& s) {
+  std::vector<Disturbance> started;
+  for (auto it = pending.begin(); it != pending.end();) {
+    if (std::isnan(it->at_position) || (std::isfinite(s.measured.x) && s.measured.x >= it->at_position)) {
+      start_disturbance(rig, c, *it, sched);
+      started.push_back(*it);
+      it = pending.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  return started;
+}
+
 std::vector<Sample> recording_window(const std::vector<Sample>& rec, const Protocol& p) {
   size_t first = rec.size(), last = 0;
   for (size_t i = 0; i < rec.size(); ++i) {
@@ -264,21 +280,14 @@ RecordedStroke run_stroke(SimulatedRig& rig, const Condition& c, const Protocol&
   DisturbanceSchedule sched;
   PhaseMarks marks;
   marks.t_command = t_command;
-  const double t_start = rig.time();
   detector.expect_motion();
   bool moving = false, closed = false;
-  while (rig.time() - t_start < p.stroke_timeout) {
+  while (rig.time() - t_command < p.stroke_timeout) {
     Sample s = rig.next_sample(dt);
     rec.push_back(s);
-    for (auto it = pending.begin(); it != pending.end();) {
-      if (std::isnan(it->at_position) || (std::isfinite(s.measured.x) && s.measured.x >= it->at_position)) {
-        start_disturbance(rig, c, *it, sched);
-        marks.disturbances.push_back({s.t, s.t + it->settle_time()});
-        ev.push_back(make_event(s.t, "disturbance", it->describe(), amb));
-        it = pending.erase(it);
-      } else {
-        ++it;
-      }
+    for (const Disturbance& d : start_due_disturbances(rig, c, pending, sched, s)) {
+      marks.disturbances.push_back({s.t, s.t + d.settle_time()});
+      ev.push_back(make_event(s.t, "disturbance", d.describe(), amb));
     }
     if (p.whole_stroke && !closed && std::isfinite(s.measured.x) && s.measured.x >= p.close_at) {
       u.valve7 = 0;

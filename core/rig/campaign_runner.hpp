@@ -77,6 +77,13 @@ RecordedStroke run_stroke(SimulatedRig& rig, const Condition& c, const Protocol&
 void start_disturbance(SimulatedRig& rig, const Condition& c, const Disturbance& d,
                        DisturbanceSchedule& sched);
 
+/// Starts the disturbances of `pending` due at sample s (those without a
+/// position, and those whose position the measured displacement reached),
+/// removes them from `pending` and returns them, in order.
+std::vector<Disturbance> start_due_disturbances(SimulatedRig& rig, const Condition& c,
+                                                std::vector<Disturbance>& pending, DisturbanceSchedule& sched,
+                                                const Sample& s);
+
 /// The seed of a condition's scenario draw in a campaign (independent of threads and blocks).
 uint64_t scenario_seed(uint64_t campaign_seed, int condition_index);
 
