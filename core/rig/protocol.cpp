@@ -200,6 +200,9 @@ Protocol parse_protocol_json(std::string_view text) {
   if (!root.is_object()) throw ProtocolError("", "the protocol file must be a JSON object");
   if (!root.contains("format") || root["format"] != "hydrocast-protocol")
     throw ProtocolError("format", "must be \"hydrocast-protocol\"");
+  if (root.value("kind", std::string()) == "acceptance")
+    throw ProtocolError("kind",
+                        "this is an acceptance-test plan, not an experiment protocol (docs/acceptance.md)");
   if (!root.contains("version") || root["version"] != 1)
     throw ProtocolError("version", "unsupported (expected 1)");
   Protocol p;

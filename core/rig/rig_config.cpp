@@ -105,6 +105,7 @@ Schema schema_for(RigConfig& r) {
     num(sec, "override_pct", rv.override_frac, 0.01, 1e-3, 1.0);
     num(sec, "time_constant_ms", rv.time_constant, ms, 1e-2 * ms, 10.0);
     num(sec, "rated_flow_Lmin", rv.rated_flow, Lmin, 1e-3 * Lmin, 1e4 * Lmin);
+    opt(sec, "max_set_MPa", rv.max_set, MPa, 0.01 * MPa, 100 * MPa);
   };
   relief("relief_23", r.relief23);
   relief("relief_25", r.relief25);
@@ -277,6 +278,10 @@ RigConfig parse_rig_json(std::string_view text) {
     throw RigFileError("load_cylinder.rod_mm", "must be smaller than bore_mm");
   if (r.load_cylinder.stroke < r.cylinder.stroke)
     throw RigFileError("load_cylinder.stroke_mm", "must be at least the test cylinder's stroke");
+  if (r.relief23.max_set < r.relief23.set_pressure)
+    throw RigFileError("relief_23.max_set_MPa", "must be at least set_MPa");
+  if (r.relief25.max_set < r.relief25.set_pressure)
+    throw RigFileError("relief_25.max_set_MPa", "must be at least set_MPa");
   if (r.id.empty()) throw RigFileError("id", "must not be empty");
   for (int i = 0; i < kChannelCount; ++i) {
     const std::string p = std::string("sensors.") + kChannelKeys[i] + ".range_hi";

@@ -64,6 +64,7 @@ struct ReliefConfig {
   double override_frac = 0.05;   // fully open 5 % above set point
   double time_constant = 0.010;  // s
   double rated_flow = 2.5e-4;    // m^3/s at full opening
+  double max_set = 16e6;         // Pa, the highest setting the valve's spring allows (acceptance tests)
 };
 
 struct PumpConfig {

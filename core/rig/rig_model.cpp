@@ -76,19 +76,21 @@ RigFlows RigModel::flows(const State& xs, const RigInputs& u) const {
 
   // inlet line A: throttle 9 and pressure-compensated valve 8 in parallel, then valve 7 P->A
   const auto& fc = c.flow_control;
-  f.q_throttle9 = u.throttle9_area > 0.0
+  const bool open_a = !u.line_a_shut;
+  f.q_throttle9 = open_a && u.throttle9_area > 0.0
                       ? physics::orifice_flow(fc.cq, physics::series_area(u.throttle9_area, a_pa), ps - pa,
                                               rho, kDpTransition)
                       : 0.0;
-  if (u.valve8_flow > 0.0) {
+  if (open_a && u.valve8_flow > 0.0) {
     const double cap = physics::orifice_flow(fc.cq, physics::series_area(fc.compensator_max_area, a_pa),
                                              ps - pa - fc.compensator_dp, rho, kDpTransition);
     const double w = 0.01 * u.valve8_flow;
     f.q_valve8 = smooth_min(u.valve8_flow, smooth_pos(cap, w), w);
   }
   // retraction: cap side to the return line through valve 8's check valve and valve 7 A->T
-  const double q_at = physics::orifice_flow(fc.cq, physics::series_area(fc.check_valve_area, a_at), pa - pt,
-                                            rho, kDpTransition);
+  const double q_at = open_a ? physics::orifice_flow(fc.cq, physics::series_area(fc.check_valve_area, a_at),
+                                                     pa - pt, rho, kDpTransition)
+                             : 0.0;
   f.q_inlet = f.q_throttle9 + f.q_valve8 - q_at;
 
   // rod side: B->T while extending, P->B while retracting
@@ -106,7 +108,7 @@ RigFlows RigModel::flows(const State& xs, const RigInputs& u) const {
   f.q_external = physics::external_leakage(c.cylinder.k2, pb);
 
   // reliefs
-  f.q_relief23 = xs[kZ23] * c.relief23.rated_flow * std::max(ps, 0.0) / c.relief23.set_pressure;
+  f.q_relief23 = xs[kZ23] * c.relief23.rated_flow * std::max(ps, 0.0) / relief23_set(u);
   f.q_relief25 = xs[kZ25] * c.relief25.rated_flow * std::max(pl, 0.0) / std::max(u.relief25_set, 1e4);
 
   f.v_cap = c.cylinder.dead_volume_cap + s0_ * std::max(x, 0.0);
@@ -200,11 +202,15 @@ void RigModel::derivatives(const State& xs, const RigInputs& u, State& d) const 
   spool(c.valve17, xs[kY17], xs[kW17], u.valve17, d[kY17], d[kW17]);
 
   // relief valves: first-order opening toward the linear characteristic
-  d[kZ23] = (clamp01((ps - c.relief23.set_pressure) / (c.relief23.override_frac * c.relief23.set_pressure)) -
-             xs[kZ23]) /
-            c.relief23.time_constant;
+  const double set23 = relief23_set(u);
+  d[kZ23] =
+      (clamp01((ps - set23) / (c.relief23.override_frac * set23)) - xs[kZ23]) / c.relief23.time_constant;
   d[kZ25] = (clamp01((pl - u.relief25_set) / (c.relief25.override_frac * u.relief25_set)) - xs[kZ25]) /
             c.relief25.time_constant;
+}
+
+double RigModel::relief23_set(const RigInputs& u) const {
+  return u.relief23_set > 0.0 ? std::max(u.relief23_set, 1e4) : cfg_.relief23.set_pressure;
 }
 
 TrueSignals RigModel::true_signals(const State& x, const RigInputs& u) const {

@@ -46,6 +46,12 @@ struct RigInputs {
   double heater_set = 24.0;     ///< degC
   double load_force = 0.0;      ///< external force on load cylinder 16's rod, pushing rod 12 back [N]
   double pump_factor = 1.0;     ///< pump flow over its mean (flow ripple; rig/disturbance.hpp)
+  /// Relief valve 23's set point, the system pressure [Pa]; 0: the rig file's setting. The operator turns
+  /// it for the acceptance tests (slow pressure ramps, proof pressure) within relief_23.max_set_MPa.
+  double relief23_set = 0.0;
+  /// Shut-off valve 26 in line A (between the flow meter and the cap port) closed: the cap chamber is
+  /// blocked whatever valve 7 does (acceptance tests: pressure decay, creep under load).
+  bool line_a_shut = false;
   bool operator==(const RigInputs&) const = default;
 };
 
@@ -86,6 +92,8 @@ class RigModel {
   double viscosity(double temp_c, double p) const;
   /// Bulk modulus at gauge pressure p with the rig's entrained air [Pa].
   double bulk_modulus(double p) const;
+  /// Relief valve 23's set point in force under the settings u [Pa].
+  double relief23_set(const RigInputs& u) const;
 
   /// Scale of each state component: SI value = scaled * scale[i] (temperatures 1).
   static const State& scale();
