@@ -1,5 +1,5 @@
 # core/: libraries with no Qt Widgets. Every module except io/ builds without Qt.
-foreach(mod numeric physics rig data nn predict eval daq)
+foreach(mod numeric physics rig data nn predict eval daq accept)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${mod}/CMakeLists.txt)
     add_subdirectory(${mod})
   endif()

@@ -63,6 +63,11 @@ double at(const std::vector<double>& v, int i) { return v[static_cast<std::size_
 
 CampaignData load_campaign(const std::string& path) {
   CampaignStore store = CampaignStore::open(path);
+  if (store.meta("kind").value_or("") == "acceptance")
+    throw EvalError(
+        "campaign '" + path +
+        "' holds an acceptance-test run, not strokes of an experiment protocol (hydrocast-cli acceptance "
+        "judges it)");
   CampaignData d;
   const std::string rj = store.rig_json();
   d.rig = rj.empty() ? rig::default_rig() : rig::parse_rig_json(rj);

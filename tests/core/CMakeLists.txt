@@ -1,4 +1,4 @@
-foreach(mod numeric physics rig data nn predict eval daq)
+foreach(mod numeric physics rig data nn predict eval daq accept)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${mod}/CMakeLists.txt)
     add_subdirectory(${mod})
   endif()

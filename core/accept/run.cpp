@@ -1,0 +1,85 @@
+#include "accept/run.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace hydrocast::accept {
+
+using nlohmann::json;
+
+namespace {
+constexpr const char* kPrefix = "acceptance:";
+constexpr const char* kMetaKey = "acceptance_run";
+}  // namespace
+
+std::vector<const Record*> Run::records_of(StepId s) const {
+  std::vector<const Record*> out;
+  for (const auto& r : records)
+    if (r.step == s) out.push_back(&r);
+  return out;
+}
+
+const Record* Run::record(StepId s, const std::string& part) const {
+  for (const auto& r : records)
+    if (r.step == s && r.part == part) return &r;
+  return nullptr;
+}
+
+std::string record_label(const Record& r) { return kPrefix + std::string(to_string(r.step)) + ":" + r.part; }
+
+void save_run(CampaignStore& store, const Run& run) {
+  CampaignStore::Transaction tx(store);
+  json recs = json::array();
+  for (const Record& r : run.records) {
+    const double t0 = r.samples.empty() ? 0.0 : r.samples.front().t;
+    const int64_t id = store.begin_stroke(r.condition, t0, record_label(r));
+    store.append_samples(id, r.samples);
+    store.finish_stroke(id, StrokeStatus::complete);
+    recs.push_back(
+        {{"stroke", id}, {"step", std::string(to_string(r.step))}, {"part", r.part}, {"marks", r.marks}});
+  }
+  const json j = {{"plan", json::parse(plan_to_json(run.plan))},
+                  {"info",
+                   {{"serial", run.info.serial},
+                    {"cylinder_type", run.info.cylinder_type},
+                    {"operator", run.info.operator_name},
+                    {"date", run.info.date},
+                    {"rig_id", run.info.rig_id},
+                    {"oil", run.info.oil}}},
+                  {"records", recs},
+                  {"answers", run.answers},
+                  {"aborted", run.aborted}};
+  store.set_meta(kMetaKey, j.dump());
+  store.set_meta("kind", "acceptance");
+  store.set_meta("cylinder_serial", run.info.serial);
+  tx.commit();
+}
+
+std::optional<Run> load_run(const CampaignStore& store) {
+  const auto text = store.meta(kMetaKey);
+  if (!text) return std::nullopt;
+  const json j = json::parse(*text);
+  Run run;
+  run.plan = parse_plan_json(j.at("plan").dump());
+  const json& info = j.at("info");
+  run.info.serial = info.value("serial", "");
+  run.info.cylinder_type = info.value("cylinder_type", "");
+  run.info.operator_name = info.value("operator", "");
+  run.info.date = info.value("date", "");
+  run.info.rig_id = info.value("rig_id", "");
+  run.info.oil = info.value("oil", "");
+  run.answers = j.value("answers", std::map<std::string, std::string>{});
+  run.aborted = j.value("aborted", std::map<std::string, std::string>{});
+  for (const json& e : j.at("records")) {
+    const Stroke s = store.stroke(e.at("stroke").get<int64_t>(), true);
+    Record r;
+    r.step = step_id_from_string(e.at("step").get<std::string>());
+    r.part = e.at("part").get<std::string>();
+    r.condition = s.condition;
+    r.samples = s.samples;
+    r.marks = e.value("marks", std::map<std::string, double>{});
+    run.records.push_back(std::move(r));
+  }
+  return run;
+}
+
+}  // namespace hydrocast::accept

@@ -1,0 +1,413 @@
+#include "accept/twin_runner.hpp"
+
+#include <cmath>
+#include <deque>
+#include <stdexcept>
+
+#include "rig/campaign_runner.hpp"
+#include "rig/simulated_rig.hpp"
+
+namespace hydrocast::accept {
+
+namespace {
+
+constexpr double kMPa = 1e6, kMm = 1e-3;
+
+/// The safety monitor tripped, or the rig did not get where the procedure sent it.
+struct StepAbort : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// The twin as the procedures drive it: settings, sampling, the current record and the alarm.
+class Driver {
+ public:
+  Driver(const rig::RigConfig& cfg, const Plan& plan, uint64_t seed)
+      : cfg_(cfg),
+        rig_(cfg, seed, plan.temperature, kVentedLoad),
+        temperature_(plan.temperature),
+        dt_(1.0 / plan.sample_rate),
+        alarm_(cfg.max_pressure_alarm) {
+    u_ = rig_.inputs();
+    u_.heater_on = true;
+    u_.heater_set = plan.temperature;
+    u_.valve17 = -1;  // load cylinder vented: no load unless a step sets one
+    u_.relief25_set = kVentedLoad;
+    rig_.command(u_);
+  }
+
+  static constexpr double kVentedLoad = 0.1e6;  ///< relief valve 25 while the load cylinder is vented
+
+  const rig::RigConfig& config() const { return cfg_; }
+  rig::RigInputs& inputs() { return u_; }
+  void apply() { rig_.command(u_); }
+  double time() const { return rig_.time(); }
+  double dt() const { return dt_; }
+  double temperature() const { return temperature_; }
+  bool recording() const { return recording_; }
+  void set_alarm(double pa) { alarm_ = pa; }
+  void begin(StepId step, const std::string& part, Condition c = {}) {
+    rec_ = Record{};
+    rec_.step = step;
+    rec_.part = part;
+    rec_.condition = c;
+    recording_ = true;
+  }
+  void mark(const std::string& name) { rec_.marks[name] = rig_.time(); }
+  Record end() {
+    recording_ = false;
+    return std::move(rec_);
+  }
+
+  /// One sample: recorded when a record is open; the alarm checked on the measured pressures.
+  const Sample& sample() {
+    last_ = rig_.next_sample(dt_);
+    if (recording_) rec_.samples.push_back(last_);
+    recent_.push_back({last_.t, last_.measured.x});
+    while (recent_.size() > 1 && recent_.front().first < last_.t - kStillWindow) recent_.pop_front();
+    const double p = std::max(last_.measured.pn, last_.measured.pr);
+    if (std::isfinite(p) && p > alarm_) {
+      u_.valve7 = 0;
+      u_.relief23_set = 0.0;
+      rig_.command(u_);
+      char b[128];
+      std::snprintf(b, sizeof b, "pressure alarm: %.2f MPa above %.2f MPa", p / kMPa, alarm_ / kMPa);
+      throw StepAbort(b);
+    }
+    return last_;
+  }
+  void run_for(double s) {
+    const double t_end = rig_.time() + s - 0.5 * dt_;
+    while (rig_.time() < t_end) sample();
+  }
+  /// Whether the measured displacement moved less than 0.02 mm over the last 0.2 s.
+  bool still() const {
+    if (recent_.size() < 2 || recent_.back().first - recent_.front().first < kStillWindow - 1.5 * dt_)
+      return false;
+    double lo = 1e9, hi = -1e9;
+    for (const auto& [t, x] : recent_) {
+      if (!std::isfinite(x)) return false;
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+    return hi - lo < 0.02 * kMm;
+  }
+  double x() const { return last_.measured.x; }
+  const Sample& last() const { return last_; }
+
+  /// Valve 7 to dir (+1 extend, -1 retract) until the piston rests at that end of the stroke.
+  void to_end(int dir, double timeout = 60.0) {
+    u_.valve7 = dir;
+    apply();
+    const double t0 = rig_.time(), stroke = cfg_.cylinder.stroke;
+    while (true) {
+      sample();
+      const bool at_end = dir > 0 ? x() > stroke - 2.0 * kMm : x() < 2.0 * kMm;
+      if (at_end && still() && rig_.time() - t0 > 0.3) break;
+      if (rig_.time() - t0 > timeout)
+        throw StepAbort(dir > 0 ? "the piston did not reach the extended end"
+                                : "the piston did not reach the retracted end");
+    }
+  }
+  void centre() {
+    u_.valve7 = 0;
+    apply();
+  }
+
+ private:
+  static constexpr double kStillWindow = 0.2;
+  const rig::RigConfig& cfg_;
+  rig::SimulatedRig rig_;
+  double temperature_, dt_, alarm_;
+  rig::RigInputs u_;
+  bool recording_ = false;
+  Record rec_;
+  Sample last_;
+  std::deque<std::pair<double, double>> recent_;
+};
+
+/// Throttle 9 opening for a flow at no load with the supply at `supply` [Pa] (0: the rig file's).
+double throttle_for(const rig::RigConfig& cfg, double flow, double supply = 0.0) {
+  rig::RigConfig c = cfg;
+  if (supply > 0.0) c.relief23.set_pressure = supply;
+  return rig::throttle_area_for(c, 0.0, flow);
+}
+
+Condition condition_of(const Driver& d, double load, double flow) {
+  Condition c;
+  c.load_pa = load;
+  c.flow_m3s = flow;
+  c.temp_c = d.temperature();
+  return c;
+}
+
+void trial_run(Driver& d, const StepPlan& s, std::vector<Record>& out) {
+  auto& u = d.inputs();
+  u.throttle9_area = throttle_for(d.config(), s.flow);
+  u.relief23_set = 0.0;
+  d.to_end(-1);
+  for (int k = 1; k <= s.cycles; ++k) {
+    d.begin(s.id, "extend_" + std::to_string(k), condition_of(d, 0.0, s.flow));
+    d.to_end(+1);
+    out.push_back(d.end());
+    d.begin(s.id, "retract_" + std::to_string(k), condition_of(d, 0.0, s.flow));
+    d.to_end(-1);
+    out.push_back(d.end());
+  }
+  d.centre();
+}
+
+/// Relief valve 23 from `from` upward at `rate` with valve 7 open towards dir, until the piston moved
+/// by 5 x the motion threshold or the set point passed `until`.
+void starting_pressure(Driver& d, const StepPlan& s, int dir, std::vector<Record>& out) {
+  auto& u = d.inputs();
+  u.relief23_set = 0.0;
+  u.throttle9_area = d.config().flow_control.throttle_max_area;
+  d.to_end(-dir);
+  d.centre();
+  const double p0 = 0.02 * kMPa, until = std::max(3.0 * s.limit, 1.0 * kMPa);
+  u.relief23_set = p0;
+  d.apply();
+  d.run_for(1.0);
+  d.begin(s.id, "ramp", condition_of(d, 0.0, 0.0));
+  d.run_for(0.3);
+  const double x_rest = d.x();
+  u.valve7 = dir;
+  d.apply();
+  d.mark("ramp_start");
+  const double t0 = d.time();
+  while (true) {
+    u.relief23_set = p0 + s.ramp * (d.time() - t0);
+    d.apply();
+    d.sample();
+    if (std::abs(d.x() - x_rest) > std::max(20.0 * s.motion, 0.5 * kMm)) break;
+    if (u.relief23_set > until) break;  // no motion: the judge reports it
+  }
+  d.mark("ramp_end");
+  d.run_for(0.1);
+  out.push_back(d.end());
+  u.relief23_set = 0.0;
+  d.centre();
+}
+
+void proof_pressure(Driver& d, const Plan& plan, const StepPlan& s, std::vector<Record>& out) {
+  auto& u = d.inputs();
+  const double proof = s.factor * plan.rated_pressure;
+  u.throttle9_area = d.config().flow_control.throttle_max_area;
+  for (int dir : {+1, -1}) {
+    u.relief23_set = 0.0;
+    d.to_end(dir);
+    u.relief23_set = 1.0 * kMPa;
+    d.apply();
+    d.run_for(0.5);
+    d.begin(s.id, dir > 0 ? "extended" : "retracted", condition_of(d, 0.0, 0.0));
+    d.set_alarm(s.alarm);
+    const double t0 = d.time(), p0 = u.relief23_set;
+    while (u.relief23_set < proof) {
+      u.relief23_set = std::min(proof, p0 + s.ramp * (d.time() - t0));
+      d.apply();
+      d.sample();
+    }
+    d.run_for(0.5);
+    d.mark("hold_start");
+    d.run_for(s.hold);
+    d.mark("hold_end");
+    u.relief23_set = 1.0 * kMPa;
+    d.apply();
+    d.run_for(0.5);
+    d.set_alarm(d.config().max_pressure_alarm);
+    out.push_back(d.end());
+  }
+  u.relief23_set = 0.0;
+  d.centre();
+}
+
+void internal_leakage(Driver& d, const Plan& plan, const StepPlan& s, std::vector<Record>& out) {
+  auto& u = d.inputs();
+  const auto& cfg = d.config();
+  if (s.decay) {
+    // piston at the extended end, cap side at the rated pressure, then line A shut: the cap
+    // chamber's pressure decays by the leakage past the piston into the vented rod side
+    u.relief23_set = 0.0;
+    u.throttle9_area = cfg.flow_control.throttle_max_area;
+    d.to_end(+1);
+    u.relief23_set = plan.rated_pressure;
+    d.apply();
+    d.run_for(1.0);
+    d.begin(s.id, "decay", condition_of(d, 0.0, 0.0));
+    d.run_for(0.5);
+    u.line_a_shut = true;
+    d.apply();
+    d.mark("shut");
+    d.run_for(s.settle + s.measure);
+    u.line_a_shut = false;
+    u.relief23_set = 0.0;
+    d.apply();
+    out.push_back(d.end());
+  }
+  if (s.creep) {
+    // piston to the settle position, line A shut, rod side vented, the load cylinder pushing with the
+    // force that holds the cap side at the rated pressure: the piston creeps back by the leakage
+    u.relief23_set = 0.0;
+    u.throttle9_area = throttle_for(cfg, 4e-3 / 60.0);
+    d.to_end(-1);
+    u.valve7 = +1;
+    d.apply();
+    const double t0 = d.time();
+    while (d.x() < s.position) {
+      d.sample();
+      if (d.time() - t0 > 60.0) throw StepAbort("the piston did not reach the settle position");
+    }
+    d.centre();
+    d.run_for(0.3);
+    const double p_load = plan.rated_pressure * cfg.piston_area() / cfg.load_area();
+    d.begin(s.id, "settle", condition_of(d, p_load, 0.0));
+    u.line_a_shut = true;
+    u.valve7 = +1;
+    u.relief23_set = std::min(cfg.relief23.max_set, 1.15 * plan.rated_pressure);
+    u.relief25_set = p_load;
+    u.valve17 = +1;
+    d.apply();
+    d.mark("load_on");
+    d.run_for(s.settle);
+    d.mark("measure_start");
+    d.run_for(s.measure);
+    d.mark("measure_end");
+    u.valve17 = -1;
+    u.relief25_set = Driver::kVentedLoad;
+    d.apply();
+    d.run_for(0.5);
+    u.line_a_shut = false;
+    u.relief23_set = 0.0;
+    d.centre();
+    out.push_back(d.end());
+  }
+}
+
+void low_pressure_run(Driver& d, const StepPlan& s, std::vector<Record>& out) {
+  auto& u = d.inputs();
+  u.relief23_set = 0.0;
+  d.to_end(-1);
+  u.throttle9_area = throttle_for(d.config(), s.flow, s.pressure);
+  for (int k = 1; k <= s.cycles; ++k) {
+    u.relief23_set = s.pressure;
+    d.begin(s.id, "extend_" + std::to_string(k), condition_of(d, 0.0, s.flow));
+    d.to_end(+1, 300.0);
+    out.push_back(d.end());
+    u.relief23_set = 0.0;  // back at the system pressure: only the extension is judged
+    d.to_end(-1);
+  }
+  u.relief23_set = 0.0;
+  d.centre();
+}
+
+void load_efficiency(Driver& d, const StepPlan& s, std::vector<Record>& out) {
+  auto& u = d.inputs();
+  u.relief23_set = 0.0;
+  int k = 0;
+  for (double load : s.loads) {
+    // the load cylinder pushes the rod back, then holds its pressure at the load while the piston extends
+    u.relief25_set = load;
+    u.valve17 = +1;
+    d.to_end(-1);
+    u.valve17 = 0;
+    u.throttle9_area = rig::throttle_area_for(d.config(), load, s.flow);
+    d.centre();
+    d.run_for(0.3);
+    d.begin(s.id, "load_" + std::to_string(++k), condition_of(d, load, s.flow));
+    u.valve7 = +1;
+    d.apply();
+    const double t0 = d.time();
+    while (d.x() < d.config().cylinder.stroke - 5.0 * kMm) {
+      d.sample();
+      if (d.time() - t0 > 120.0) throw StepAbort("the piston did not extend against the load");
+    }
+    d.centre();
+    d.run_for(0.2);
+    out.push_back(d.end());
+  }
+  u.valve17 = -1;
+  u.relief25_set = Driver::kVentedLoad;
+  d.apply();
+}
+
+void stroke_check(Driver& d, const StepPlan& s, std::vector<Record>& out) {
+  auto& u = d.inputs();
+  u.relief23_set = s.pressure;
+  u.throttle9_area = throttle_for(d.config(), s.flow, s.pressure);
+  d.begin(s.id, "retract", condition_of(d, 0.0, s.flow));
+  d.to_end(-1);
+  d.run_for(0.3);
+  out.push_back(d.end());
+  d.begin(s.id, "extend", condition_of(d, 0.0, s.flow));
+  d.to_end(+1);
+  d.run_for(0.3);
+  out.push_back(d.end());
+  u.relief23_set = 0.0;
+  d.centre();
+}
+
+}  // namespace
+
+Run run_plan_on_twin(const rig::RigConfig& rig, const Plan& plan, const RunInfo& info,
+                     const TwinRunOptions& opt) {
+  validate_plan(plan, rig);
+  Run run;
+  run.plan = plan;
+  run.info = info;
+  if (run.info.rig_id.empty()) run.info.rig_id = rig.id;
+  Driver d(rig, plan, opt.seed);
+  d.run_for(0.5);
+  const int n = static_cast<int>(plan.steps.size());
+  for (int i = 0; i < n; ++i) {
+    const StepPlan& s = plan.steps[static_cast<size_t>(i)];
+    const std::string id(to_string(s.id));
+    if (opt.progress && !opt.progress(i, n, s.id)) {
+      for (int j = i; j < n; ++j)
+        run.aborted[std::string(to_string(plan.steps[static_cast<size_t>(j)].id))] = "cancelled";
+      break;
+    }
+    for (const Prompt& p : s.prompts) run.answers[id + "." + p.id] = p.default_answer;
+    std::vector<Record> recs;
+    try {
+      switch (s.id) {
+        case StepId::trial_run:
+          trial_run(d, s, recs);
+          break;
+        case StepId::starting_pressure_extend:
+          starting_pressure(d, s, +1, recs);
+          break;
+        case StepId::starting_pressure_retract:
+          starting_pressure(d, s, -1, recs);
+          break;
+        case StepId::proof_pressure:
+          proof_pressure(d, plan, s, recs);
+          break;
+        case StepId::internal_leakage:
+          internal_leakage(d, plan, s, recs);
+          break;
+        case StepId::low_pressure_run:
+          low_pressure_run(d, s, recs);
+          break;
+        case StepId::load_efficiency:
+          load_efficiency(d, s, recs);
+          break;
+        case StepId::stroke:
+          stroke_check(d, s, recs);
+          break;
+      }
+    } catch (const StepAbort& e) {
+      run.aborted[id] = e.what();
+      if (d.recording()) recs.push_back(d.end());
+      for (auto& r : recs) run.records.push_back(std::move(r));
+      for (int j = i + 1; j < n; ++j)
+        run.aborted[std::string(to_string(plan.steps[static_cast<size_t>(j)].id))] =
+            "not run: the plan stopped at " + id;
+      break;
+    }
+    for (auto& r : recs) run.records.push_back(std::move(r));
+  }
+  if (opt.progress) opt.progress(n, n, plan.steps.empty() ? StepId::trial_run : plan.steps.back().id);
+  return run;
+}
+
+}  // namespace hydrocast::accept

@@ -1,0 +1,26 @@
+// Runs an acceptance plan on the digital twin, unattended, as the wizard runs
+// it on a rig: for each step the valve and pressure settings of the procedure
+// in docs/acceptance.md, the recording of what the sensors see, the operator's
+// prompts answered with the plan's defaults, and the safety monitor (pressure
+// alarm of the rig file, or the proof step's own) that stops the plan.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+
+#include "accept/run.hpp"
+#include "rig/rig_config.hpp"
+
+namespace hydrocast::accept {
+
+struct TwinRunOptions {
+  uint64_t seed = 1;
+  /// progress(step index, step count, step id); return false to cancel (the run so far is returned).
+  std::function<bool(int, int, StepId)> progress;
+};
+
+/// Validates the plan against the rig (validate_plan) and runs it.
+Run run_plan_on_twin(const rig::RigConfig& rig, const Plan& plan, const RunInfo& info,
+                     const TwinRunOptions& opt = {});
+
+}  // namespace hydrocast::accept
