@@ -56,6 +56,300 @@
     </message>
 </context>
 <context>
+    <name>hydrocast::report::Certificate</name>
+    <message>
+        <source>pass</source>
+        <translation>bestanden</translation>
+    </message>
+    <message>
+        <source>FAIL</source>
+        <translation>NICHT BESTANDEN</translation>
+    </message>
+    <message>
+        <source>outside the limit</source>
+        <translation>außerhalb des Grenzwerts</translation>
+    </message>
+    <message>
+        <source>not run</source>
+        <translation>nicht durchgeführt</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>abgebrochen</translation>
+    </message>
+    <message>
+        <source>crawling: the speed varies by more than the limit</source>
+        <translation>Ruckgleiten: die Geschwindigkeit schwankt mehr als zulässig</translation>
+    </message>
+    <message>
+        <source>not run: the plan stopped before this step</source>
+        <translation>nicht durchgeführt: der Prüfplan wurde vor diesem Schritt beendet</translation>
+    </message>
+    <message>
+        <source>stopped by the pressure alarm</source>
+        <translation>vom Druckalarm gestoppt</translation>
+    </message>
+    <message>
+        <source>speed</source>
+        <translation>Geschwindigkeit</translation>
+    </message>
+    <message>
+        <source>cap-side pressure</source>
+        <translation>Druck kolbenseitig</translation>
+    </message>
+    <message>
+        <source>rod-side pressure</source>
+        <translation>Druck stangenseitig</translation>
+    </message>
+    <message>
+        <source>time to first movement</source>
+        <translation>Zeit bis zur ersten Bewegung</translation>
+    </message>
+    <message>
+        <source>pressure in the other chamber</source>
+        <translation>Druck in der anderen Kammer</translation>
+    </message>
+    <message>
+        <source>net starting pressure</source>
+        <translation>Netto-Anlaufdruck</translation>
+    </message>
+    <message>
+        <source>breakaway force</source>
+        <translation>Losbrechkraft</translation>
+    </message>
+    <message>
+        <source>mean pressure during the hold</source>
+        <translation>mittlerer Druck während der Haltezeit</translation>
+    </message>
+    <message>
+        <source>pressure drop during the hold</source>
+        <translation>Druckabfall während der Haltezeit</translation>
+    </message>
+    <message>
+        <source>movement during the hold</source>
+        <translation>Bewegung während der Haltezeit</translation>
+    </message>
+    <message>
+        <source>proof pressure</source>
+        <translation>Prüfdruck</translation>
+    </message>
+    <message>
+        <source>hold time</source>
+        <translation>Haltezeit</translation>
+    </message>
+    <message>
+        <source>external leakage</source>
+        <translation>äußere Leckage</translation>
+    </message>
+    <message>
+        <source>leakage</source>
+        <translation>Leckage</translation>
+    </message>
+    <message>
+        <source>pressure difference</source>
+        <translation>Druckdifferenz</translation>
+    </message>
+    <message>
+        <source>leakage coefficient</source>
+        <translation>Leckagekoeffizient</translation>
+    </message>
+    <message>
+        <source>evaluated over</source>
+        <translation>ausgewertet über</translation>
+    </message>
+    <message>
+        <source>creep speed</source>
+        <translation>Kriechgeschwindigkeit</translation>
+    </message>
+    <message>
+        <source>mean speed</source>
+        <translation>mittlere Geschwindigkeit</translation>
+    </message>
+    <message>
+        <source>speed variation (CV)</source>
+        <translation>Geschwindigkeitsschwankung (VK)</translation>
+    </message>
+    <message>
+        <source>extended end</source>
+        <translation>ausgefahrene Endlage</translation>
+    </message>
+    <message>
+        <source>retracted end</source>
+        <translation>eingefahrene Endlage</translation>
+    </message>
+    <message>
+        <source>pressure decay</source>
+        <translation>Druckabfallmethode</translation>
+    </message>
+    <message>
+        <source>settle (creep under load)</source>
+        <translation>Setzmethode (Kriechen unter Last)</translation>
+    </message>
+    <message>
+        <source>extension</source>
+        <translation>Ausfahren</translation>
+    </message>
+    <message>
+        <source>retraction</source>
+        <translation>Einfahren</translation>
+    </message>
+    <message>
+        <source>at %1 MPa</source>
+        <translation>bei %1 MPa</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>Zeit</translation>
+    </message>
+    <message>
+        <source>displacement</source>
+        <translation>Weg</translation>
+    </message>
+    <message>
+        <source>Trial run</source>
+        <translation>Probelauf</translation>
+    </message>
+    <message>
+        <source>Minimum starting pressure, extending</source>
+        <translation>Mindestanlaufdruck, Ausfahren</translation>
+    </message>
+    <message>
+        <source>Minimum starting pressure, retracting</source>
+        <translation>Mindestanlaufdruck, Einfahren</translation>
+    </message>
+    <message>
+        <source>Proof pressure</source>
+        <translation>Prüfdruck</translation>
+    </message>
+    <message>
+        <source>Internal leakage</source>
+        <translation>Innere Leckage</translation>
+    </message>
+    <message>
+        <source>Low-pressure run (crawling)</source>
+        <translation>Niederdrucklauf (Ruckgleiten)</translation>
+    </message>
+    <message>
+        <source>Load efficiency</source>
+        <translation>Lastwirkungsgrad</translation>
+    </message>
+    <message>
+        <source>Stroke</source>
+        <translation>Hub</translation>
+    </message>
+    <message>
+        <source>Test certificate</source>
+        <translation>Prüfbescheinigung</translation>
+    </message>
+    <message>
+        <source>Cylinder serial number</source>
+        <translation>Seriennummer des Zylinders</translation>
+    </message>
+    <message>
+        <source>Cylinder type</source>
+        <translation>Zylindertyp</translation>
+    </message>
+    <message>
+        <source>Rated pressure</source>
+        <translation>Nenndruck</translation>
+    </message>
+    <message>
+        <source>Test rig</source>
+        <translation>Prüfstand</translation>
+    </message>
+    <message>
+        <source>Oil</source>
+        <translation>Öl</translation>
+    </message>
+    <message>
+        <source>Oil temperature</source>
+        <translation>Öltemperatur</translation>
+    </message>
+    <message>
+        <source>Operator</source>
+        <translation>Prüfer</translation>
+    </message>
+    <message>
+        <source>Date of test</source>
+        <translation>Prüfdatum</translation>
+    </message>
+    <message>
+        <source>Test plan</source>
+        <translation>Prüfplan</translation>
+    </message>
+    <message>
+        <source>Overall verdict</source>
+        <translation>Gesamtergebnis</translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation>Ergebnisse</translation>
+    </message>
+    <message>
+        <source>Each step&apos;s measured value against the plan&apos;s limit.</source>
+        <translation>Messwert jedes Schritts gegen den Grenzwert des Prüfplans.</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>Schritt</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Wert</translation>
+    </message>
+    <message>
+        <source>Limit</source>
+        <translation>Grenzwert</translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation>Ergebnis</translation>
+    </message>
+    <message>
+        <source>Note</source>
+        <translation>Anmerkung</translation>
+    </message>
+    <message>
+        <source>Value %1, limit %2: %3.</source>
+        <translation>Wert %1, Grenzwert %2: %3.</translation>
+    </message>
+    <message>
+        <source>Figures of the step.</source>
+        <translation>Kennwerte des Schritts.</translation>
+    </message>
+    <message>
+        <source>Figure</source>
+        <translation>Kennwert</translation>
+    </message>
+    <message>
+        <source>Operator&apos;s entries</source>
+        <translation>Eingaben des Prüfers</translation>
+    </message>
+    <message>
+        <source>Question</source>
+        <translation>Frage</translation>
+    </message>
+    <message>
+        <source>Answer</source>
+        <translation>Antwort</translation>
+    </message>
+    <message>
+        <source>Signature</source>
+        <translation>Unterschrift</translation>
+    </message>
+    <message>
+        <source>Tested by: %1          Signature: ____________________          Date: %2</source>
+        <translation>Geprüft von: %1          Unterschrift: ____________________          Datum: %2</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::report::Writer</name>
+    <message>
+        <source>page %1 of %2</source>
+        <translation>Seite %1 von %2</translation>
+    </message>
+</context>
+<context>
     <name>hydrocast::ui::ChecklistPage</name>
     <message>
         <source>Tick every item when it is done on the rig.</source>

@@ -56,6 +56,300 @@
     </message>
 </context>
 <context>
+    <name>hydrocast::report::Certificate</name>
+    <message>
+        <source>pass</source>
+        <translation>合格</translation>
+    </message>
+    <message>
+        <source>FAIL</source>
+        <translation>不合格</translation>
+    </message>
+    <message>
+        <source>outside the limit</source>
+        <translation>超出限值</translation>
+    </message>
+    <message>
+        <source>not run</source>
+        <translation>未进行</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>已取消</translation>
+    </message>
+    <message>
+        <source>crawling: the speed varies by more than the limit</source>
+        <translation>爬行：速度波动超过限值</translation>
+    </message>
+    <message>
+        <source>not run: the plan stopped before this step</source>
+        <translation>未进行：试验计划在此步骤之前停止</translation>
+    </message>
+    <message>
+        <source>stopped by the pressure alarm</source>
+        <translation>因压力报警停止</translation>
+    </message>
+    <message>
+        <source>speed</source>
+        <translation>速度</translation>
+    </message>
+    <message>
+        <source>cap-side pressure</source>
+        <translation>无杆腔压力</translation>
+    </message>
+    <message>
+        <source>rod-side pressure</source>
+        <translation>有杆腔压力</translation>
+    </message>
+    <message>
+        <source>time to first movement</source>
+        <translation>开始运动前的时间</translation>
+    </message>
+    <message>
+        <source>pressure in the other chamber</source>
+        <translation>另一腔压力</translation>
+    </message>
+    <message>
+        <source>net starting pressure</source>
+        <translation>净启动压力</translation>
+    </message>
+    <message>
+        <source>breakaway force</source>
+        <translation>启动力</translation>
+    </message>
+    <message>
+        <source>mean pressure during the hold</source>
+        <translation>保压期间平均压力</translation>
+    </message>
+    <message>
+        <source>pressure drop during the hold</source>
+        <translation>保压期间压降</translation>
+    </message>
+    <message>
+        <source>movement during the hold</source>
+        <translation>保压期间位移</translation>
+    </message>
+    <message>
+        <source>proof pressure</source>
+        <translation>试验压力</translation>
+    </message>
+    <message>
+        <source>hold time</source>
+        <translation>保压时间</translation>
+    </message>
+    <message>
+        <source>external leakage</source>
+        <translation>外泄漏</translation>
+    </message>
+    <message>
+        <source>leakage</source>
+        <translation>泄漏量</translation>
+    </message>
+    <message>
+        <source>pressure difference</source>
+        <translation>压差</translation>
+    </message>
+    <message>
+        <source>leakage coefficient</source>
+        <translation>泄漏系数</translation>
+    </message>
+    <message>
+        <source>evaluated over</source>
+        <translation>评估时长</translation>
+    </message>
+    <message>
+        <source>creep speed</source>
+        <translation>蠕动速度</translation>
+    </message>
+    <message>
+        <source>mean speed</source>
+        <translation>平均速度</translation>
+    </message>
+    <message>
+        <source>speed variation (CV)</source>
+        <translation>速度波动（变异系数）</translation>
+    </message>
+    <message>
+        <source>extended end</source>
+        <translation>伸出端</translation>
+    </message>
+    <message>
+        <source>retracted end</source>
+        <translation>缩回端</translation>
+    </message>
+    <message>
+        <source>pressure decay</source>
+        <translation>压降法</translation>
+    </message>
+    <message>
+        <source>settle (creep under load)</source>
+        <translation>沉降法（负载下蠕动）</translation>
+    </message>
+    <message>
+        <source>extension</source>
+        <translation>伸出</translation>
+    </message>
+    <message>
+        <source>retraction</source>
+        <translation>缩回</translation>
+    </message>
+    <message>
+        <source>at %1 MPa</source>
+        <translation>%1 MPa 时</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>时间</translation>
+    </message>
+    <message>
+        <source>displacement</source>
+        <translation>位移</translation>
+    </message>
+    <message>
+        <source>Trial run</source>
+        <translation>试运行</translation>
+    </message>
+    <message>
+        <source>Minimum starting pressure, extending</source>
+        <translation>最低启动压力（伸出）</translation>
+    </message>
+    <message>
+        <source>Minimum starting pressure, retracting</source>
+        <translation>最低启动压力（缩回）</translation>
+    </message>
+    <message>
+        <source>Proof pressure</source>
+        <translation>耐压试验</translation>
+    </message>
+    <message>
+        <source>Internal leakage</source>
+        <translation>内泄漏</translation>
+    </message>
+    <message>
+        <source>Low-pressure run (crawling)</source>
+        <translation>低压运行（爬行）</translation>
+    </message>
+    <message>
+        <source>Load efficiency</source>
+        <translation>负载效率</translation>
+    </message>
+    <message>
+        <source>Stroke</source>
+        <translation>行程</translation>
+    </message>
+    <message>
+        <source>Test certificate</source>
+        <translation>试验合格证</translation>
+    </message>
+    <message>
+        <source>Cylinder serial number</source>
+        <translation>液压缸序列号</translation>
+    </message>
+    <message>
+        <source>Cylinder type</source>
+        <translation>液压缸型号</translation>
+    </message>
+    <message>
+        <source>Rated pressure</source>
+        <translation>额定压力</translation>
+    </message>
+    <message>
+        <source>Test rig</source>
+        <translation>试验台</translation>
+    </message>
+    <message>
+        <source>Oil</source>
+        <translation>油液</translation>
+    </message>
+    <message>
+        <source>Oil temperature</source>
+        <translation>油温</translation>
+    </message>
+    <message>
+        <source>Operator</source>
+        <translation>试验员</translation>
+    </message>
+    <message>
+        <source>Date of test</source>
+        <translation>试验日期</translation>
+    </message>
+    <message>
+        <source>Test plan</source>
+        <translation>试验计划</translation>
+    </message>
+    <message>
+        <source>Overall verdict</source>
+        <translation>总结论</translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <source>Each step&apos;s measured value against the plan&apos;s limit.</source>
+        <translation>各步骤测量值与试验计划限值的比较。</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>步骤</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>测量值</translation>
+    </message>
+    <message>
+        <source>Limit</source>
+        <translation>限值</translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation>结论</translation>
+    </message>
+    <message>
+        <source>Note</source>
+        <translation>备注</translation>
+    </message>
+    <message>
+        <source>Value %1, limit %2: %3.</source>
+        <translation>测量值 %1，限值 %2：%3。</translation>
+    </message>
+    <message>
+        <source>Figures of the step.</source>
+        <translation>本步骤的数据。</translation>
+    </message>
+    <message>
+        <source>Figure</source>
+        <translation>项目</translation>
+    </message>
+    <message>
+        <source>Operator&apos;s entries</source>
+        <translation>试验员记录</translation>
+    </message>
+    <message>
+        <source>Question</source>
+        <translation>问题</translation>
+    </message>
+    <message>
+        <source>Answer</source>
+        <translation>回答</translation>
+    </message>
+    <message>
+        <source>Signature</source>
+        <translation>签字</translation>
+    </message>
+    <message>
+        <source>Tested by: %1          Signature: ____________________          Date: %2</source>
+        <translation>试验员：%1          签字：____________________          日期：%2</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::report::Writer</name>
+    <message>
+        <source>page %1 of %2</source>
+        <translation>第 %1 页，共 %2 页</translation>
+    </message>
+</context>
+<context>
     <name>hydrocast::ui::ChecklistPage</name>
     <message>
         <source>Tick every item when it is done on the rig.</source>

@@ -40,13 +40,4 @@ target_link_libraries(hc_ui PUBLIC Qt6::Widgets Qt6::SerialPort hc_rig hc_data h
 target_compile_definitions(hc_ui PUBLIC HC_VERSION="${PROJECT_VERSION}")
 hc_target_defaults(hc_ui)
 
-# Translations (docs/gui.md, "Translations"): translations/hydrocast_<lang>.ts
-# hold every tr() string of ui/ and app/gui; `cmake --build B --target
-# update_translations` runs lupdate on them, the build compiles them with
-# lrelease into hc_ui's resources under :/i18n/.
-find_package(Qt6 6.4 REQUIRED COMPONENTS LinguistTools)
-file(GLOB_RECURSE HC_TR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp
-  ${PROJECT_SOURCE_DIR}/app/gui/*.cpp ${PROJECT_SOURCE_DIR}/app/gui/*.hpp)
-set(HC_TS_FILES ${PROJECT_SOURCE_DIR}/translations/hydrocast_de.ts ${PROJECT_SOURCE_DIR}/translations/hydrocast_zh_CN.ts)
-qt_add_translations(hc_ui TS_FILES ${HC_TS_FILES} RESOURCE_PREFIX /i18n SOURCES ${HC_TR_SOURCES}
-  LUPDATE_OPTIONS -locations none)
+# Translations: compiled into hc_report (ui/report/CMakeLists.txt), which hc_ui links.

@@ -2,6 +2,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "accept/plan.hpp"
 #include "cli.hpp"
 #include "rig/protocol.hpp"
 #include "rig/rig_config.hpp"
@@ -11,8 +12,9 @@ namespace {
 
 int cmd_template(const std::vector<std::string>& args) {
   Options o("template",
-            "Writes the built-in paper rig (or its worn-seal variant) or the paper's protocol as JSON.");
-  o.value("kind", "rig|worn-seal|protocol", "what to write", "rig")
+            "Writes the built-in paper rig (or its worn-seal variant), the paper's protocol or the default "
+            "acceptance plan as JSON.");
+  o.value("kind", "rig|worn-seal|protocol|acceptance", "what to write", "rig")
       .value("out", "FILE", "file to write", std::nullopt, true);
   if (!o.parse(args)) return 0;
   const std::string kind = o.str("kind");
@@ -27,8 +29,10 @@ int cmd_template(const std::vector<std::string>& args) {
     text = rig::rig_to_json(r);
   } else if (kind == "protocol") {
     text = rig::protocol_to_json(rig::paper_protocol());
+  } else if (kind == "acceptance") {
+    text = accept::plan_to_json(accept::default_plan());
   } else {
-    throw UsageError("--kind must be rig, worn-seal or protocol, got '" + kind + "'");
+    throw UsageError("--kind must be rig, worn-seal, protocol or acceptance, got '" + kind + "'");
   }
   std::ofstream out(o.str("out"), std::ios::binary);
   if (!out) throw std::runtime_error("cannot write '" + o.str("out") + "'");
@@ -36,7 +40,8 @@ int cmd_template(const std::vector<std::string>& args) {
   return 0;
 }
 
-const Register reg("template", "write the built-in rig or protocol as an editable JSON file", cmd_template);
+const Register reg("template", "write the built-in rig, protocol or acceptance plan as an editable JSON file",
+                   cmd_template);
 
 }  // namespace
 }  // namespace hydrocast::cli

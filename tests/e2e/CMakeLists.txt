@@ -20,3 +20,9 @@ if(TARGET hydrocast-cli AND TARGET hc_report)
   set_tests_properties(e2e_report PROPERTIES
     ENVIRONMENT "HC_SOURCE_DIR=${PROJECT_SOURCE_DIR};HC_BIN_DIR=${CMAKE_BINARY_DIR}/bin;HC_E2E_DIR=${CMAKE_BINARY_DIR}/e2e;HC_SCREENSHOT_DIR=${CMAKE_BINARY_DIR}/screenshots;QT_QPA_PLATFORM=offscreen")
 endif()
+# acceptance tests through hydrocast-cli: the plan on the twin, the verdict, the certificate (en, de, zh_CN), the trend
+if(TARGET hydrocast-cli AND TARGET hc_report)
+  hc_gtest(e2e_acceptance LABELS e2e SOURCES test_acceptance.cpp DEPS nlohmann_json::nlohmann_json Qt6::Core TIMEOUT 600)
+  set_tests_properties(e2e_acceptance PROPERTIES
+    ENVIRONMENT "HC_SOURCE_DIR=${PROJECT_SOURCE_DIR};HC_BIN_DIR=${CMAKE_BINARY_DIR}/bin;HC_E2E_DIR=${CMAKE_BINARY_DIR}/e2e;HC_SCREENSHOT_DIR=${CMAKE_BINARY_DIR}/screenshots;QT_QPA_PLATFORM=offscreen")
+endif()

@@ -1,9 +1,21 @@
 # ui/report: the report (HTML and PDF) and the exports the desktop app and
 # hydrocast-cli share (library hc_report). Qt Gui and Qt Svg only: no
 # Widgets, no Qt Charts, so the command line can use it without a display.
-add_library(hc_report STATIC chart.cpp report_builder.cpp report_writer.cpp exports.cpp)
+add_library(hc_report STATIC chart.cpp report_builder.cpp report_writer.cpp exports.cpp certificate.cpp)
 target_include_directories(hc_report PUBLIC ${PROJECT_SOURCE_DIR}/ui ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(hc_report PUBLIC Qt6::Gui Qt6::Svg hc_eval hc_predict hc_data)
+target_link_libraries(hc_report PUBLIC Qt6::Gui Qt6::Svg hc_eval hc_predict hc_data hc_accept)
 target_compile_definitions(hc_report PRIVATE HC_VERSION="${PROJECT_VERSION}")
 set_target_properties(hc_report PROPERTIES AUTOMOC OFF)
 hc_target_defaults(hc_report)
+
+# Translations (docs/gui.md, "Translations"): translations/hydrocast_<lang>.ts
+# hold every tr() string of ui/ and app/gui; `cmake --build B --target
+# update_translations` runs lupdate on them, the build compiles them with
+# lrelease into hc_report's resources under :/i18n/, so that the desktop app
+# (through hc_ui) and hydrocast-cli (the certificate) read the same files.
+find_package(Qt6 6.4 REQUIRED COMPONENTS LinguistTools)
+file(GLOB_RECURSE HC_TR_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/ui/*.cpp ${PROJECT_SOURCE_DIR}/ui/*.hpp
+  ${PROJECT_SOURCE_DIR}/app/gui/*.cpp ${PROJECT_SOURCE_DIR}/app/gui/*.hpp)
+set(HC_TS_FILES ${PROJECT_SOURCE_DIR}/translations/hydrocast_de.ts ${PROJECT_SOURCE_DIR}/translations/hydrocast_zh_CN.ts)
+qt_add_translations(hc_report TS_FILES ${HC_TS_FILES} RESOURCE_PREFIX /i18n SOURCES ${HC_TR_SOURCES}
+  LUPDATE_OPTIONS -locations none)

@@ -63,6 +63,7 @@ struct Report {
   QString title;
   QString created_utc;                             ///< ISO 8601
   QString version;                                 ///< HydroCast version
+  QString language = QStringLiteral("en");          ///< BCP 47 code of the text (HTML lang)
   std::vector<std::pair<QString, QString>> facts;  ///< key/value lines under the title
   std::vector<Section> sections;
 };

@@ -1,6 +1,7 @@
 // Writers of the HydroCast report: one self-contained HTML file (charts as
 // inline SVG, tables as HTML tables) and an A4 PDF laid out page by page
 // with QPainter on a QPdfWriter (charts as vectors, text as text).
+#include <QCoreApplication>
 #include <QFile>
 #include <QFontMetricsF>
 #include <QPageLayout>
@@ -67,8 +68,9 @@ dl.facts{display:grid;grid-template-columns:max-content auto;gap:2px 14px;font-s
 QByteArray html_text(const Report& r) {
   QByteArray o;
   auto add = [&](const QString& s) { o += s.toUtf8(); };
-  o += "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n<meta "
-       "charset=\"utf-8\"/>\n";
+  o += "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"";
+  add(esc(r.language));
+  o += "\">\n<head>\n<meta charset=\"utf-8\"/>\n";
   add("<title>" + esc(r.title) + "</title>\n");
   o += "<style>";
   o += kCss;
@@ -403,7 +405,8 @@ int write_pdf(const Report& r, const fs::path& out) {
     p.setFont(f.footer);
     p.setPen(QColor(90, 90, 90));
     const QString foot = QString("%1 · %2").arg(r.title, r.created_utc);
-    const QString num = QString("page %1 of %2").arg(pg + 1).arg(total);
+    const QString num =
+        QCoreApplication::translate("hydrocast::report::Writer", "page %1 of %2").arg(pg + 1).arg(total);
     const QFontMetricsF fmf(f.footer, &w);
     p.drawText(QPointF(0, H + 26), foot);
     p.drawText(QPointF(W - fmf.horizontalAdvance(num), H + 26), num);

@@ -1,0 +1,27 @@
+// The test certificate of one cylinder (docs/acceptance.md): who tested which
+// cylinder on which rig, with which oil at which temperature, and for every
+// step of the plan its curve, value, limit and verdict, then the overall
+// verdict. Laid out as a Report, so it is written as HTML or PDF by the same
+// writers as the HydroCast report; its text is in the language installed
+// (install_language) when it is built.
+#pragma once
+
+#include <QString>
+
+#include "accept/judge.hpp"
+#include "report/report.hpp"
+
+namespace hydrocast::report {
+
+/// Lays out the certificate. Every number's cell key is a JSON pointer into
+/// `hydrocast-cli acceptance --json` (source "acceptance").
+Report build_certificate(const accept::Run& run, const accept::Verdict& verdict, const rig::RigConfig& rig);
+
+/// The step's title in the installed language ("Proof pressure").
+QString step_title(accept::StepId id);
+
+/// Installs HydroCast's translation for a language code (en, de, zh_CN) into
+/// the application; false when there is none. Needs a Q(Core|Gui)Application.
+bool install_language(const QString& code);
+
+}  // namespace hydrocast::report
