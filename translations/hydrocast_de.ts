@@ -350,6 +350,176 @@
     </message>
 </context>
 <context>
+    <name>hydrocast::ui::AcceptanceDialog</name>
+    <message>
+        <source>Acceptance test</source>
+        <translation>Abnahmeprüfung</translation>
+    </message>
+    <message>
+        <source>e.g. HC-50-0001</source>
+        <translation>z. B. HC-50-0001</translation>
+    </message>
+    <message>
+        <source>Plan file…</source>
+        <translation>Prüfplan-Datei…</translation>
+    </message>
+    <message>
+        <source>Cylinder serial number</source>
+        <translation>Seriennummer des Zylinders</translation>
+    </message>
+    <message>
+        <source>Operator</source>
+        <translation>Prüfer</translation>
+    </message>
+    <message>
+        <source>Test plan</source>
+        <translation>Prüfplan</translation>
+    </message>
+    <message>
+        <source>Rig</source>
+        <translation>Prüfstand</translation>
+    </message>
+    <message>
+        <source> (simulated)</source>
+        <translation> (simuliert)</translation>
+    </message>
+    <message>
+        <source>Campaign file</source>
+        <translation>Kampagnendatei</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>Schritt</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>Zustand</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Wert</translation>
+    </message>
+    <message>
+        <source>Limit</source>
+        <translation>Grenzwert</translation>
+    </message>
+    <message>
+        <source>Note</source>
+        <translation>Anmerkung</translation>
+    </message>
+    <message>
+        <source>The operator</source>
+        <translation>Der Prüfer</translation>
+    </message>
+    <message>
+        <source>Confirm</source>
+        <translation>Bestätigen</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Starten</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Anhalten</translation>
+    </message>
+    <message>
+        <source>Abort</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Certificate…</source>
+        <translation>Prüfbescheinigung…</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Schließen</translation>
+    </message>
+    <message>
+        <source>Acceptance plan</source>
+        <translation>Abnahmeprüfplan</translation>
+    </message>
+    <message>
+        <source>Plans (*.json)</source>
+        <translation>Prüfpläne (*.json)</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>Fortsetzen</translation>
+    </message>
+    <message>
+        <source>Test certificate</source>
+        <translation>Prüfbescheinigung</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf);;HTML (*.html)</source>
+        <translation>PDF (*.pdf);;HTML (*.html)</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>läuft</translation>
+    </message>
+    <message>
+        <source>done</source>
+        <translation>erledigt</translation>
+    </message>
+    <message>
+        <source>waiting</source>
+        <translation>wartet</translation>
+    </message>
+    <message>
+        <source>Enter the cylinder&apos;s serial number.</source>
+        <translation>Seriennummer des Zylinders eingeben.</translation>
+    </message>
+    <message>
+        <source>not run</source>
+        <translation>nicht durchgeführt</translation>
+    </message>
+    <message>
+        <source>pass</source>
+        <translation>bestanden</translation>
+    </message>
+    <message>
+        <source>FAIL</source>
+        <translation>NICHT BESTANDEN</translation>
+    </message>
+    <message>
+        <source>The cylinder passed.</source>
+        <translation>Der Zylinder hat bestanden.</translation>
+    </message>
+    <message>
+        <source>The cylinder FAILED.</source>
+        <translation>Der Zylinder hat NICHT bestanden.</translation>
+    </message>
+    <message>
+        <source>Campaign: %1</source>
+        <translation>Kampagne: %1</translation>
+    </message>
+    <message>
+        <source>Cannot write the certificate: %1</source>
+        <translation>Die Prüfbescheinigung kann nicht geschrieben werden: %1</translation>
+    </message>
+    <message>
+        <source>Certificate written: %1</source>
+        <translation>Prüfbescheinigung geschrieben: %1</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::AcceptanceRunner</name>
+    <message>
+        <source>An acceptance run is running already.</source>
+        <translation>Eine Abnahmeprüfung läuft bereits.</translation>
+    </message>
+    <message>
+        <source>The plan cannot run on this rig: %1</source>
+        <translation>Der Prüfplan ist auf diesem Prüfstand nicht ausführbar: %1</translation>
+    </message>
+    <message>
+        <source>Choose a new campaign file (this one exists): %1</source>
+        <translation>Eine neue Kampagnendatei wählen (diese gibt es schon): %1</translation>
+    </message>
+</context>
+<context>
     <name>hydrocast::ui::ChecklistPage</name>
     <message>
         <source>Tick every item when it is done on the rig.</source>
@@ -993,6 +1163,10 @@
     <message>
         <source>Stopping-delay map not loaded: %1</source>
         <translation>Stoppverzögerungs-Kennfeld nicht geladen: %1</translation>
+    </message>
+    <message>
+        <source>&amp;Acceptance test…</source>
+        <translation>&amp;Abnahmeprüfung…</translation>
     </message>
 </context>
 <context>

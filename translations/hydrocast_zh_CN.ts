@@ -350,6 +350,176 @@
     </message>
 </context>
 <context>
+    <name>hydrocast::ui::AcceptanceDialog</name>
+    <message>
+        <source>Acceptance test</source>
+        <translation>出厂试验</translation>
+    </message>
+    <message>
+        <source>e.g. HC-50-0001</source>
+        <translation>例如 HC-50-0001</translation>
+    </message>
+    <message>
+        <source>Plan file…</source>
+        <translation>试验计划文件…</translation>
+    </message>
+    <message>
+        <source>Cylinder serial number</source>
+        <translation>液压缸序列号</translation>
+    </message>
+    <message>
+        <source>Operator</source>
+        <translation>试验员</translation>
+    </message>
+    <message>
+        <source>Test plan</source>
+        <translation>试验计划</translation>
+    </message>
+    <message>
+        <source>Rig</source>
+        <translation>试验台</translation>
+    </message>
+    <message>
+        <source> (simulated)</source>
+        <translation>（仿真）</translation>
+    </message>
+    <message>
+        <source>Campaign file</source>
+        <translation>试验数据文件</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>步骤</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>状态</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>测量值</translation>
+    </message>
+    <message>
+        <source>Limit</source>
+        <translation>限值</translation>
+    </message>
+    <message>
+        <source>Note</source>
+        <translation>备注</translation>
+    </message>
+    <message>
+        <source>The operator</source>
+        <translation>试验员</translation>
+    </message>
+    <message>
+        <source>Confirm</source>
+        <translation>确认</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>开始</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>暂停</translation>
+    </message>
+    <message>
+        <source>Abort</source>
+        <translation>中止</translation>
+    </message>
+    <message>
+        <source>Certificate…</source>
+        <translation>试验合格证…</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>关闭</translation>
+    </message>
+    <message>
+        <source>Acceptance plan</source>
+        <translation>出厂试验计划</translation>
+    </message>
+    <message>
+        <source>Plans (*.json)</source>
+        <translation>试验计划 (*.json)</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>继续</translation>
+    </message>
+    <message>
+        <source>Test certificate</source>
+        <translation>试验合格证</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf);;HTML (*.html)</source>
+        <translation>PDF (*.pdf);;HTML (*.html)</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>进行中</translation>
+    </message>
+    <message>
+        <source>done</source>
+        <translation>已完成</translation>
+    </message>
+    <message>
+        <source>waiting</source>
+        <translation>等待中</translation>
+    </message>
+    <message>
+        <source>Enter the cylinder&apos;s serial number.</source>
+        <translation>请输入液压缸序列号。</translation>
+    </message>
+    <message>
+        <source>not run</source>
+        <translation>未进行</translation>
+    </message>
+    <message>
+        <source>pass</source>
+        <translation>合格</translation>
+    </message>
+    <message>
+        <source>FAIL</source>
+        <translation>不合格</translation>
+    </message>
+    <message>
+        <source>The cylinder passed.</source>
+        <translation>液压缸试验合格。</translation>
+    </message>
+    <message>
+        <source>The cylinder FAILED.</source>
+        <translation>液压缸试验不合格。</translation>
+    </message>
+    <message>
+        <source>Campaign: %1</source>
+        <translation>试验数据：%1</translation>
+    </message>
+    <message>
+        <source>Cannot write the certificate: %1</source>
+        <translation>无法写入试验合格证：%1</translation>
+    </message>
+    <message>
+        <source>Certificate written: %1</source>
+        <translation>试验合格证已写入：%1</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::AcceptanceRunner</name>
+    <message>
+        <source>An acceptance run is running already.</source>
+        <translation>已有出厂试验正在进行。</translation>
+    </message>
+    <message>
+        <source>The plan cannot run on this rig: %1</source>
+        <translation>该试验计划无法在此试验台上执行：%1</translation>
+    </message>
+    <message>
+        <source>Choose a new campaign file (this one exists): %1</source>
+        <translation>请选择新的试验数据文件（该文件已存在）：%1</translation>
+    </message>
+</context>
+<context>
     <name>hydrocast::ui::ChecklistPage</name>
     <message>
         <source>Tick every item when it is done on the rig.</source>
@@ -993,6 +1163,10 @@
     <message>
         <source>Stopping-delay map not loaded: %1</source>
         <translation>未加载停止延迟映射：%1</translation>
+    </message>
+    <message>
+        <source>&amp;Acceptance test…</source>
+        <translation>出厂试验(&amp;A)…</translation>
     </message>
 </context>
 <context>

@@ -17,6 +17,7 @@ add_library(hc_ui STATIC
   presenters/campaign.cpp
   presenters/training_run.cpp
   presenters/cv_curves.cpp
+  presenters/acceptance_run.cpp
   models/stroke_list_model.cpp
   models/event_log_model.cpp
   plot/sample_ring.cpp
@@ -31,6 +32,7 @@ add_library(hc_ui STATIC
   widgets/main_window.cpp
   widgets/resources.cpp
   widgets/preferences_dialog.cpp
+  widgets/acceptance_dialog.cpp
   settings/units.cpp
   settings/theme.cpp
   settings/language.cpp

@@ -366,7 +366,21 @@ Run run_plan_on_twin(const rig::RigConfig& rig, const Plan& plan, const RunInfo&
         run.aborted[std::string(to_string(plan.steps[static_cast<size_t>(j)].id))] = "cancelled";
       break;
     }
-    for (const Prompt& p : s.prompts) run.answers[id + "." + p.id] = p.default_answer;
+    bool answered = true;
+    for (const Prompt& p : s.prompts) {
+      const std::optional<std::string> a =
+          opt.ask ? opt.ask(s.id, p) : std::optional<std::string>(p.default_answer);
+      if (!a) {
+        answered = false;
+        break;
+      }
+      run.answers[id + "." + p.id] = *a;
+    }
+    if (!answered) {
+      for (int j = i; j < n; ++j)
+        run.aborted[std::string(to_string(plan.steps[static_cast<size_t>(j)].id))] = "cancelled";
+      break;
+    }
     std::vector<Record> recs;
     try {
       switch (s.id) {

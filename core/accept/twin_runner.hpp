@@ -7,6 +7,8 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
+#include <string>
 
 #include "accept/run.hpp"
 #include "rig/rig_config.hpp"
@@ -15,8 +17,12 @@ namespace hydrocast::accept {
 
 struct TwinRunOptions {
   uint64_t seed = 1;
-  /// progress(step index, step count, step id); return false to cancel (the run so far is returned).
+  /// progress(step index, step count, step id), before each step and once at the end; return false to
+  /// cancel (the run so far is returned, the steps not run marked "cancelled"). May block (a pause).
   std::function<bool(int, int, StepId)> progress;
+  /// The operator's answer to a step's prompt, asked before the step runs (unset: the plan's default);
+  /// nullopt cancels the run before the step.
+  std::function<std::optional<std::string>(StepId, const Prompt&)> ask;
 };
 
 /// Validates the plan against the rig (validate_plan) and runs it.

@@ -26,6 +26,7 @@ endfunction()
 
 hc_qtest(test_ui_experiment_run LABELS ui SOURCES test_experiment_run.cpp)
 hc_qtest(test_ui_models LABELS ui SOURCES test_models.cpp)
+hc_qtest(test_ui_acceptance LABELS ui SOURCES test_acceptance_dialog.cpp)
 hc_qtest(test_ui_main_window LABELS ui SOURCES test_main_window.cpp TIMEOUT 400)
 hc_qtest(test_ui_wizard_xvfb XVFB LABELS ui SOURCES test_wizard_xvfb.cpp)
 hc_qtest(bench_ui_live_view LABELS bench SOURCES bench_live_view.cpp TIMEOUT 900)

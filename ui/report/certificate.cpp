@@ -58,8 +58,8 @@ QString limit_text(const accept::StepResult& s) {
 
 QString verdict_word(bool pass) { return pass ? Certificate::tr("pass") : Certificate::tr("FAIL"); }
 
-/// The procedure's failure reasons are written in English by core/accept; the ones a person meets most
-/// often are shown in the certificate's language.
+}  // namespace
+
 QString reason_text(const std::string& r) {
   if (r.empty()) return {};
   if (r == "outside the limit") return Certificate::tr("outside the limit");
@@ -72,6 +72,8 @@ QString reason_text(const std::string& r) {
     return Certificate::tr("stopped by the pressure alarm") + QStringLiteral(" (") + q(r) + ')';
   return q(r);
 }
+
+namespace {
 
 /// A figure's key ("extend_2.speed", "decay.coefficient") in words: the record part, then the quantity.
 QString figure_label(const std::string& key) {

@@ -20,6 +20,10 @@ Report build_certificate(const accept::Run& run, const accept::Verdict& verdict,
 /// The step's title in the installed language ("Proof pressure").
 QString step_title(accept::StepId id);
 
+/// A step's failure reason (written in English by core/accept) in the installed language where it is one
+/// of the common ones, as written otherwise.
+QString reason_text(const std::string& reason);
+
 /// Installs HydroCast's translation for a language code (en, de, zh_CN) into
 /// the application; false when there is none. Needs a Q(Core|Gui)Application.
 bool install_language(const QString& code);

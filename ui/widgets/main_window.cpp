@@ -36,6 +36,7 @@
 #include "sources/io_source.hpp"
 #include "sources/replay_source.hpp"
 #include "sources/sim_rig_source.hpp"
+#include "widgets/acceptance_dialog.hpp"
 #include "widgets/experiment_wizard.hpp"
 #include "widgets/live_view.hpp"
 #include "widgets/preferences_dialog.hpp"
@@ -117,6 +118,11 @@ void MainWindow::buildUi() {
   });
   auto* run = menuBar()->addMenu(tr("&Run"));
   run->addAction(tr("&Experiment wizard\u2026"), this, [this] { openWizard(false); });
+  run->addAction(tr("&Acceptance test\u2026"), this, [this] {
+    auto* d = new AcceptanceDialog(campaign_ ? campaign_->rig() : rig::default_rig(), this);
+    d->setAttribute(Qt::WA_DeleteOnClose);
+    d->show();
+  });
   record_action_ = run->addAction(tr("&Manual recording"));
   record_action_->setCheckable(true);
   connect(record_action_, &QAction::toggled, this, &MainWindow::toggleManualRecording);

@@ -1,0 +1,124 @@
+#include "presenters/acceptance_run.hpp"
+
+#include <filesystem>
+
+#include "accept/twin_runner.hpp"
+#include "data/campaign_store.hpp"
+
+namespace hydrocast::ui {
+
+AcceptanceRunner::AcceptanceRunner(QObject* parent) : QObject(parent) {}
+
+AcceptanceRunner::~AcceptanceRunner() { cancel(); }
+
+bool AcceptanceRunner::paused() const {
+  std::lock_guard<std::mutex> l(m_);
+  return paused_;
+}
+
+void AcceptanceRunner::answer(const QString& text) {
+  {
+    std::lock_guard<std::mutex> l(m_);
+    answer_ = text.toStdString();
+  }
+  cv_.notify_all();
+}
+
+void AcceptanceRunner::setPaused(bool p) {
+  {
+    std::lock_guard<std::mutex> l(m_);
+    paused_ = p;
+  }
+  cv_.notify_all();
+}
+
+void AcceptanceRunner::cancel() {
+  {
+    std::lock_guard<std::mutex> l(m_);
+    cancel_ = true;
+  }
+  job_.cancel();
+  cv_.notify_all();
+}
+
+std::optional<std::string> AcceptanceRunner::wait_answer(const accept::Prompt& p) {
+  std::unique_lock<std::mutex> l(m_);
+  cv_.wait(l, [&] { return answer_.has_value() || cancel_; });
+  if (cancel_) return std::nullopt;
+  std::string a = *answer_;
+  answer_.reset();
+  return a.empty() ? p.default_answer : a;
+}
+
+bool AcceptanceRunner::wait_unpaused() {
+  std::unique_lock<std::mutex> l(m_);
+  cv_.wait(l, [&] { return !paused_ || cancel_; });
+  return !cancel_;
+}
+
+bool AcceptanceRunner::start(const AcceptanceRequest& req) {
+  if (job_.running()) {
+    emit failed(tr("An acceptance run is running already."));
+    return false;
+  }
+  try {
+    accept::validate_plan(req.plan, req.rig);
+  } catch (const accept::PlanError& e) {
+    emit failed(tr("The plan cannot run on this rig: %1").arg(QString::fromUtf8(e.what())));
+    return false;
+  }
+  const std::filesystem::path out = req.campaign.toStdString();
+  if (req.campaign.isEmpty() || std::filesystem::exists(out)) {
+    emit failed(tr("Choose a new campaign file (this one exists): %1").arg(req.campaign));
+    return false;
+  }
+  {
+    std::lock_guard<std::mutex> l(m_);
+    cancel_ = paused_ = false;
+    answer_.reset();
+  }
+  return job_.start<AcceptanceResult>(
+      [this, req, out] {
+        accept::TwinRunOptions opt;
+        opt.seed = req.seed;
+        opt.progress = [this](int i, int n, accept::StepId id) {
+          const QString step = QString::fromUtf8(std::string(accept::to_string(id)).c_str());
+          if (i < n) job_.post([this, i, n, step] { emit stepStarted(i, n, step); });
+          return i >= n || wait_unpaused();
+        };
+        opt.ask = [this](accept::StepId id, const accept::Prompt& p) {
+          const QString step = QString::fromUtf8(std::string(accept::to_string(id)).c_str());
+          const QString text = QString::fromStdString(p.text), unit = QString::fromStdString(p.unit),
+                        def = QString::fromStdString(p.default_answer);
+          const bool reading = p.reading;
+          job_.post([this, step, text, reading, unit, def] { emit prompt(step, text, reading, unit, def); });
+          return wait_answer(p);
+        };
+        AcceptanceResult r;
+        r.rig = req.rig;
+        r.run = accept::run_plan_on_twin(req.rig, req.plan, req.info, opt);
+        r.verdict = accept::judge(r.run, req.rig);
+        std::filesystem::path part = out;
+        part += ".part";
+        std::filesystem::remove(part);
+        {
+          CampaignStore store = CampaignStore::create(part);
+          store.set_rig_json(rig::rig_to_json(req.rig));
+          store.set_protocol_json(accept::plan_to_json(req.plan));
+          store.set_sensors(rig::sensor_infos(req.rig));
+          store.set_meta("source", "simulated");
+          store.set_meta("rig_id", req.rig.id);
+          accept::save_run(store, r.run);
+        }
+        std::filesystem::rename(part, out);
+        r.campaign = QString::fromStdString(out.string());
+        return r;
+      },
+      [this](std::shared_ptr<AcceptanceResult> r) {
+        result_ = std::move(r);
+        emit finished(result_->verdict.pass);
+      },
+      [this](const QString& msg) { emit failed(msg); });
+}
+
+}  // namespace hydrocast::ui

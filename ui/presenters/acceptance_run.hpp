@@ -1,0 +1,75 @@
+// An acceptance plan run on the simulated rig off the GUI thread
+// (docs/acceptance.md): each step announced before it runs, the operator's
+// prompts asked on the GUI thread (the run waits for the answer), a pause
+// that holds the run before the next step, cancel, and at the end the run
+// stored in a new campaign file (written to a temporary name and renamed, so
+// a failed run leaves none) and judged.
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <optional>
+
+#include "accept/judge.hpp"
+#include "presenters/background_job.hpp"
+
+namespace hydrocast::ui {
+
+struct AcceptanceRequest {
+  rig::RigConfig rig;
+  accept::Plan plan;
+  accept::RunInfo info;
+  QString campaign;  ///< campaign file to create (.hcdb)
+  uint64_t seed = 1;
+};
+
+struct AcceptanceResult {
+  accept::Run run;
+  accept::Verdict verdict;
+  rig::RigConfig rig;
+  QString campaign;
+};
+
+class AcceptanceRunner : public QObject {
+  Q_OBJECT
+ public:
+  explicit AcceptanceRunner(QObject* parent = nullptr);
+  ~AcceptanceRunner() override;
+  /// Starts the run; false (and failed()) when one is running, the plan does not fit the rig or the file
+  /// exists.
+  bool start(const AcceptanceRequest& request);
+  /// The pending prompt's answer (empty: the plan's default).
+  void answer(const QString& text);
+  /// Holds the run before its next step (true) or lets it go on.
+  void setPaused(bool paused);
+  bool paused() const;
+  /// Stops at the next step; the steps not run are marked cancelled and the run so far is stored.
+  void cancel();
+  bool running() const { return job_.running(); }
+  /// The last finished run (nullptr before).
+  const AcceptanceResult* result() const { return result_.get(); }
+
+ signals:
+  void stepStarted(int index, int count, const QString& step);
+  /// A prompt of `step` waits for answer().
+  void prompt(const QString& step, const QString& text, bool reading, const QString& unit,
+              const QString& answer);
+  void finished(bool pass);
+  void failed(const QString& message);
+
+ private:
+  std::optional<std::string> wait_answer(const accept::Prompt& p);
+  bool wait_unpaused();
+
+  BackgroundJob job_;
+  mutable std::mutex m_;
+  std::condition_variable cv_;
+  std::optional<std::string> answer_;
+  bool paused_ = false, cancel_ = false;
+  std::shared_ptr<AcceptanceResult> result_;
+};
+
+}  // namespace hydrocast::ui

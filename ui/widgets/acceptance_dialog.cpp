@@ -1,0 +1,251 @@
+#include "widgets/acceptance_dialog.hpp"
+
+#include <QDate>
+#include <QDir>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QLocale>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QStandardPaths>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <cmath>
+
+#include "presenters/acceptance_run.hpp"
+#include "report/certificate.hpp"
+
+namespace hydrocast::ui {
+
+namespace {
+enum Column { kStep = 0, kState, kValue, kLimit, kNote, kColumns };
+
+QString value_text(double v, const std::string& unit) {
+  if (!std::isfinite(v)) return QStringLiteral("–");
+  const QString u = QString::fromStdString(unit);
+  const int dec = u == QLatin1String("MPa") ? 3 : u == QLatin1String("mm") ? 2 : 1;
+  return QLocale().toString(v, 'f', dec) + QChar(0x2009) + u;
+}
+}  // namespace
+
+AcceptanceDialog::AcceptanceDialog(const rig::RigConfig& rig, QWidget* parent)
+    : QDialog(parent), rig_(rig), plan_(accept::default_plan()), runner_(new AcceptanceRunner(this)) {
+  setWindowTitle(tr("Acceptance test"));
+  auto* v = new QVBoxLayout(this);
+  auto* form = new QFormLayout;
+  serial_ = new QLineEdit(this);
+  serial_->setObjectName(QStringLiteral("serial"));
+  serial_->setPlaceholderText(tr("e.g. HC-50-0001"));
+  operator_ = new QLineEdit(qEnvironmentVariable("USER"), this);
+  operator_->setObjectName(QStringLiteral("operator"));
+  plan_label_ = new QLabel(this);
+  auto* plan_row = new QHBoxLayout;
+  auto* plan_open = new QPushButton(tr("Plan file\u2026"), this);
+  plan_row->addWidget(plan_label_, 1);
+  plan_row->addWidget(plan_open);
+  campaign_ = new QLineEdit(this);
+  campaign_->setObjectName(QStringLiteral("campaign"));
+  form->addRow(tr("Cylinder serial number"), serial_);
+  form->addRow(tr("Operator"), operator_);
+  form->addRow(tr("Test plan"), plan_row);
+  form->addRow(
+      tr("Rig"),
+      new QLabel(QString::fromStdString(rig_.name.empty() ? rig_.id : rig_.name) + tr(" (simulated)"), this));
+  form->addRow(tr("Campaign file"), campaign_);
+  v->addLayout(form);
+
+  steps_ = new QTableWidget(0, kColumns, this);
+  steps_->setObjectName(QStringLiteral("steps"));
+  steps_->setHorizontalHeaderLabels({tr("Step"), tr("State"), tr("Value"), tr("Limit"), tr("Note")});
+  steps_->horizontalHeader()->setSectionResizeMode(kStep, QHeaderView::ResizeToContents);
+  steps_->horizontalHeader()->setSectionResizeMode(kNote, QHeaderView::Stretch);
+  steps_->verticalHeader()->hide();
+  steps_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  v->addWidget(steps_, 1);
+
+  prompt_box_ = new QGroupBox(tr("The operator"), this);
+  prompt_box_->setObjectName(QStringLiteral("prompt"));
+  auto* pl = new QHBoxLayout(prompt_box_);
+  prompt_text_ = new QLabel(prompt_box_);
+  prompt_text_->setWordWrap(true);
+  answer_ = new QLineEdit(prompt_box_);
+  answer_->setObjectName(QStringLiteral("answer"));
+  confirm_ = new QPushButton(tr("Confirm"), prompt_box_);
+  confirm_->setObjectName(QStringLiteral("confirm"));
+  pl->addWidget(prompt_text_, 1);
+  pl->addWidget(answer_);
+  pl->addWidget(confirm_);
+  prompt_box_->hide();
+  v->addWidget(prompt_box_);
+
+  verdict_ = new QLabel(this);
+  verdict_->setObjectName(QStringLiteral("verdict"));
+  v->addWidget(verdict_);
+  auto* buttons = new QHBoxLayout;
+  start_ = new QPushButton(tr("Start"), this);
+  pause_ = new QPushButton(tr("Pause"), this);
+  pause_->setCheckable(true);
+  abort_ = new QPushButton(tr("Abort"), this);
+  certificate_ = new QPushButton(tr("Certificate\u2026"), this);
+  auto* close = new QPushButton(tr("Close"), this);
+  pause_->setEnabled(false);
+  abort_->setEnabled(false);
+  certificate_->setEnabled(false);
+  for (auto* b : {start_, pause_, abort_, certificate_}) buttons->addWidget(b);
+  buttons->addStretch(1);
+  buttons->addWidget(close);
+  v->addLayout(buttons);
+  resize(760, 560);
+
+  connect(serial_, &QLineEdit::textChanged, this, &AcceptanceDialog::updateDefaultCampaign);
+  connect(plan_open, &QPushButton::clicked, this, [this] {
+    const QString f = QFileDialog::getOpenFileName(this, tr("Acceptance plan"), {}, tr("Plans (*.json)"));
+    if (f.isEmpty()) return;
+    try {
+      setPlan(accept::load_plan_file(f.toStdString()));
+    } catch (const accept::PlanError& e) {
+      QMessageBox::warning(this, tr("Acceptance plan"), QString::fromUtf8(e.what()));
+    }
+  });
+  connect(start_, &QPushButton::clicked, this, &AcceptanceDialog::start);
+  connect(pause_, &QPushButton::toggled, this, [this](bool on) {
+    runner_->setPaused(on);
+    pause_->setText(on ? tr("Resume") : tr("Pause"));
+  });
+  connect(abort_, &QPushButton::clicked, this, [this] { runner_->cancel(); });
+  connect(close, &QPushButton::clicked, this, &QDialog::reject);
+  connect(confirm_, &QPushButton::clicked, this, [this] {
+    prompt_box_->hide();
+    runner_->answer(answer_->text());
+  });
+  connect(certificate_, &QPushButton::clicked, this, [this] {
+    const QString f = QFileDialog::getSaveFileName(
+        this, tr("Test certificate"), QDir::home().filePath(serial_->text() + QStringLiteral(".pdf")),
+        tr("PDF (*.pdf);;HTML (*.html)"));
+    if (!f.isEmpty()) writeCertificate(f);
+  });
+  connect(runner_, &AcceptanceRunner::stepStarted, this, [this](int i, int, const QString&) {
+    for (int r = 0; r < steps_->rowCount(); ++r)
+      if (steps_->item(r, kState)->text() == tr("running")) steps_->item(r, kState)->setText(tr("done"));
+    if (i < steps_->rowCount()) {
+      steps_->item(i, kState)->setText(tr("running"));
+      steps_->scrollToItem(steps_->item(i, kStep));
+    }
+  });
+  connect(runner_, &AcceptanceRunner::prompt, this,
+          [this](const QString&, const QString& text, bool reading, const QString& unit, const QString& def) {
+            prompt_text_->setText(reading ? text + QStringLiteral(" [") + unit + ']' : text);
+            answer_->setVisible(reading);
+            answer_->setText(def);
+            prompt_box_->show();
+            (reading ? static_cast<QWidget*>(answer_) : confirm_)->setFocus();
+          });
+  connect(runner_, &AcceptanceRunner::finished, this, &AcceptanceDialog::showResults);
+  connect(runner_, &AcceptanceRunner::failed, this, [this](const QString& msg) {
+    verdict_->setText(msg);
+    start_->setEnabled(true);
+    pause_->setEnabled(false);
+    abort_->setEnabled(false);
+  });
+  setPlan(plan_);
+  updateDefaultCampaign();
+}
+
+AcceptanceDialog::~AcceptanceDialog() { runner_->cancel(); }
+
+void AcceptanceDialog::setPlan(const accept::Plan& plan) {
+  plan_ = plan;
+  plan_label_->setText(QString::fromStdString(plan_.id) + QStringLiteral(" — ") +
+                       QString::fromStdString(plan_.name));
+  fillSteps();
+}
+
+void AcceptanceDialog::fillSteps() {
+  steps_->setRowCount(static_cast<int>(plan_.steps.size()));
+  for (int r = 0; r < steps_->rowCount(); ++r) {
+    steps_->setItem(r, kStep,
+                    new QTableWidgetItem(report::step_title(plan_.steps[static_cast<size_t>(r)].id)));
+    steps_->setItem(r, kState, new QTableWidgetItem(tr("waiting")));
+    steps_->setItem(r, kValue, new QTableWidgetItem(QString()));
+    steps_->setItem(r, kLimit, new QTableWidgetItem(QString()));
+    steps_->setItem(r, kNote, new QTableWidgetItem(QString()));
+  }
+}
+
+void AcceptanceDialog::updateDefaultCampaign() {
+  if (!campaign_->text().isEmpty() && campaign_->text() != default_campaign_) return;  // typed by the user
+  const QString dir = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+  const QString serial = serial_->text().isEmpty() ? QStringLiteral("cylinder") : serial_->text();
+  default_campaign_ = QDir(dir).filePath(
+      QStringLiteral("acceptance-%1-%2.hcdb").arg(serial, QDate::currentDate().toString(Qt::ISODate)));
+  campaign_->setText(default_campaign_);
+}
+
+void AcceptanceDialog::start() {
+  if (serial_->text().trimmed().isEmpty()) {
+    verdict_->setText(tr("Enter the cylinder's serial number."));
+    serial_->setFocus();
+    return;
+  }
+  AcceptanceRequest req;
+  req.rig = rig_;
+  req.plan = plan_;
+  req.info.serial = serial_->text().trimmed().toStdString();
+  req.info.operator_name = operator_->text().trimmed().toStdString();
+  req.info.date = QDate::currentDate().toString(Qt::ISODate).toStdString();
+  req.campaign = campaign_->text();
+  QDir().mkpath(QFileInfo(req.campaign).absolutePath());
+  fillSteps();
+  verdict_->clear();
+  certificate_->setEnabled(false);
+  if (!runner_->start(req)) return;
+  start_->setEnabled(false);
+  pause_->setEnabled(true);
+  abort_->setEnabled(true);
+}
+
+void AcceptanceDialog::showResults(bool pass) {
+  prompt_box_->hide();
+  pause_->setChecked(false);
+  pause_->setEnabled(false);
+  abort_->setEnabled(false);
+  start_->setEnabled(true);
+  const AcceptanceResult* r = runner_->result();
+  if (!r) return;
+  for (int row = 0; row < steps_->rowCount() && row < static_cast<int>(r->verdict.steps.size()); ++row) {
+    const auto& s = r->verdict.steps[static_cast<size_t>(row)];
+    steps_->item(row, kState)->setText(!s.run ? tr("not run") : s.pass ? tr("pass") : tr("FAIL"));
+    steps_->item(row, kState)->setForeground(s.pass ? QColor(0x1a, 0x7f, 0x37) : QColor(0xc0, 0x14, 0x1a));
+    steps_->item(row, kValue)->setText(value_text(s.value, s.unit));
+    const QString lim = value_text(s.limit, s.unit);
+    steps_->item(row, kLimit)
+        ->setText(s.limit_type == "max"   ? QStringLiteral("≤ ") + lim
+                  : s.limit_type == "min" ? QStringLiteral("≥ ") + lim
+                                          : value_text(s.nominal, s.unit) + QStringLiteral(" ± ") + lim);
+    steps_->item(row, kNote)->setText(report::reason_text(s.reason));
+    steps_->item(row, kNote)->setToolTip(QString::fromStdString(s.reason));
+  }
+  verdict_->setText((pass ? tr("The cylinder passed.") : tr("The cylinder FAILED.")) + QStringLiteral(" ") +
+                    tr("Campaign: %1").arg(r->campaign));
+  certificate_->setEnabled(true);
+}
+
+bool AcceptanceDialog::writeCertificate(const QString& path) {
+  const AcceptanceResult* r = runner_->result();
+  if (!r) return false;
+  try {
+    report::write_report(report::build_certificate(r->run, r->verdict, r->rig), path.toStdString());
+  } catch (const std::exception& e) {
+    verdict_->setText(tr("Cannot write the certificate: %1").arg(QString::fromUtf8(e.what())));
+    return false;
+  }
+  verdict_->setText(tr("Certificate written: %1").arg(path));
+  return true;
+}
+
+}  // namespace hydrocast::ui

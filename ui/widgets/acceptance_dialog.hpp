@@ -1,0 +1,74 @@
+// The acceptance test of a cylinder on the simulated rig (docs/acceptance.md):
+// who tests which cylinder, the plan, the campaign file to write; then the
+// plan's steps with their state as they run, the operator's prompts answered
+// in the dialog, pause/resume before the next step, abort, and at the end each
+// step's value, limit and verdict and the test certificate (PDF or HTML, in
+// the app's language).
+#pragma once
+
+#include <QDialog>
+
+#include "accept/plan.hpp"
+#include "rig/rig_config.hpp"
+
+class QGroupBox;
+class QLabel;
+class QLineEdit;
+class QPushButton;
+class QTableWidget;
+
+namespace hydrocast::ui {
+
+class AcceptanceRunner;
+
+class AcceptanceDialog : public QDialog {
+  Q_OBJECT
+ public:
+  AcceptanceDialog(const rig::RigConfig& rig, QWidget* parent = nullptr);
+  ~AcceptanceDialog() override;
+
+  void setPlan(const accept::Plan& plan);
+  const accept::Plan& plan() const { return plan_; }
+  AcceptanceRunner* runner() const { return runner_; }
+  QLineEdit* serialEdit() const { return serial_; }
+  QLineEdit* operatorEdit() const { return operator_; }
+  QLineEdit* campaignEdit() const { return campaign_; }
+  QTableWidget* stepsTable() const { return steps_; }
+  QGroupBox* promptBox() const { return prompt_box_; }
+  QLineEdit* answerEdit() const { return answer_; }
+  QPushButton* startButton() const { return start_; }
+  QPushButton* pauseButton() const { return pause_; }
+  QPushButton* confirmButton() const { return confirm_; }
+  QPushButton* certificateButton() const { return certificate_; }
+  QLabel* verdictLabel() const { return verdict_; }
+  /// Writes the certificate of the finished run (HTML or PDF by the extension); false with a message on
+  /// failure.
+  bool writeCertificate(const QString& path);
+
+ private:
+  void start();
+  void fillSteps();
+  void showResults(bool pass);
+  void updateDefaultCampaign();
+
+  rig::RigConfig rig_;
+  accept::Plan plan_;
+  AcceptanceRunner* runner_;
+  QLineEdit* serial_;
+  QLineEdit* operator_;
+  QLineEdit* campaign_;
+  QLabel* plan_label_;
+  QTableWidget* steps_;
+  QGroupBox* prompt_box_;
+  QLabel* prompt_text_;
+  QLineEdit* answer_;
+  QPushButton* confirm_;
+  QPushButton* start_;
+  QPushButton* pause_;
+  QPushButton* abort_;
+  QPushButton* certificate_;
+  QLabel* verdict_;
+  QString default_campaign_;
+};
+
+}  // namespace hydrocast::ui
