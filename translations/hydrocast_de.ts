@@ -1168,6 +1168,10 @@
         <source>&amp;Acceptance test…</source>
         <translation>&amp;Abnahmeprüfung…</translation>
     </message>
+    <message>
+        <source>&amp;Seal wear across campaigns…</source>
+        <translation>&amp;Dichtungsverschleiß über Kampagnen…</translation>
+    </message>
 </context>
 <context>
     <name>hydrocast::ui::MatrixPage</name>
@@ -2019,6 +2023,97 @@
     <message>
         <source>x1 over the kinematic extrapolation</source>
         <translation>x1 gegenüber der kinematischen Extrapolation</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::TrendDialog</name>
+    <message>
+        <source>Seal wear</source>
+        <translation>Dichtungsverschleiß</translation>
+    </message>
+    <message>
+        <source>Add campaigns…</source>
+        <translation>Kampagnen hinzufügen…</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>Leeren</translation>
+    </message>
+    <message>
+        <source>Warn at a change above</source>
+        <translation>Warnen bei einer Änderung über</translation>
+    </message>
+    <message>
+        <source>Add the campaigns of one cylinder (acceptance runs or prediction campaigns).</source>
+        <translation>Die Kampagnen eines Zylinders hinzufügen (Abnahmeprüfungen oder Vorhersagekampagnen).</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>Datum</translation>
+    </message>
+    <message>
+        <source>Campaign</source>
+        <translation>Kampagne</translation>
+    </message>
+    <message>
+        <source>Internal leakage [mL/min]</source>
+        <translation>Innere Leckage [mL/min]</translation>
+    </message>
+    <message>
+        <source>Starting pressure, extending [MPa]</source>
+        <translation>Anlaufdruck, Ausfahren [MPa]</translation>
+    </message>
+    <message>
+        <source>Starting pressure, retracting [MPa]</source>
+        <translation>Anlaufdruck, Einfahren [MPa]</translation>
+    </message>
+    <message>
+        <source>eq. 17 K1 [m³/(s·Pa)]</source>
+        <translation>Gl. 17 K1 [m³/(s·Pa)]</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Schließen</translation>
+    </message>
+    <message>
+        <source>Campaigns of one cylinder</source>
+        <translation>Kampagnen eines Zylinders</translation>
+    </message>
+    <message>
+        <source>Campaigns (*.hcdb)</source>
+        <translation>Kampagnen (*.hcdb)</translation>
+    </message>
+    <message>
+        <source>Reading %1 campaigns…</source>
+        <translation>%1 Kampagnen werden gelesen…</translation>
+    </message>
+    <message>
+        <source>Internal leakage over time</source>
+        <translation>Innere Leckage über der Zeit</translation>
+    </message>
+    <message>
+        <source>days after the first test</source>
+        <translation>Tage nach der ersten Prüfung</translation>
+    </message>
+    <message>
+        <source>internal leakage</source>
+        <translation>innere Leckage</translation>
+    </message>
+    <message>
+        <source>acceptance run</source>
+        <translation>Abnahmeprüfung</translation>
+    </message>
+    <message>
+        <source>eq. 17 K1 × 10 MPa (ordinary strokes)</source>
+        <translation>Gl. 17 K1 × 10 MPa (gewöhnliche Hübe)</translation>
+    </message>
+    <message>
+        <source>No campaign with a cylinder serial number.</source>
+        <translation>Keine Kampagne mit einer Zylinder-Seriennummer.</translation>
+    </message>
+    <message>
+        <source>Cylinder %1: %2 campaigns</source>
+        <translation>Zylinder %1: %2 Kampagnen</translation>
     </message>
 </context>
 <context>

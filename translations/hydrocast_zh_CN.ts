@@ -1168,6 +1168,10 @@
         <source>&amp;Acceptance test…</source>
         <translation>出厂试验(&amp;A)…</translation>
     </message>
+    <message>
+        <source>&amp;Seal wear across campaigns…</source>
+        <translation>密封磨损趋势(&amp;S)…</translation>
+    </message>
 </context>
 <context>
     <name>hydrocast::ui::MatrixPage</name>
@@ -2019,6 +2023,97 @@
     <message>
         <source>x1 over the kinematic extrapolation</source>
         <translation>x1 相对运动学外推的偏差</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::TrendDialog</name>
+    <message>
+        <source>Seal wear</source>
+        <translation>密封磨损</translation>
+    </message>
+    <message>
+        <source>Add campaigns…</source>
+        <translation>添加试验数据…</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>清空</translation>
+    </message>
+    <message>
+        <source>Warn at a change above</source>
+        <translation>变化超过此值时警告</translation>
+    </message>
+    <message>
+        <source>Add the campaigns of one cylinder (acceptance runs or prediction campaigns).</source>
+        <translation>添加同一液压缸的试验数据（出厂试验或预测试验）。</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>日期</translation>
+    </message>
+    <message>
+        <source>Campaign</source>
+        <translation>试验数据</translation>
+    </message>
+    <message>
+        <source>Internal leakage [mL/min]</source>
+        <translation>内泄漏 [mL/min]</translation>
+    </message>
+    <message>
+        <source>Starting pressure, extending [MPa]</source>
+        <translation>启动压力（伸出）[MPa]</translation>
+    </message>
+    <message>
+        <source>Starting pressure, retracting [MPa]</source>
+        <translation>启动压力（缩回）[MPa]</translation>
+    </message>
+    <message>
+        <source>eq. 17 K1 [m³/(s·Pa)]</source>
+        <translation>式 17 K1 [m³/(s·Pa)]</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>关闭</translation>
+    </message>
+    <message>
+        <source>Campaigns of one cylinder</source>
+        <translation>同一液压缸的试验数据</translation>
+    </message>
+    <message>
+        <source>Campaigns (*.hcdb)</source>
+        <translation>试验数据 (*.hcdb)</translation>
+    </message>
+    <message>
+        <source>Reading %1 campaigns…</source>
+        <translation>正在读取 %1 个试验数据…</translation>
+    </message>
+    <message>
+        <source>Internal leakage over time</source>
+        <translation>内泄漏随时间变化</translation>
+    </message>
+    <message>
+        <source>days after the first test</source>
+        <translation>首次试验后的天数</translation>
+    </message>
+    <message>
+        <source>internal leakage</source>
+        <translation>内泄漏</translation>
+    </message>
+    <message>
+        <source>acceptance run</source>
+        <translation>出厂试验</translation>
+    </message>
+    <message>
+        <source>eq. 17 K1 × 10 MPa (ordinary strokes)</source>
+        <translation>式 17 K1 × 10 MPa（普通行程）</translation>
+    </message>
+    <message>
+        <source>No campaign with a cylinder serial number.</source>
+        <translation>没有带液压缸序列号的试验数据。</translation>
+    </message>
+    <message>
+        <source>Cylinder %1: %2 campaigns</source>
+        <translation>液压缸 %1：%2 个试验数据</translation>
     </message>
 </context>
 <context>

@@ -33,6 +33,7 @@ add_library(hc_ui STATIC
   widgets/resources.cpp
   widgets/preferences_dialog.cpp
   widgets/acceptance_dialog.cpp
+  widgets/trend_dialog.cpp
   settings/units.cpp
   settings/theme.cpp
   settings/language.cpp

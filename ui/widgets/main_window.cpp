@@ -44,6 +44,7 @@
 #include "widgets/results_view.hpp"
 #include "widgets/source_dialog.hpp"
 #include "widgets/training_view.hpp"
+#include "widgets/trend_dialog.hpp"
 
 namespace hydrocast::ui {
 
@@ -102,6 +103,11 @@ void MainWindow::buildUi() {
     if (!d.isEmpty()) exportCampaign(d);
   });
   file->addSeparator();
+  file->addAction(tr("&Seal wear across campaigns\u2026"), this, [this] {
+    auto* d = new TrendDialog(this);
+    d->setAttribute(Qt::WA_DeleteOnClose);
+    d->show();
+  });
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
   auto* edit = menuBar()->addMenu(tr("&Edit"));
   edit->addAction(tr("&Preferences\u2026"), QKeySequence::Preferences, this, [this] {
