@@ -503,6 +503,14 @@
         <source>Certificate written: %1</source>
         <translation>Prüfbescheinigung geschrieben: %1</translation>
     </message>
+    <message>
+        <source>Resume interrupted run</source>
+        <translation>Unterbrochene Prüfung fortsetzen</translation>
+    </message>
+    <message>
+        <source>An interrupted run of cylinder %1 is in this campaign&apos;s file (%2 of %3 steps finished): Resume continues it, Start begins afresh.</source>
+        <translation>In der Datei dieser Kampagne liegt eine unterbrochene Prüfung des Zylinders %1 (%2 von %3 Schritten erledigt): Fortsetzen setzt sie fort, Starten beginnt neu.</translation>
+    </message>
 </context>
 <context>
     <name>hydrocast::ui::AcceptanceRunner</name>

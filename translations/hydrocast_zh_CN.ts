@@ -503,6 +503,14 @@
         <source>Certificate written: %1</source>
         <translation>试验合格证已写入：%1</translation>
     </message>
+    <message>
+        <source>Resume interrupted run</source>
+        <translation>继续中断的试验</translation>
+    </message>
+    <message>
+        <source>An interrupted run of cylinder %1 is in this campaign&apos;s file (%2 of %3 steps finished): Resume continues it, Start begins afresh.</source>
+        <translation>该试验数据文件中有液压缸 %1 的一次中断试验（已完成 %2/%3 个步骤）：“继续”将接着进行，“开始”将重新开始。</translation>
+    </message>
 </context>
 <context>
     <name>hydrocast::ui::AcceptanceRunner</name>

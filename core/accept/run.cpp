@@ -26,16 +26,45 @@ const Record* Run::record(StepId s, const std::string& part) const {
 
 std::string record_label(const Record& r) { return kPrefix + std::string(to_string(r.step)) + ":" + r.part; }
 
-void save_run(CampaignStore& store, const Run& run) {
-  CampaignStore::Transaction tx(store);
+RunWriter::RunWriter(CampaignStore& store) : store_(store) {
+  const auto text = store.meta(kMetaKey);
+  if (!text) return;
+  const json j = json::parse(*text);  // (a named object: a range-for over a temporary's member would dangle)
+  for (const json& e : j.at("records"))
+    ids_[kPrefix + e.at("step").get<std::string>() + ":" + e.at("part").get<std::string>()] =
+        e.at("stroke").get<int64_t>();
+}
+
+void RunWriter::supersede(StepId step) {
+  const std::string prefix = kPrefix + std::string(to_string(step)) + ":";
+  for (auto it = ids_.begin(); it != ids_.end();) {
+    if (it->first.rfind(prefix, 0) == 0) {
+      store_.finish_stroke(it->second, StrokeStatus::aborted,
+                           "superseded: the step ran again when the run resumed");
+      it = ids_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
+void RunWriter::write(const Run& run) {
+  CampaignStore::Transaction tx(store_);
   json recs = json::array();
   for (const Record& r : run.records) {
-    const double t0 = r.samples.empty() ? 0.0 : r.samples.front().t;
-    const int64_t id = store.begin_stroke(r.condition, t0, record_label(r));
-    store.append_samples(id, r.samples);
-    store.finish_stroke(id, StrokeStatus::complete);
-    recs.push_back(
-        {{"stroke", id}, {"step", std::string(to_string(r.step))}, {"part", r.part}, {"marks", r.marks}});
+    const std::string label = record_label(r);
+    auto it = ids_.find(label);
+    if (it == ids_.end()) {
+      const double t0 = r.samples.empty() ? 0.0 : r.samples.front().t;
+      const int64_t id = store_.begin_stroke(r.condition, t0, label);
+      store_.append_samples(id, r.samples);
+      store_.finish_stroke(id, StrokeStatus::complete);
+      it = ids_.emplace(label, id).first;
+    }
+    recs.push_back({{"stroke", it->second},
+                    {"step", std::string(to_string(r.step))},
+                    {"part", r.part},
+                    {"marks", r.marks}});
   }
   const json j = {{"plan", json::parse(plan_to_json(run.plan))},
                   {"info",
@@ -48,11 +77,13 @@ void save_run(CampaignStore& store, const Run& run) {
                   {"records", recs},
                   {"answers", run.answers},
                   {"aborted", run.aborted}};
-  store.set_meta(kMetaKey, j.dump());
-  store.set_meta("kind", "acceptance");
-  store.set_meta("cylinder_serial", run.info.serial);
+  store_.set_meta(kMetaKey, j.dump());
+  store_.set_meta("kind", "acceptance");
+  store_.set_meta("cylinder_serial", run.info.serial);
   tx.commit();
 }
+
+void save_run(CampaignStore& store, const Run& run) { RunWriter(store).write(run); }
 
 std::optional<Run> load_run(const CampaignStore& store) {
   const auto text = store.meta(kMetaKey);

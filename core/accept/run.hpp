@@ -48,6 +48,23 @@ struct Run {
   const Record* record(StepId s, const std::string& part) const;
 };
 
+/// Writes a run into a campaign step by step: each write() stores the records not stored yet as strokes
+/// and rewrites the run's meta entry, in one transaction, so that a campaign interrupted between two
+/// steps holds every step finished before (and resumes from there, TwinRunOptions::resume).
+class RunWriter {
+ public:
+  /// Over a new campaign, or one that holds a run already (its records are kept).
+  explicit RunWriter(CampaignStore& store);
+  void write(const Run& run);
+  /// The stored records of a step that runs again (resumed after an abort): their strokes are marked
+  /// aborted ("superseded") and leave the run.
+  void supersede(StepId step);
+
+ private:
+  CampaignStore& store_;
+  std::map<std::string, int64_t> ids_;  ///< stroke of each record written, by record_label
+};
+
 /// Stores a run in a (new) campaign: its records as strokes, the rest as meta.
 void save_run(CampaignStore& store, const Run& run);
 /// The run a campaign holds; nullopt when it holds none (a prediction campaign).

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <deque>
+#include <set>
 #include <stdexcept>
 
 #include "rig/campaign_runner.hpp"
@@ -355,12 +356,28 @@ Run run_plan_on_twin(const rig::RigConfig& rig, const Plan& plan, const RunInfo&
   run.plan = plan;
   run.info = info;
   if (run.info.rig_id.empty()) run.info.rig_id = rig.id;
+  std::set<StepId> finished;
+  if (opt.resume) {
+    if (plan_to_json(opt.resume->plan) != plan_to_json(plan))
+      throw PlanError("", "the interrupted run was made with another plan");
+    if (opt.resume->info.serial != info.serial)
+      throw PlanError("serial", "the interrupted run is of cylinder '" + opt.resume->info.serial + "'");
+    run.info = opt.resume->info;
+    run.answers = opt.resume->answers;
+    // a step finished when it has records and was not aborted; an aborted step runs again from its start
+    for (const auto& r : opt.resume->records) {
+      if (opt.resume->aborted.count(std::string(to_string(r.step)))) continue;
+      finished.insert(r.step);
+      run.records.push_back(r);
+    }
+  }
   Driver d(rig, plan, opt.seed);
   d.run_for(0.5);
   const int n = static_cast<int>(plan.steps.size());
   for (int i = 0; i < n; ++i) {
     const StepPlan& s = plan.steps[static_cast<size_t>(i)];
     const std::string id(to_string(s.id));
+    if (finished.count(s.id)) continue;
     if (opt.progress && !opt.progress(i, n, s.id)) {
       for (int j = i; j < n; ++j)
         run.aborted[std::string(to_string(plan.steps[static_cast<size_t>(j)].id))] = "cancelled";
@@ -419,6 +436,7 @@ Run run_plan_on_twin(const rig::RigConfig& rig, const Plan& plan, const RunInfo&
       break;
     }
     for (auto& r : recs) run.records.push_back(std::move(r));
+    if (opt.step_done) opt.step_done(run);
   }
   if (opt.progress) opt.progress(n, n, plan.steps.empty() ? StepId::trial_run : plan.steps.back().id);
   return run;

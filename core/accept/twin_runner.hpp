@@ -23,9 +23,15 @@ struct TwinRunOptions {
   /// The operator's answer to a step's prompt, asked before the step runs (unset: the plan's default);
   /// nullopt cancels the run before the step.
   std::function<std::optional<std::string>(StepId, const Prompt&)> ask;
+  /// Called after each step with the run so far (to store it: RunWriter).
+  std::function<void(const Run&)> step_done;
+  /// A run interrupted earlier (load_run of its campaign): its records and answers are kept, the steps
+  /// it finished are not run again, the others run on the twin from rest. Its plan must be this one.
+  const Run* resume = nullptr;
 };
 
-/// Validates the plan against the rig (validate_plan) and runs it.
+/// Validates the plan against the rig (validate_plan) and runs it. Throws PlanError when `resume` holds
+/// another plan or another cylinder.
 Run run_plan_on_twin(const rig::RigConfig& rig, const Plan& plan, const RunInfo& info,
                      const TwinRunOptions& opt = {});
 

@@ -2,7 +2,8 @@
 // start, each prompt answered in the dialog (a reading typed in), a pause
 // that holds the run before its next step and a resume, the verdict per step
 // against the core judge of the stored campaign, the certificate written,
-// abort at a prompt; a screenshot of the finished dialog.
+// abort at a prompt, a run interrupted after two steps resumed from there; a screenshot of the finished
+// dialog.
 #include <QGroupBox>
 #include <QLabel>
 #include <QLineEdit>
@@ -12,6 +13,7 @@
 #include <filesystem>
 
 #include "accept/judge.hpp"
+#include "accept/twin_runner.hpp"
 #include "presenters/acceptance_run.hpp"
 #include "report/certificate.hpp"
 #include "test_support.hpp"
@@ -127,6 +129,52 @@ class TestAcceptanceDialog : public QObject {
     QCOMPARE(QString::fromStdString(r->run.aborted.at("trial_run")), QStringLiteral("cancelled"));
     QCOMPARE(QString::fromStdString(r->run.aborted.at("stroke")), QStringLiteral("cancelled"));
     QVERIFY(r->run.records.empty());
+  }
+
+  void resumesAnInterruptedRun() {
+    // a run that stopped after its first two steps, as a crash leaves it: the .part file written step by step
+    QTemporaryDir dir;
+    const QString campaign = dir.filePath(QStringLiteral("r.hcdb"));
+    const std::string part = campaign.toStdString() + ".part";
+    accept::RunInfo info;
+    info.serial = "HC-50-0044";
+    size_t first_records = 0;
+    {
+      auto store = CampaignStore::create(part);
+      store.set_rig_json(rig::rig_to_json(rig::default_rig()));
+      accept::RunWriter writer(store);
+      accept::TwinRunOptions o;
+      o.progress = [](int i, int, accept::StepId) { return i < 2; };
+      o.step_done = [&](const accept::Run& r) {
+        writer.write(r);
+        first_records = r.records.size();
+      };
+      accept::run_plan_on_twin(rig::default_rig(), quick_plan(), info, o);
+    }
+    AcceptanceDialog d(rig::default_rig());
+    d.show();
+    QVERIFY(!d.resumeButton()->isEnabled());
+    d.campaignEdit()->setText(campaign);
+    QVERIFY(d.resumeButton()->isEnabled());
+    QVERIFY(d.verdictLabel()->text().contains(QStringLiteral("HC-50-0044")));
+    QSignalSpy started(d.runner(), &AcceptanceRunner::stepStarted);
+    QSignalSpy finished(d.runner(), &AcceptanceRunner::finished);
+    d.resumeButton()->click();
+    QCOMPARE(d.serialEdit()->text(), QStringLiteral("HC-50-0044"));
+    // the proof step's reading prompt: answered with its default
+    QTRY_VERIFY_WITH_TIMEOUT(d.promptBox()->isVisible() || finished.count() == 1, 30000);
+    if (d.promptBox()->isVisible()) d.confirmButton()->click();
+    QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
+    QCOMPARE(started.count(), 2);  // only the proof pressure and the stroke check ran
+    QCOMPARE(started.at(0).at(2).toString(), QStringLiteral("proof_pressure"));
+    QVERIFY(finished.at(0).at(0).toBool());
+    QVERIFY(!std::filesystem::exists(part));
+    const auto store = CampaignStore::open(campaign.toStdString());
+    const auto run = accept::load_run(store);
+    QVERIFY(run.has_value());
+    QVERIFY(run->records.size() > first_records);
+    QVERIFY(run->aborted.empty());
+    QVERIFY(accept::judge(*run, rig::default_rig()).pass);
   }
 };
 

@@ -7,6 +7,25 @@
 
 namespace hydrocast::ui {
 
+namespace {
+std::filesystem::path part_of(const std::filesystem::path& out) {
+  std::filesystem::path p = out;
+  p += ".part";
+  return p;
+}
+}  // namespace
+
+std::optional<accept::Run> interrupted_run(const QString& campaign) {
+  const auto part = part_of(campaign.toStdString());
+  if (campaign.isEmpty() || !std::filesystem::exists(part)) return std::nullopt;
+  try {
+    const CampaignStore store = CampaignStore::open(part);
+    return accept::load_run(store);
+  } catch (const std::exception&) {
+    return std::nullopt;  // not a campaign HydroCast can read: started afresh
+  }
+}
+
 AcceptanceRunner::AcceptanceRunner(QObject* parent) : QObject(parent) {}
 
 AcceptanceRunner::~AcceptanceRunner() { cancel(); }
@@ -96,20 +115,36 @@ bool AcceptanceRunner::start(const AcceptanceRequest& req) {
         };
         AcceptanceResult r;
         r.rig = req.rig;
-        r.run = accept::run_plan_on_twin(req.rig, req.plan, req.info, opt);
-        r.verdict = accept::judge(r.run, req.rig);
-        std::filesystem::path part = out;
-        part += ".part";
-        std::filesystem::remove(part);
+        const std::filesystem::path part = part_of(out);
+        std::optional<accept::Run> partial;
+        if (req.resume) partial = interrupted_run(req.campaign);
+        if (!partial) std::filesystem::remove(part);
         {
-          CampaignStore store = CampaignStore::create(part);
-          store.set_rig_json(rig::rig_to_json(req.rig));
-          store.set_protocol_json(accept::plan_to_json(req.plan));
-          store.set_sensors(rig::sensor_infos(req.rig));
-          store.set_meta("source", "simulated");
-          store.set_meta("rig_id", req.rig.id);
-          accept::save_run(store, r.run);
+          CampaignStore store = partial ? CampaignStore::open(part) : CampaignStore::create(part);
+          if (!partial) {
+            store.set_rig_json(rig::rig_to_json(req.rig));
+            store.set_protocol_json(accept::plan_to_json(req.plan));
+            store.set_sensors(rig::sensor_infos(req.rig));
+            store.set_meta("source", "simulated");
+            store.set_meta("rig_id", req.rig.id);
+          }
+          accept::RunWriter writer(store);
+          if (partial) {
+            // a step aborted last time runs again: its stored records leave the run
+            for (const auto& [step, why] : partial->aborted) {
+              (void)why;
+              try {
+                writer.supersede(accept::step_id_from_string(step));
+              } catch (const accept::PlanError&) {
+              }
+            }
+            opt.resume = &*partial;
+          }
+          opt.step_done = [&writer](const accept::Run& run) { writer.write(run); };
+          r.run = accept::run_plan_on_twin(req.rig, req.plan, req.info, opt);
+          writer.write(r.run);
         }
+        r.verdict = accept::judge(r.run, req.rig);
         std::filesystem::rename(part, out);
         r.campaign = QString::fromStdString(out.string());
         return r;

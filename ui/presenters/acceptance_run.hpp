@@ -24,7 +24,12 @@ struct AcceptanceRequest {
   accept::RunInfo info;
   QString campaign;  ///< campaign file to create (.hcdb)
   uint64_t seed = 1;
+  /// Continue the run interrupted in `campaign`.part (interrupted_run) instead of starting afresh.
+  bool resume = false;
 };
+
+/// The run an interrupted acceptance run left in `campaign`.part (written step by step), if any.
+std::optional<accept::Run> interrupted_run(const QString& campaign);
 
 struct AcceptanceResult {
   accept::Run run;

@@ -16,6 +16,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <cmath>
+#include <set>
 
 #include "presenters/acceptance_run.hpp"
 #include "report/certificate.hpp"
@@ -92,11 +93,13 @@ AcceptanceDialog::AcceptanceDialog(const rig::RigConfig& rig, QWidget* parent)
   pause_->setCheckable(true);
   abort_ = new QPushButton(tr("Abort"), this);
   certificate_ = new QPushButton(tr("Certificate\u2026"), this);
+  resume_ = new QPushButton(tr("Resume interrupted run"), this);
+  resume_->setEnabled(false);
   auto* close = new QPushButton(tr("Close"), this);
   pause_->setEnabled(false);
   abort_->setEnabled(false);
   certificate_->setEnabled(false);
-  for (auto* b : {start_, pause_, abort_, certificate_}) buttons->addWidget(b);
+  for (auto* b : {start_, resume_, pause_, abort_, certificate_}) buttons->addWidget(b);
   buttons->addStretch(1);
   buttons->addWidget(close);
   v->addLayout(buttons);
@@ -112,7 +115,9 @@ AcceptanceDialog::AcceptanceDialog(const rig::RigConfig& rig, QWidget* parent)
       QMessageBox::warning(this, tr("Acceptance plan"), QString::fromUtf8(e.what()));
     }
   });
-  connect(start_, &QPushButton::clicked, this, &AcceptanceDialog::start);
+  connect(start_, &QPushButton::clicked, this, [this] { start(false); });
+  connect(resume_, &QPushButton::clicked, this, [this] { start(true); });
+  connect(campaign_, &QLineEdit::textChanged, this, &AcceptanceDialog::checkInterrupted);
   connect(pause_, &QPushButton::toggled, this, [this](bool on) {
     runner_->setPaused(on);
     pause_->setText(on ? tr("Resume") : tr("Pause"));
@@ -186,7 +191,30 @@ void AcceptanceDialog::updateDefaultCampaign() {
   campaign_->setText(default_campaign_);
 }
 
-void AcceptanceDialog::start() {
+void AcceptanceDialog::checkInterrupted() {
+  const auto partial = interrupted_run(campaign_->text());
+  resume_->setEnabled(partial.has_value() && !runner_->running());
+  if (!partial) return;
+  std::set<std::string> done;
+  for (const auto& r : partial->records)
+    if (!partial->aborted.count(std::string(accept::to_string(r.step))))
+      done.insert(std::string(accept::to_string(r.step)));
+  verdict_->setText(
+      tr("An interrupted run of cylinder %1 is in this campaign's file (%2 of %3 steps finished): "
+         "Resume continues it, Start begins afresh.")
+          .arg(QString::fromStdString(partial->info.serial))
+          .arg(done.size())
+          .arg(partial->plan.steps.size()));
+}
+
+void AcceptanceDialog::start(bool resume) {
+  if (resume) {
+    const auto partial = interrupted_run(campaign_->text());
+    if (!partial) return;
+    setPlan(partial->plan);
+    serial_->setText(QString::fromStdString(partial->info.serial));
+    operator_->setText(QString::fromStdString(partial->info.operator_name));
+  }
   if (serial_->text().trimmed().isEmpty()) {
     verdict_->setText(tr("Enter the cylinder's serial number."));
     serial_->setFocus();
@@ -199,12 +227,14 @@ void AcceptanceDialog::start() {
   req.info.operator_name = operator_->text().trimmed().toStdString();
   req.info.date = QDate::currentDate().toString(Qt::ISODate).toStdString();
   req.campaign = campaign_->text();
+  req.resume = resume;
   QDir().mkpath(QFileInfo(req.campaign).absolutePath());
   fillSteps();
   verdict_->clear();
   certificate_->setEnabled(false);
   if (!runner_->start(req)) return;
   start_->setEnabled(false);
+  resume_->setEnabled(false);
   pause_->setEnabled(true);
   abort_->setEnabled(true);
 }

@@ -3,7 +3,8 @@
 // plan's steps with their state as they run, the operator's prompts answered
 // in the dialog, pause/resume before the next step, abort, and at the end each
 // step's value, limit and verdict and the test certificate (PDF or HTML, in
-// the app's language).
+// the app's language). A run interrupted by a crash (its campaign's .part
+// file) is offered for resuming from the steps it finished.
 #pragma once
 
 #include <QDialog>
@@ -40,13 +41,15 @@ class AcceptanceDialog : public QDialog {
   QPushButton* pauseButton() const { return pause_; }
   QPushButton* confirmButton() const { return confirm_; }
   QPushButton* certificateButton() const { return certificate_; }
+  QPushButton* resumeButton() const { return resume_; }
   QLabel* verdictLabel() const { return verdict_; }
   /// Writes the certificate of the finished run (HTML or PDF by the extension); false with a message on
   /// failure.
   bool writeCertificate(const QString& path);
 
  private:
-  void start();
+  void start(bool resume = false);
+  void checkInterrupted();
   void fillSteps();
   void showResults(bool pass);
   void updateDefaultCampaign();
@@ -67,6 +70,7 @@ class AcceptanceDialog : public QDialog {
   QPushButton* pause_;
   QPushButton* abort_;
   QPushButton* certificate_;
+  QPushButton* resume_;
   QLabel* verdict_;
   QString default_campaign_;
 };

@@ -162,3 +162,65 @@ TEST(TwinAcceptance, RunRoundTripsThroughTheCampaignStore) {
   EXPECT_EQ(back->records.size(), run.records.size());
   EXPECT_EQ(verdict_to_json(*back, judge(*back, rig)), verdict_to_json(run, judge(run, rig)));
 }
+
+TEST(TwinAcceptance, AnInterruptedRunResumesFromTheStepsItFinished) {
+  const auto rig = rig_file("paper");
+  const Plan plan = only(
+      {StepId::starting_pressure_extend, StepId::stroke, StepId::load_efficiency, StepId::proof_pressure});
+  RunInfo info;
+  info.serial = "HC-50-0009";
+  const hydrocast::test::TempPath tmp(".hcdb");
+  size_t stored = 0;
+  {
+    // the run stops after its second step (as a crash between steps would: what step_done wrote stays)
+    auto store = CampaignStore::create(tmp.path());
+    RunWriter writer(store);
+    TwinRunOptions o;
+    o.step_done = [&](const accept::Run& r) {
+      writer.write(r);
+      stored = r.records.size();
+    };
+    o.progress = [](int i, int, StepId) { return i < 2; };
+    const auto run = run_plan_on_twin(rig, plan, info, o);
+    ASSERT_EQ(run.aborted.at("load_efficiency"), "cancelled");
+  }
+  auto store = CampaignStore::open(tmp.path());
+  const auto partial = load_run(store);
+  ASSERT_TRUE(partial.has_value());
+  ASSERT_EQ(partial->records.size(), stored);
+  ASSERT_GT(stored, 0u);
+  EXPECT_FALSE(judge(*partial, rig).pass);  // two steps without records
+  // resumed: the steps not finished run on the twin from rest, the finished ones are kept as they were
+  RunWriter writer(store);
+  TwinRunOptions o;
+  o.resume = &*partial;
+  o.step_done = [&](const accept::Run& r) { writer.write(r); };
+  std::vector<StepId> ran;
+  o.progress = [&](int i, int n, StepId id) {
+    if (i < n) ran.push_back(id);
+    return true;
+  };
+  const auto resumed = run_plan_on_twin(rig, plan, info, o);
+  writer.write(resumed);
+  EXPECT_EQ(ran, (std::vector<StepId>{StepId::load_efficiency, StepId::proof_pressure}));
+  EXPECT_TRUE(resumed.aborted.empty());
+  for (size_t i = 0; i < stored; ++i) EXPECT_EQ(resumed.records[i].samples, partial->records[i].samples);
+  const auto back = load_run(store);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->records.size(), resumed.records.size());
+  EXPECT_EQ(static_cast<size_t>(store.stroke_count()), back->records.size());  // nothing written twice
+  EXPECT_TRUE(judge(*back, rig).pass);
+  // a step that runs again: its stored strokes are marked superseded and the new ones written
+  writer.supersede(StepId::stroke);
+  writer.write(resumed);
+  int superseded = 0;
+  for (const auto& s : store.strokes())
+    if (s.status == StrokeStatus::aborted && s.reason.find("superseded") != std::string::npos) ++superseded;
+  EXPECT_EQ(superseded, 2);  // the stroke check's retraction and extension
+  EXPECT_EQ(static_cast<size_t>(store.stroke_count()), resumed.records.size() + 2);
+  EXPECT_EQ(load_run(store)->records.size(), resumed.records.size());
+  // another cylinder's interrupted run is refused
+  RunInfo other = info;
+  other.serial = "HC-50-0010";
+  EXPECT_THROW(run_plan_on_twin(rig, plan, other, o), PlanError);
+}
