@@ -5,6 +5,7 @@
 #include <iostream>
 #include <iterator>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -74,16 +75,56 @@ int import_csv_cmd(const std::vector<std::string>& args) {
   o.value("campaign", "FILE", "campaign file to append to (or to create with --create)", std::nullopt, true)
       .value("csv", "FILE.csv", "CSV file to read", std::nullopt, true)
       .value("map", "FROM=TO,...", "rename file columns to HydroCast columns, e.g. 'P1 [bar]=pn_bar'")
-      .value("delimiter", "CHAR", "cell delimiter", ",")
+      .value("delimiter", "CHAR", "cell delimiter (default ',', or the profile's)")
+      .value("profile", "FILE",
+             "import profile (JSON: delimiter, decimal comma, rate, columns, scales); the "
+             "options given here override it")
+      .value("rate", "HZ", "no time column: time from the sample index at this rate")
+      .value("scale", "COL=GAIN,OFFSET;...",
+             "value = raw * GAIN + OFFSET for a file column, in its unit (raw counts)")
+      .flag("decimal-comma", "numbers with a decimal comma (1,5), e.g. with --delimiter ';'")
       .flag("allow-missing", "accept empty or NaN cells in measured channels as missing values")
       .flag("create", "create the campaign file (it must not exist)");
   if (!o.parse(args)) return 0;
   ImportOptions opt;
-  if (o.has("map")) opt.column_map = parse_map(o.str("map"));
-  const std::string delim = o.str("delimiter") == "\\t" ? std::string("\t") : o.str("delimiter");
-  if (delim.size() != 1) throw UsageError("--delimiter needs one character (or \\t), got '" + delim + "'");
-  opt.delimiter = delim[0];
-  opt.allow_missing = o.on("allow-missing");
+  if (o.has("profile")) {
+    std::ifstream pf(o.str("profile"), std::ios::binary);
+    if (!pf) throw UsageError("cannot read the profile '" + o.str("profile") + "'");
+    try {
+      opt = parse_import_profile(
+          std::string(std::istreambuf_iterator<char>(pf), std::istreambuf_iterator<char>()));
+    } catch (const CsvError& e) {
+      throw UsageError(o.str("profile") + ": " + e.what());
+    }
+  }
+  if (o.has("map"))
+    for (const auto& [from, to] : parse_map(o.str("map"))) opt.column_map[from] = to;
+  if (o.has("delimiter")) {
+    const std::string delim = o.str("delimiter") == "\\t" ? std::string("\t") : o.str("delimiter");
+    if (delim.size() != 1) throw UsageError("--delimiter needs one character (or \\t), got '" + delim + "'");
+    opt.delimiter = delim[0];
+  }
+  if (o.on("decimal-comma")) opt.decimal_comma = true;
+  if (o.on("allow-missing")) opt.allow_missing = true;
+  if (o.has("rate")) {
+    opt.rate = o.num("rate");
+    if (!(opt.rate > 0.0)) throw UsageError("--rate must be positive");
+  }
+  if (o.has("scale")) {
+    std::stringstream ss(o.str("scale"));
+    std::string item;
+    while (std::getline(ss, item, ';')) {
+      const auto eq = item.rfind('='), comma = item.rfind(',');
+      if (eq == std::string::npos || comma == std::string::npos || comma < eq)
+        throw UsageError("--scale expects COL=GAIN,OFFSET (';' between columns), got '" + item + "'");
+      try {
+        opt.scale[item.substr(0, eq)] = {std::stod(item.substr(eq + 1, comma - eq - 1)),
+                                         std::stod(item.substr(comma + 1))};
+      } catch (const std::exception&) {
+        throw UsageError("--scale: GAIN and OFFSET must be numbers in '" + item + "'");
+      }
+    }
+  }
 
   const std::filesystem::path csv_path = o.str("csv");
   std::ifstream in(csv_path, std::ios::binary);
@@ -116,6 +157,10 @@ int import_csv_cmd(const std::vector<std::string>& args) {
   if (rep.stroke_ids.size() > 1)
     std::cout << " (ids " << rep.stroke_ids.front() << "-" << rep.stroke_ids.back() << ")";
   std::cout << ", " << rep.unassigned_samples << " samples of no stroke, into " << campaign.string() << '\n';
+  for (const auto& c : rep.missing_channels)
+    if (c == "qs")
+      std::cout
+          << "no flow column: the inlet flow is stored as missing (NaN); training needs the measured flow\n";
   if (!rep.ignored_columns.empty()) {
     std::cout << "ignored columns:";
     for (const auto& c : rep.ignored_columns) std::cout << " '" << c << "'";

@@ -1,5 +1,7 @@
 #include "data/csv.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -352,7 +354,7 @@ constexpr std::array<FieldDef, kFieldCount> kFields = {{
     {"seq", Kind::none, false, "DAQ sequence number"},
     {"pn", Kind::pressure, true, "cap-side pressure"},
     {"pr", Kind::pressure, true, "rod-side pressure"},
-    {"qs", Kind::flow, true, "inlet flow"},
+    {"qs", Kind::flow, false, "inlet flow"},  // a rig without a flow meter: missing_channels
     {"T", Kind::temperature, true, "oil temperature"},
     {"x", Kind::length, true, "piston displacement"},
     {"pn_true", Kind::pressure, false, "true cap-side pressure"},
@@ -524,6 +526,10 @@ ParsedCsv parse_campaign_csv(std::string_view text, const ImportOptions& opt) {
   if (opt.delimiter == '"' || opt.delimiter == '\n' || opt.delimiter == '\r') {
     throw CsvError(1, "", "invalid delimiter");
   }
+  if (opt.decimal_comma && opt.delimiter == ',')
+    throw CsvError(1, "", "a decimal comma needs another delimiter (';' or a tab)");
+  if (!(opt.rate >= 0.0) || !std::isfinite(opt.rate))
+    throw CsvError(1, "", "the sample rate must be positive");
   RecordReader reader(text, opt.delimiter);
   std::vector<std::string_view> cells;
   if (!reader.next(cells)) throw CsvError(1, "", "the file is empty: a header row is required");
@@ -565,7 +571,22 @@ ParsedCsv parse_campaign_csv(std::string_view text, const ImportOptions& opt) {
     col[f] = static_cast<int>(j);
     unit[f] = b->unit;
   }
+  const bool time_from_rate = opt.rate > 0.0;
+  if (time_from_rate && col[static_cast<size_t>(Field::t)] >= 0)
+    throw CsvError(header_row, names[static_cast<size_t>(col[static_cast<size_t>(Field::t)])],
+                   "a time column and a sample rate: give one of them");
+  // scale and offset by file column
+  std::vector<std::pair<double, double>> col_scale(ncols, {1.0, 0.0});
+  for (const auto& [c, go] : opt.scale) {
+    const auto it = std::find(names.begin(), names.end(), c);
+    if (it == names.end()) throw CsvError(header_row, c, "a scale for a column the header does not have");
+    if (!std::isfinite(go.first) || !std::isfinite(go.second) || go.first == 0.0)
+      throw CsvError(header_row, c, "the scale needs a finite, non-zero gain and a finite offset");
+    col_scale[static_cast<size_t>(it - names.begin())] = go;
+  }
+  if (col[static_cast<size_t>(Field::qs)] < 0) out.missing_channels.push_back("qs");
   for (size_t f = 0; f < kFieldCount; ++f) {
+    if (time_from_rate && f == static_cast<size_t>(Field::t)) continue;
     if (kFields[f].required && col[f] < 0) {
       const FieldDef& fd = kFields[f];
       throw CsvError(header_row, std::string(fd.base),
@@ -602,14 +623,28 @@ ParsedCsv parse_campaign_csv(std::string_view text, const ImportOptions& opt) {
       return names[static_cast<size_t>(col[static_cast<size_t>(f)])];
     };
     // A quantity with a unit; `measured` rejects NaN (unless allowed) and inf.
+    std::string comma_cell;
     auto quantity = [&](Field f, bool measured, bool required) -> double {
       const size_t fi = static_cast<size_t>(f);
       if (col[fi] < 0) return kNaN;
       double v = kNaN;
-      const std::string_view s = cell(f);
+      std::string_view s = cell(f);
+      if (opt.decimal_comma && s.find(',') != std::string_view::npos) {
+        if (s.find('.') != std::string_view::npos || std::count(s.begin(), s.end(), ',') > 1)
+          throw CsvError(row, name(f), "not a number with a decimal comma: '" + std::string(s) + "'");
+        comma_cell.assign(s);
+        std::replace(comma_cell.begin(), comma_cell.end(), ',', '.');
+        s = comma_cell;
+      }
       switch (cell_to_si(s, *unit[fi], v)) {
-        case NumStatus::ok:
+        case NumStatus::ok: {
+          const auto& [gain, offset] = col_scale[static_cast<size_t>(col[fi])];
+          if (gain != 1.0 || offset != 0.0) {
+            const double unit_si = std::pow(10.0, unit[fi]->pow10) / unit[fi]->den;
+            v = v * gain + offset * unit_si;
+          }
           return v;
+        }
         case NumStatus::empty:
         case NumStatus::nan:
           if (required) throw CsvError(row, name(f), "the " + std::string(kFields[fi].what) + " is required");
@@ -642,7 +677,7 @@ ParsedCsv parse_campaign_csv(std::string_view text, const ImportOptions& opt) {
     };
 
     Sample smp;
-    smp.t = quantity(Field::t, false, true);
+    smp.t = time_from_rate ? static_cast<double>(out.rows - 1) / opt.rate : quantity(Field::t, false, true);
     smp.epoch = static_cast<uint32_t>(integer(Field::epoch, 0, 0xFFFFFFFFLL, 0));
     smp.seq = static_cast<uint32_t>(integer(Field::seq, 0, 0xFFFFFFFFLL, 0));
     smp.measured.pn = quantity(Field::pn, true, false);
@@ -753,6 +788,7 @@ ImportReport store_parsed_csv(const ParsedCsv& parsed, CampaignStore& store) {
   ImportReport rep;
   rep.rows = parsed.rows;
   rep.ignored_columns = parsed.ignored_columns;
+  rep.missing_channels = parsed.missing_channels;
   CampaignStore::Transaction tx(store);
   for (const Stroke& k : parsed.strokes) {
     const int64_t id = store.begin_stroke(k.condition, k.t_start, k.scenario);
@@ -898,6 +934,70 @@ double parse_csv_value(std::string_view cell, std::string_view unit) {
       break;
   }
   throw std::invalid_argument("not a number: '" + std::string(cell) + "'");
+}
+
+ImportOptions parse_import_profile(std::string_view text) {
+  using nlohmann::json;
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw CsvError(0, "", std::string("the import profile is not valid JSON: ") + e.what());
+  }
+  if (!j.is_object() || j.value("format", std::string()) != "hydrocast-import-profile")
+    throw CsvError(0, "format", "an import profile needs \"format\": \"hydrocast-import-profile\"");
+  ImportOptions o;
+  auto bad = [](const std::string& key, const std::string& why) {
+    return CsvError(0, key, "import profile: " + why);
+  };
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string& k = it.key();
+    const json& v = it.value();
+    if (k == "format" || k == "name") continue;
+    if (k == "delimiter") {
+      if (!v.is_string()) throw bad(k, "expected a one-character string (\"\\t\" for a tab)");
+      const std::string d = v.get<std::string>();
+      if (d.size() != 1) throw bad(k, "expected one character");
+      o.delimiter = d[0];
+    } else if (k == "decimal_comma" || k == "allow_missing") {
+      if (!v.is_boolean()) throw bad(k, "expected true or false");
+      (k == "decimal_comma" ? o.decimal_comma : o.allow_missing) = v.get<bool>();
+    } else if (k == "rate_Hz") {
+      if (!v.is_number() || !(v.get<double>() > 0.0)) throw bad(k, "expected a positive number");
+      o.rate = v.get<double>();
+    } else if (k == "columns") {
+      if (!v.is_object()) throw bad(k, "expected an object of file column -> HydroCast column");
+      for (auto c = v.begin(); c != v.end(); ++c) {
+        if (!c.value().is_string()) throw bad(k + "." + c.key(), "expected a HydroCast column name");
+        o.column_map[c.key()] = c.value().get<std::string>();
+      }
+    } else if (k == "scale") {
+      if (!v.is_object()) throw bad(k, "expected an object of file column -> [gain, offset]");
+      for (auto c = v.begin(); c != v.end(); ++c) {
+        const json& g = c.value();
+        if (!g.is_array() || g.size() != 2 || !g[0].is_number() || !g[1].is_number())
+          throw bad(k + "." + c.key(), "expected [gain, offset]");
+        o.scale[c.key()] = {g[0].get<double>(), g[1].get<double>()};
+      }
+    } else {
+      throw bad(k, "unknown key (delimiter, decimal_comma, rate_Hz, columns, scale, allow_missing)");
+    }
+  }
+  return o;
+}
+
+std::string import_profile_to_json(const ImportOptions& o) {
+  using nlohmann::json;
+  json j = {{"format", "hydrocast-import-profile"},
+            {"delimiter", std::string(1, o.delimiter)},
+            {"decimal_comma", o.decimal_comma},
+            {"allow_missing", o.allow_missing},
+            {"columns", o.column_map}};
+  if (o.rate > 0.0) j["rate_Hz"] = o.rate;
+  json sc = json::object();
+  for (const auto& [c, go] : o.scale) sc[c] = {go.first, go.second};
+  j["scale"] = sc;
+  return j.dump(2) + "\n";
 }
 
 }  // namespace hydrocast

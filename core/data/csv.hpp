@@ -53,7 +53,22 @@ struct ImportOptions {
   /// Status of imported strokes when the file has no status column.
   StrokeStatus default_status = StrokeStatus::complete;
   char delimiter = ',';
+  /// Numbers written with a decimal comma (1,5 for 1.5), as a German or French spreadsheet exports
+  /// them; needs a delimiter other than ','. A cell with both '.' and ',' is refused.
+  bool decimal_comma = false;
+  /// > 0: the file has no time column; sample k (0-based data row) is at t = k / rate [Hz].
+  double rate = 0.0;
+  /// Per file column (its name as written): value = raw * gain + offset, in the unit the column is
+  /// read in (after the column map), before conversion to SI. For raw ADC counts, for example.
+  std::map<std::string, std::pair<double, double>> scale;
 };
+
+/// An import profile (docs/file-formats.md, "Import profiles"): the options of one kind of file as JSON,
+/// {"format": "hydrocast-import-profile", "delimiter", "decimal_comma", "rate_Hz", "columns": {FROM: TO},
+/// "scale": {COL: [gain, offset]}, "allow_missing"}; every key but "format" optional. Throws CsvError
+/// (row 0, the key as the column) on a bad profile.
+ImportOptions parse_import_profile(std::string_view json_text);
+std::string import_profile_to_json(const ImportOptions& o);
 
 /// The result of parsing: SI units, validated, not yet stored.
 struct ParsedCsv {
@@ -66,6 +81,9 @@ struct ParsedCsv {
   size_t rows = 0;  ///< data rows
   /// File columns that are not HydroCast columns and were skipped.
   std::vector<std::string> ignored_columns;
+  /// Measured channels the file has no column for, stored as missing (NaN): "qs" for a rig without a
+  /// flow meter (the only measured channel that may be absent).
+  std::vector<std::string> missing_channels;
 };
 
 /// Parses and validates a whole campaign CSV; touches no store. Throws
@@ -78,6 +96,7 @@ struct ImportReport {
   size_t unassigned_samples = 0;
   std::vector<int64_t> stroke_ids;  ///< ids the strokes received in the store
   std::vector<std::string> ignored_columns;
+  std::vector<std::string> missing_channels;  ///< as ParsedCsv::missing_channels
 };
 
 /// Writes parsed data into the store in one transaction: each stroke becomes

@@ -116,6 +116,15 @@ Prepared prepare_training(const CampaignData& data, const TrainOptions& opt) {
   if (opt.residual != "x0" && opt.residual != "kinematic")
     throw EvalError("unknown residual '" + opt.residual + "' (x0, kinematic)");
   p.single_kinematic = opt.residual == "kinematic";
+  const bool any_flow = std::any_of(data.strokes.begin(), data.strokes.end(), [](const StrokeSeries& s) {
+    return std::any_of(s.qs.begin(), s.qs.end(), [](double q) { return std::isfinite(q); });
+  });
+  if (!any_flow)
+    throw EvalError(
+        "the campaign has no flow readings (a rig without a flow meter): HydroCast cannot train on it yet. "
+        "The training reads the measured inlet flow in several places (the flow sensor's lag, the stage-1 "
+        "target, the single network's input, the eq. 17 and oracle baselines); of the baselines only the "
+        "kinematic one does without it");
   p.folds = p.quick ? opt.quick_folds : opt.folds;
   p.split = split_strokes(static_cast<int>(data.strokes.size()), opt.seed);
   p.trainval = p.split.train;

@@ -374,5 +374,120 @@ TEST(Csv, SemicolonDelimiterAndMissingValuesWhenAllowed) {
   EXPECT_EQ(e.column(), "qs_Lmin");  // infinity stays an error
 }
 
+// --- logs as other programs write them ------------------------------------------------------------
+
+TEST(CsvImportOptions, GermanSpreadsheetWithDecimalCommaAndSemicolons) {
+  // a German Excel export: ';' between cells, ',' as the decimal separator, bar and L/min
+  const std::string text =
+      "Zeit [s];P_A [bar];P_B [bar];Q [l/min];Temp;Weg [mm]\n"
+      "0,00;26,5;1,8;4,10;40,2;6,104\n"
+      "0,01;26,7;1,8;4,12;40,2;6,520\n";
+  ImportOptions o;
+  o.delimiter = ';';
+  o.decimal_comma = true;
+  o.column_map = {{"Zeit [s]", "t_s"},      {"P_A [bar]", "pn_bar"}, {"P_B [bar]", "pr_bar"},
+                  {"Q [l/min]", "qs_Lmin"}, {"Temp", "T_C"},         {"Weg [mm]", "x_mm"}};
+  const ParsedCsv p = parse_campaign_csv(text, o);
+  ASSERT_EQ(p.strokes.size(), 1u);
+  const auto& s = p.strokes[0].samples;
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_DOUBLE_EQ(s[1].t, 0.01);
+  EXPECT_DOUBLE_EQ(s[0].measured.pn, 26.5e5);
+  EXPECT_DOUBLE_EQ(s[1].measured.qs, 4.12e-3 / 60.0);
+  EXPECT_DOUBLE_EQ(s[1].measured.x, 6.52e-3);
+  // the same file read with a decimal point fails on its first number, naming row and column
+  ImportOptions dot = o;
+  dot.decimal_comma = false;
+  try {
+    parse_campaign_csv(text, dot);
+    ADD_FAILURE();
+  } catch (const CsvError& e) {
+    EXPECT_EQ(e.row(), 2u);
+    EXPECT_EQ(e.column(), "Zeit [s]");
+  }
+  // a thousands separator is not guessed at
+  ImportOptions bad = o;
+  try {
+    parse_campaign_csv("Zeit [s];P_A [bar];P_B [bar];Q [l/min];Temp;Weg [mm]\n0,0;1.026,5;1,8;4,1;40;6\n",
+                       bad);
+    ADD_FAILURE();
+  } catch (const CsvError& e) {
+    EXPECT_EQ(e.column(), "P_A [bar]");
+  }
+  // a decimal comma with ',' between cells cannot work
+  ImportOptions clash;
+  clash.decimal_comma = true;
+  EXPECT_THROW(parse_campaign_csv(kMinimalHeader + "0,1,0.1,6,40,1\n", clash), CsvError);
+}
+
+TEST(CsvImportOptions, RawCountsWithASampleIndexAndNoFlowMeter) {
+  // a condition-monitoring node's log: tab-separated, a sample index, pressures in ADC counts, no flow meter
+  const std::string text =
+      "idx\tPS1\tPS2\tTS1\tposition\n"
+      "0\t1000\t200\t40.0\t6.0\n"
+      "1\t1100\t210\t40.0\t6.5\n"
+      "2\t1200\t220\t40.1\t7.0\n";
+  ImportOptions o;
+  o.delimiter = '\t';
+  o.rate = 100.0;
+  o.column_map = {{"PS1", "pn_MPa"}, {"PS2", "pr_MPa"}, {"TS1", "T_C"}, {"position", "x_mm"}};
+  o.scale = {{"PS1", {0.01, -0.5}}, {"PS2", {0.002, 0.0}}};  // 25 MPa over 2500 counts, offset 0.5 MPa
+  const ParsedCsv p = parse_campaign_csv(text, o);
+  ASSERT_EQ(p.strokes.at(0).samples.size(), 3u);
+  const auto& s = p.strokes[0].samples;
+  EXPECT_DOUBLE_EQ(s[2].t, 0.02);                                  // 2 / 100 Hz
+  EXPECT_NEAR(s[1].measured.pn, (1100 * 0.01 - 0.5) * 1e6, 1e-6);  // 10.5 MPa
+  EXPECT_NEAR(s[0].measured.pr, 0.4e6, 1e-6);
+  EXPECT_TRUE(std::isnan(s[0].measured.qs));
+  ASSERT_EQ(p.missing_channels, std::vector<std::string>{"qs"});
+  EXPECT_EQ(p.ignored_columns, std::vector<std::string>{"idx"});
+  // a time column beside a rate, and a scale of a column the file does not have, are refused by name
+  ImportOptions both = o;
+  both.column_map["idx"] = "t_s";
+  try {
+    parse_campaign_csv(text, both);
+    ADD_FAILURE();
+  } catch (const CsvError& e) {
+    EXPECT_EQ(e.column(), "idx");
+  }
+  ImportOptions absent = o;
+  absent.scale["PS9"] = {1.0, 0.0};
+  try {
+    parse_campaign_csv(text, absent);
+    ADD_FAILURE();
+  } catch (const CsvError& e) {
+    EXPECT_EQ(e.column(), "PS9");
+  }
+}
+
+TEST(CsvImportOptions, ProfileRoundTripAndErrors) {
+  ImportOptions o;
+  o.delimiter = ';';
+  o.decimal_comma = true;
+  o.rate = 200.0;
+  o.column_map = {{"P_A [bar]", "pn_bar"}};
+  o.scale = {{"P_A [bar]", {0.5, 1.0}}};
+  const ImportOptions back = parse_import_profile(import_profile_to_json(o));
+  EXPECT_EQ(back.delimiter, ';');
+  EXPECT_TRUE(back.decimal_comma);
+  EXPECT_DOUBLE_EQ(back.rate, 200.0);
+  EXPECT_EQ(back.column_map, o.column_map);
+  EXPECT_EQ(back.scale, o.scale);
+  EXPECT_EQ(import_profile_to_json(back), import_profile_to_json(o));
+  try {
+    parse_import_profile(R"({"format": "hydrocast-import-profile", "rate_Hz": -5})");
+    ADD_FAILURE();
+  } catch (const CsvError& e) {
+    EXPECT_EQ(e.column(), "rate_Hz");
+  }
+  try {
+    parse_import_profile(R"({"format": "hydrocast-import-profile", "decimals": true})");
+    ADD_FAILURE();
+  } catch (const CsvError& e) {
+    EXPECT_EQ(e.column(), "decimals");
+  }
+  EXPECT_THROW(parse_import_profile(R"({"delimiter": ";"})"), CsvError);
+}
+
 }  // namespace
 }  // namespace hydrocast

@@ -199,6 +199,18 @@ TEST(Rows, EmptyCampaignAndConstantChannelAreClearErrors) {
     EXPECT_NE(std::string(e.what()).find("measured channel pn is not a finite number"), std::string::npos)
         << e.what();
   }
+  // a log without a flow meter (imported with the flow missing): refused, saying what needs the flow
+  auto no_flow = synthetic_strokes(12, 2);
+  for (auto& s : no_flow)
+    for (auto& x : s.samples) x.measured.qs = kNaN;
+  try {
+    train_model(make_campaign(no_flow, rig::default_rig()), tiny_options());
+    FAIL() << "expected EvalError";
+  } catch (const EvalError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("no flow readings"), std::string::npos) << m;
+    EXPECT_NE(m.find("eq. 17"), std::string::npos) << m;
+  }
 }
 
 TEST(Lag, CrossCorrelationFindsTheShift) {
