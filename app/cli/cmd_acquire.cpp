@@ -3,6 +3,7 @@
 // statistics (docs/acquisition.md).
 #ifdef HC_HAVE_IO
 #include <QCoreApplication>
+#include <QDate>
 #include <QElapsedTimer>
 #include <QTimer>
 #include <cstdio>
@@ -14,15 +15,96 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "accept/judge.hpp"
 #include "cli.hpp"
 #include "data/campaign_store.hpp"
 #include "io/acquisition_session.hpp"
 #include "io/modbus_rtu_source.hpp"
+#include "io/rig_link_port.hpp"
 #include "io/serial_line_transport.hpp"
 #include "rig/rig_config.hpp"
 
 namespace hydrocast::cli {
 namespace {
+
+/// An acceptance plan run over the link (the command line as the wizard, prompts answered by the plan's
+/// defaults): docs/acceptance.md, "Over the serial link".
+int run_plan_over_link(const Options& o, QCoreApplication& app, io::Source& link, const accept::Plan& plan,
+                       const std::filesystem::path& path) {
+  (void)app;
+  const rig::RigConfig rigc = o.has("rig") ? rig::load_rig_file(o.str("rig")) : rig::default_rig();
+  try {
+    accept::validate_plan(plan, rigc);
+  } catch (const accept::PlanError& e) {
+    std::cerr << "hydrocast-cli acquire: the plan cannot run on rig '" << rigc.id << "': " << e.what()
+              << '\n';
+    return 1;
+  }
+  if (std::filesystem::exists(path)) throw UsageError("campaign file '" + path.string() + "' exists already");
+  std::filesystem::path part = path;
+  part += ".part";
+  std::filesystem::remove(part);
+  io::RigLinkPort port(link, rigc);
+  QElapsedTimer wall;
+  wall.start();
+  link.start();
+  accept::RunInfo info;
+  info.serial = o.str("serial");
+  info.operator_name = o.str("operator");
+  info.date = QDate::currentDate().toString(Qt::ISODate).toStdString();
+  info.rig_id = rigc.id;
+  accept::Run run;
+  std::string failure;
+  {
+    CampaignStore store = CampaignStore::create(part);
+    store.set_rig_json(rig::rig_to_json(rigc));
+    store.set_protocol_json(accept::plan_to_json(plan));
+    store.set_sensors(rig::sensor_infos(rigc));
+    store.set_meta("source", "acquired");
+    store.set_meta("port", o.str("port"));
+    accept::RunWriter writer(store);
+    accept::TwinRunOptions opt;
+    Progress bar("acceptance");
+    opt.progress = [&](int i, int n, accept::StepId id) {
+      bar.update(static_cast<double>(i) / std::max(n, 1), std::string(accept::to_string(id)));
+      return true;
+    };
+    opt.step_done = [&](const accept::Run& r) { writer.write(r); };
+    try {
+      run = accept::run_plan(port, plan, info, opt);
+    } catch (const std::runtime_error& e) {
+      failure = e.what();  // the link: what ran is stored, the campaign stays a .part file
+    }
+    bar.done();
+    if (failure.empty()) writer.write(run);
+  }
+  link.stop();
+  if (!failure.empty()) {
+    std::cerr << "hydrocast-cli acquire: " << failure << "; the steps finished are in " << part.string()
+              << '\n';
+    return 1;
+  }
+  std::filesystem::rename(part, path);
+  const accept::Verdict v = accept::judge(run, rigc);
+  size_t samples = 0;
+  for (const auto& r : run.records) samples += r.samples.size();
+  const nlohmann::json j = {{"plan", plan.id},
+                            {"records", run.records.size()},
+                            {"samples", samples},
+                            {"commands", port.commands_sent()},
+                            {"sample_period_s", port.period()},
+                            {"wall_s", wall.nsecsElapsed() * 1e-9},
+                            {"aborted", run.aborted},
+                            {"pass", v.pass},
+                            {"campaign", path.string()}};
+  if (o.on("json"))
+    std::cout << j.dump() << std::endl;
+  else
+    std::printf("acceptance plan '%s' over %s: %zu records, %zu samples, %s -> %s\n", plan.id.c_str(),
+                o.str("port").c_str(), run.records.size(), samples, v.pass ? "pass" : "FAIL",
+                path.string().c_str());
+  return run.aborted.empty() ? 0 : 1;
+}
 
 int cmd_acquire(const std::vector<std::string>& args) {
   Options o("acquire", "Records from a DAQ device on a serial port into a campaign file.");
@@ -41,6 +123,12 @@ int cmd_acquire(const std::vector<std::string>& args) {
              "cylinder 12 (0: do not drive the rig)",
              "0")
       .value("calibration", "FILE", "calibration (JSON, docs/acquisition.md) applied on input")
+      .value("protocol", "FILE",
+             "an acceptance-test plan to run over the link (docs/acceptance.md) instead of recording")
+      .value("rig", "FILE",
+             "with --protocol: the rig file of the rig behind the link (default: the paper rig)")
+      .value("serial", "S", "with --protocol: the cylinder's serial number", "DAQ-0001")
+      .value("operator", "NAME", "with --protocol: who runs the test", "hydrocast-cli")
       .flag("json", "print one JSON object with the figures");
   if (!o.parse(args)) return 0;
   const bool modbus = o.str("wire") == "modbus";
@@ -72,16 +160,29 @@ int cmd_acquire(const std::vector<std::string>& args) {
     so.calibration = io::Calibration::parse(std::string(std::istreambuf_iterator<char>(f), {}));
   }
   const std::filesystem::path path = o.str("campaign");
-  CampaignStore store =
-      std::filesystem::exists(path) ? CampaignStore::open(path) : CampaignStore::create(path);
-  if (!store.meta("source")) {
-    store.set_meta("source", "acquired");
-    store.set_sensors(so.calibration.annotate(rig::sensor_infos(rig::default_rig())));
+  std::optional<accept::Plan> plan;
+  if (o.has("protocol")) {
+    try {
+      plan = accept::load_plan_file(o.str("protocol"));
+    } catch (const accept::PlanError& e) {
+      throw UsageError(std::string("--protocol: ") + e.what() + " (acquire runs acceptance plans only)");
+    }
   }
-  store.set_meta("port", o.str("port"));
-  if (modbus) store.set_meta("modbus_map", map->name);
-  store.set_meta("calibration", so.calibration.to_json());
-  const int64_t before = store.sample_count();
+  std::optional<CampaignStore> recording;
+  if (!plan)
+    recording.emplace(std::filesystem::exists(path) ? CampaignStore::open(path)
+                                                    : CampaignStore::create(path));
+  CampaignStore* store_p = recording ? &*recording : nullptr;
+  if (store_p && !store_p->meta("source")) {
+    store_p->set_meta("source", "acquired");
+    store_p->set_sensors(so.calibration.annotate(rig::sensor_infos(rig::default_rig())));
+  }
+  if (store_p) {
+    store_p->set_meta("port", o.str("port"));
+    if (modbus) store_p->set_meta("modbus_map", map->name);
+    store_p->set_meta("calibration", so.calibration.to_json());
+  }
+  const int64_t before = store_p ? store_p->sample_count() : 0;
 
   std::unique_ptr<io::Source> source;
   if (modbus) {
@@ -97,6 +198,8 @@ int cmd_acquire(const std::vector<std::string>& args) {
     source = std::make_unique<io::SerialLineTransport>(so);
   }
   io::Source& link = *source;
+  if (plan) return run_plan_over_link(o, app, link, *plan, path);
+  CampaignStore& store = *store_p;
   io::AcquisitionSession session(store, link);
   io::LinkStats stats;
   QString fatal;

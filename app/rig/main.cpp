@@ -38,6 +38,7 @@ const char* kUsage =
     "  --log FILE             one line per frame written and per fault\n"
     "  --rig FILE             rig file (JSON); default: the paper's rig\n"
     "  --seed N               sensor noise seed (default 1)\n"
+    "  --oil-temp C           oil temperature at start, and the heater's set point (default 24)\n"
     "  --epoch N              epoch at start (default 1)\n"
     "  --seconds S            exit after S seconds (default: run until SIGINT/SIGTERM)\n"
     "  --drop PCT             drop PCT %% of data frames\n"
@@ -92,6 +93,7 @@ int main(int argc, char** argv) {
                                                  "--log",
                                                  "--rig",
                                                  "--seed",
+                                                 "--oil-temp",
                                                  "--epoch",
                                                  "--seconds",
                                                  "--drop",
@@ -184,7 +186,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "hydrocast-rig: %s -> %s, %u Hz\n", path.c_str(), link.name().c_str(), rate);
     const uint64_t seed = static_cast<uint64_t>(num("--seed", 1));
     rigdev::RigDevice dev(cfg, seed, static_cast<uint32_t>(num("--epoch", 1)), rate, faults, log,
-                          modbus ? rigdev::Wire::modbus : rigdev::Wire::line);
+                          modbus ? rigdev::Wire::modbus : rigdev::Wire::line, num("--oil-temp", 24.0));
     rigdev::ModbusSlave slave(dev, static_cast<uint8_t>(slave_id), static_cast<uint32_t>(baud), faults, log,
                               seed);
     if (modbus)

@@ -198,6 +198,8 @@ std::optional<Exception> ModbusSlave::read_holding(uint16_t address, uint16_t co
   r[reg::kHeaterSetpoint] = static_cast<uint16_t>(static_cast<int16_t>(dev_.heater_setpoint_cdeg()));
   r[reg::kCommand] = 0;
   r[reg::kSampleRate] = static_cast<uint16_t>(std::min<uint32_t>(dev_.rate_hz(), 0xFFFF));
+  r[reg::kRelief23] = static_cast<uint16_t>(std::clamp(dev_.relief23_kpa(), 0, 0xFFFF));
+  r[reg::kShutoff26] = dev_.shutoff26_closed() ? 1 : 0;
   std::copy(r + address, r + address + count, out);
   return std::nullopt;
 }
@@ -209,10 +211,11 @@ std::optional<Exception> ModbusSlave::write_holding(uint16_t address, const uint
   for (uint16_t i = 0; i < count; ++i) {
     const uint16_t a = static_cast<uint16_t>(address + i);
     const uint16_t x = v[i];
-    const bool actuator = a >= reg::kValve7 && a <= reg::kHeaterSetpoint;
+    const bool actuator =
+        (a >= reg::kValve7 && a <= reg::kHeaterSetpoint) || a == reg::kRelief23 || a == reg::kShutoff26;
     if (actuator && dev_.safe()) return Exception::server_device_failure;  // refused: safe state
     if ((a == reg::kValve7 || a == reg::kValve17) && x > 2) return Exception::illegal_data_value;
-    if (a == reg::kHeater && x > 1) return Exception::illegal_data_value;
+    if ((a == reg::kHeater || a == reg::kShutoff26) && x > 1) return Exception::illegal_data_value;
     if (a == reg::kCommand && x != 1 && x != 2) return Exception::illegal_data_value;
     if (a == reg::kSampleRate && std::find(std::begin(kRates), std::end(kRates), x) == std::end(kRates))
       return Exception::illegal_data_value;
@@ -260,6 +263,12 @@ std::optional<Exception> ModbusSlave::write_holding(uint16_t address, const uint
         break;
       case reg::kSampleRate:
         dev_.apply(daq::SetRate{0, x}, now_s_);
+        break;
+      case reg::kRelief23:
+        dev_.apply(daq::SetRelief23{0, x}, now_s_);
+        break;
+      case reg::kShutoff26:
+        dev_.apply(daq::SetShutoff26{0, x == 1}, now_s_);
         break;
       default:
         break;

@@ -29,8 +29,9 @@ inline constexpr uint16_t kInputCount = 18;
 inline constexpr uint16_t kIdentityValue = 0x4843;  ///< "HC"
 inline constexpr uint16_t kMapVersionValue = 1;
 inline constexpr uint16_t kHeartbeat = 0, kValve7 = 1, kValve17 = 2, kRelief25 = 3, kThrottle9 = 4,
-                          kValve8 = 5, kHeater = 6, kHeaterSetpoint = 7, kCommand = 8, kSampleRate = 9;
-inline constexpr uint16_t kHoldingCount = 10;
+                          kValve8 = 5, kHeater = 6, kHeaterSetpoint = 7, kCommand = 8, kSampleRate = 9,
+                          kRelief23 = 10, kShutoff26 = 11;
+inline constexpr uint16_t kHoldingCount = 12;
 /// Status bits (input register 14).
 inline constexpr uint16_t kSafe = 1u << 0, kWatchdogArmed = 1u << 1, kWatchdogTripped = 1u << 2,
                           kHeaterOn = 1u << 3;

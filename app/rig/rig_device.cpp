@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "rig/campaign_runner.hpp"
+#include "rig/setpoints.hpp"
 
 namespace hydrocast::rigdev {
 namespace {
@@ -17,9 +18,9 @@ int valve_sign(daq::ValvePosition p) {
 }  // namespace
 
 RigDevice::RigDevice(const rig::RigConfig& cfg, uint64_t seed, uint32_t epoch, uint32_t rate_hz,
-                     Faults faults, std::FILE* log, Wire wire)
+                     Faults faults, std::FILE* log, Wire wire, double oil_temp_c)
     : cfg_(cfg),
-      rig_(cfg, seed, 24.0, 1.5e6),
+      rig_(cfg, seed, oil_temp_c, 1.5e6),
       rng_(seed ^ 0x9E3779B97F4A7C15ULL),
       faults_(faults),
       log_(log),
@@ -32,6 +33,7 @@ RigDevice::RigDevice(const rig::RigConfig& cfg, uint64_t seed, uint32_t epoch, u
     rx_garble_.emplace();
   }
   rv25_kpa_ = 1500;
+  heat_sp_cdeg_ = static_cast<int32_t>(std::lround(oil_temp_c * 100.0));
   apply_inputs();
   epoch_t0_ = rig_.time();
   send_event(daq::EventKind::reset, "power on");
@@ -46,16 +48,17 @@ uint64_t RigDevice::t_us() const {
 double RigDevice::device_time_s() const { return static_cast<double>(t_us()) * 1e-6; }
 
 void RigDevice::apply_inputs() {
-  rig::RigInputs u = rig_.inputs();
-  u.valve7 = valve_sign(v7_);
-  u.valve17 = valve_sign(v17_);
-  u.relief25_set = rv25_kpa_ * 1000.0;
-  const double th9 = th9_ml_ * 1e-3 * kLmin;
-  u.throttle9_area = th9 > 0 ? rig::throttle_area_for(cfg_, std::max(u.relief25_set, 1e5), th9) : 0.0;
-  u.valve8_flow = sc8_ml_ * 1e-3 * kLmin;
-  u.heater_on = heater_;
-  u.heater_set = heat_sp_cdeg_ / 100.0;
-  rig_.command(u);
+  rig::Setpoints sp;
+  sp.valve7 = valve_sign(v7_);
+  sp.valve17 = valve_sign(v17_);
+  sp.relief25 = rv25_kpa_ * 1000.0;
+  sp.relief23 = rv23_kpa_ * 1000.0;
+  sp.throttle9 = th9_ml_ * 1e-3 * kLmin;
+  sp.valve8 = sc8_ml_ * 1e-3 * kLmin;
+  sp.line_a_shut = sv26_;
+  sp.heater_on = heater_;
+  sp.heater_set = heat_sp_cdeg_ / 100.0;
+  rig_.command(rig::inputs_for(cfg_, sp, rig_.inputs()));
 }
 
 void RigDevice::emit_line(const std::string& line, Mark m, uint32_t seq, uint64_t t) {
@@ -121,6 +124,8 @@ void RigDevice::enter_safe(const std::string& cause) {
   v7_ = v17_ = daq::ValvePosition::centre;
   heater_ = false;
   rv25_kpa_ = 0;
+  rv23_kpa_ = 0;  // back to the rig's system pressure (a proof pressure drops)
+  sv26_ = false;
   safe_ = true;
   apply_inputs();
   send_event(daq::EventKind::safe, cause);
@@ -337,6 +342,20 @@ void RigDevice::handle(const daq::Frame& f, double now_s) {
           apply_inputs();
           ack(c.id, AckCode::ok);
           if (rv25_kpa_ != c.kpa) send_event(EventKind::limit, "RV25 clipped");
+          send_status();
+        } else if constexpr (std::is_same_v<T, SetRelief23>) {
+          if (refused(c.id)) return;
+          const int32_t lim = static_cast<int32_t>(std::lround(cfg_.relief23.max_set / 1000.0));
+          rv23_kpa_ = std::clamp(c.kpa, 0, lim);
+          apply_inputs();
+          ack(c.id, AckCode::ok);
+          if (rv23_kpa_ != c.kpa) send_event(EventKind::limit, "RV23 clipped");
+          send_status();
+        } else if constexpr (std::is_same_v<T, SetShutoff26>) {
+          if (refused(c.id)) return;
+          sv26_ = c.shut;
+          apply_inputs();
+          ack(c.id, AckCode::ok);
           send_status();
         } else if constexpr (std::is_same_v<T, SetThrottle9>) {
           if (refused(c.id)) return;

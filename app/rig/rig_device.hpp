@@ -45,8 +45,9 @@ enum class Mark : uint8_t { frame, corrupt, garbled, other };
 
 class RigDevice {
  public:
+  /// The twin at rest with its oil at oil_temp_c [degC] (and the heater set point there).
   RigDevice(const rig::RigConfig& cfg, uint64_t seed, uint32_t epoch, uint32_t rate_hz, Faults faults,
-            std::FILE* log, Wire wire = Wire::line);
+            std::FILE* log, Wire wire = Wire::line, double oil_temp_c = 24.0);
 
   /// Runs the model up to monotonic time now_s, producing the due frames.
   /// `can_send` false: the link is down or nobody listens; data frames are
@@ -87,6 +88,8 @@ class RigDevice {
   int32_t valve8_ml_min() const { return sc8_ml_; }
   bool heater_on() const { return heater_; }
   int32_t heater_setpoint_cdeg() const { return heat_sp_cdeg_; }
+  int32_t relief23_kpa() const { return rv23_kpa_; }
+  bool shutoff26_closed() const { return sv26_; }
 
  private:
   void emit(const daq::Frame& f, Mark m = Mark::other, uint32_t seq = 0, uint64_t t_us = 0);
@@ -131,7 +134,8 @@ class RigDevice {
   // operator settings in wire units
   daq::ValvePosition v7_ = daq::ValvePosition::centre, v17_ = daq::ValvePosition::centre;
   int32_t rv25_kpa_ = 0, th9_ml_ = 0, sc8_ml_ = 0, heat_sp_cdeg_ = 2400;
-  bool heater_ = false;
+  int32_t rv23_kpa_ = 0;  ///< 0: the rig file's system pressure
+  bool heater_ = false, sv26_ = false;
 
   daq::LineFramer framer_;
   std::string out_;

@@ -1,47 +1,47 @@
 #include "accept/twin_runner.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <set>
 #include <stdexcept>
 
 #include "rig/campaign_runner.hpp"
-#include "rig/simulated_rig.hpp"
+#include "rig/setpoints.hpp"
 
 namespace hydrocast::accept {
 
 namespace {
 
 constexpr double kMPa = 1e6, kMm = 1e-3;
+constexpr double kVentedLoad = 0.1e6;  ///< relief valve 25 while the load cylinder is vented
 
 /// The safety monitor tripped, or the rig did not get where the procedure sent it.
 struct StepAbort : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// The twin as the procedures drive it: settings, sampling, the current record and the alarm.
+/// The rig as the procedures drive it (a RigPort: the twin in process or a device over its link): set
+/// points, sampling, the current record and the safety monitor.
 class Driver {
  public:
-  Driver(const rig::RigConfig& cfg, const Plan& plan, uint64_t seed)
-      : cfg_(cfg),
-        rig_(cfg, seed, plan.temperature, kVentedLoad),
+  Driver(RigPort& port, const Plan& plan)
+      : port_(port),
+        cfg_(port.config()),
         temperature_(plan.temperature),
-        dt_(1.0 / plan.sample_rate),
-        alarm_(cfg.max_pressure_alarm) {
-    u_ = rig_.inputs();
+        dt_(port.period()),
+        alarm_(cfg_.max_pressure_alarm) {
     u_.heater_on = true;
     u_.heater_set = plan.temperature;
     u_.valve17 = -1;  // load cylinder vented: no load unless a step sets one
-    u_.relief25_set = kVentedLoad;
-    rig_.command(u_);
+    u_.relief25 = kVentedLoad;
+    port_.apply(u_);
   }
 
-  static constexpr double kVentedLoad = 0.1e6;  ///< relief valve 25 while the load cylinder is vented
-
   const rig::RigConfig& config() const { return cfg_; }
-  rig::RigInputs& inputs() { return u_; }
-  void apply() { rig_.command(u_); }
-  double time() const { return rig_.time(); }
+  rig::Setpoints& inputs() { return u_; }
+  void apply() { port_.apply(u_); }
+  double time() const { return last_.t; }
   double dt() const { return dt_; }
   double temperature() const { return temperature_; }
   bool recording() const { return recording_; }
@@ -53,7 +53,7 @@ class Driver {
     rec_.condition = c;
     recording_ = true;
   }
-  void mark(const std::string& name) { rec_.marks[name] = rig_.time(); }
+  void mark(const std::string& name) { rec_.marks[name] = last_.t; }
   Record end() {
     recording_ = false;
     return std::move(rec_);
@@ -61,15 +61,15 @@ class Driver {
 
   /// One sample: recorded when a record is open; the alarm checked on the measured pressures.
   const Sample& sample() {
-    last_ = rig_.next_sample(dt_);
+    last_ = port_.next();
     if (recording_) rec_.samples.push_back(last_);
     recent_.push_back({last_.t, last_.measured.x});
     while (recent_.size() > 1 && recent_.front().first < last_.t - kStillWindow) recent_.pop_front();
     const double p = std::max(last_.measured.pn, last_.measured.pr);
     if (std::isfinite(p) && p > alarm_) {
       u_.valve7 = 0;
-      u_.relief23_set = 0.0;
-      rig_.command(u_);
+      u_.relief23 = 0.0;
+      port_.apply(u_);
       char b[128];
       std::snprintf(b, sizeof b, "pressure alarm: %.2f MPa above %.2f MPa", p / kMPa, alarm_ / kMPa);
       throw StepAbort(b);
@@ -77,8 +77,8 @@ class Driver {
     return last_;
   }
   void run_for(double s) {
-    const double t_end = rig_.time() + s - 0.5 * dt_;
-    while (rig_.time() < t_end) sample();
+    const double t_end = last_.t + s - 0.5 * dt_;
+    while (last_.t < t_end) sample();
   }
   /// Whether the measured displacement moved less than 0.02 mm over the last 0.2 s.
   bool still() const {
@@ -99,12 +99,12 @@ class Driver {
   void to_end(int dir, double timeout = 60.0) {
     u_.valve7 = dir;
     apply();
-    const double t0 = rig_.time(), stroke = cfg_.cylinder.stroke;
+    const double t0 = last_.t, stroke = cfg_.cylinder.stroke;
     while (true) {
       sample();
       const bool at_end = dir > 0 ? x() > stroke - 2.0 * kMm : x() < 2.0 * kMm;
-      if (at_end && still() && rig_.time() - t0 > 0.3) break;
-      if (rig_.time() - t0 > timeout)
+      if (at_end && still() && last_.t - t0 > 0.3) break;
+      if (last_.t - t0 > timeout)
         throw StepAbort(dir > 0 ? "the piston did not reach the extended end"
                                 : "the piston did not reach the retracted end");
     }
@@ -116,22 +116,15 @@ class Driver {
 
  private:
   static constexpr double kStillWindow = 0.2;
+  RigPort& port_;
   const rig::RigConfig& cfg_;
-  rig::SimulatedRig rig_;
   double temperature_, dt_, alarm_;
-  rig::RigInputs u_;
+  rig::Setpoints u_;
   bool recording_ = false;
   Record rec_;
   Sample last_;
   std::deque<std::pair<double, double>> recent_;
 };
-
-/// Throttle 9 opening for a flow at no load with the supply at `supply` [Pa] (0: the rig file's).
-double throttle_for(const rig::RigConfig& cfg, double flow, double supply = 0.0) {
-  rig::RigConfig c = cfg;
-  if (supply > 0.0) c.relief23.set_pressure = supply;
-  return rig::throttle_area_for(c, 0.0, flow);
-}
 
 Condition condition_of(const Driver& d, double load, double flow) {
   Condition c;
@@ -143,8 +136,8 @@ Condition condition_of(const Driver& d, double load, double flow) {
 
 void trial_run(Driver& d, const StepPlan& s, std::vector<Record>& out) {
   auto& u = d.inputs();
-  u.throttle9_area = throttle_for(d.config(), s.flow);
-  u.relief23_set = 0.0;
+  u.throttle9 = s.flow;
+  u.relief23 = 0.0;
   d.to_end(-1);
   for (int k = 1; k <= s.cycles; ++k) {
     d.begin(s.id, "extend_" + std::to_string(k), condition_of(d, 0.0, s.flow));
@@ -161,12 +154,12 @@ void trial_run(Driver& d, const StepPlan& s, std::vector<Record>& out) {
 /// by 5 x the motion threshold or the set point passed `until`.
 void starting_pressure(Driver& d, const StepPlan& s, int dir, std::vector<Record>& out) {
   auto& u = d.inputs();
-  u.relief23_set = 0.0;
-  u.throttle9_area = d.config().flow_control.throttle_max_area;
+  u.relief23 = 0.0;
+  u.throttle9 = rig::kThrottleOpen;
   d.to_end(-dir);
   d.centre();
   const double p0 = 0.02 * kMPa, until = std::max(3.0 * s.limit, 1.0 * kMPa);
-  u.relief23_set = p0;
+  u.relief23 = p0;
   d.apply();
   d.run_for(1.0);
   d.begin(s.id, "ramp", condition_of(d, 0.0, 0.0));
@@ -177,34 +170,34 @@ void starting_pressure(Driver& d, const StepPlan& s, int dir, std::vector<Record
   d.mark("ramp_start");
   const double t0 = d.time();
   while (true) {
-    u.relief23_set = p0 + s.ramp * (d.time() - t0);
+    u.relief23 = p0 + s.ramp * (d.time() - t0);
     d.apply();
     d.sample();
     if (std::abs(d.x() - x_rest) > std::max(20.0 * s.motion, 0.5 * kMm)) break;
-    if (u.relief23_set > until) break;  // no motion: the judge reports it
+    if (u.relief23 > until) break;  // no motion: the judge reports it
   }
   d.mark("ramp_end");
   d.run_for(0.1);
   out.push_back(d.end());
-  u.relief23_set = 0.0;
+  u.relief23 = 0.0;
   d.centre();
 }
 
 void proof_pressure(Driver& d, const Plan& plan, const StepPlan& s, std::vector<Record>& out) {
   auto& u = d.inputs();
   const double proof = s.factor * plan.rated_pressure;
-  u.throttle9_area = d.config().flow_control.throttle_max_area;
+  u.throttle9 = rig::kThrottleOpen;
   for (int dir : {+1, -1}) {
-    u.relief23_set = 0.0;
+    u.relief23 = 0.0;
     d.to_end(dir);
-    u.relief23_set = 1.0 * kMPa;
+    u.relief23 = 1.0 * kMPa;
     d.apply();
     d.run_for(0.5);
     d.begin(s.id, dir > 0 ? "extended" : "retracted", condition_of(d, 0.0, 0.0));
     d.set_alarm(s.alarm);
-    const double t0 = d.time(), p0 = u.relief23_set;
-    while (u.relief23_set < proof) {
-      u.relief23_set = std::min(proof, p0 + s.ramp * (d.time() - t0));
+    const double t0 = d.time(), p0 = u.relief23;
+    while (u.relief23 < proof) {
+      u.relief23 = std::min(proof, p0 + s.ramp * (d.time() - t0));
       d.apply();
       d.sample();
     }
@@ -212,13 +205,13 @@ void proof_pressure(Driver& d, const Plan& plan, const StepPlan& s, std::vector<
     d.mark("hold_start");
     d.run_for(s.hold);
     d.mark("hold_end");
-    u.relief23_set = 1.0 * kMPa;
+    u.relief23 = 1.0 * kMPa;
     d.apply();
     d.run_for(0.5);
     d.set_alarm(d.config().max_pressure_alarm);
     out.push_back(d.end());
   }
-  u.relief23_set = 0.0;
+  u.relief23 = 0.0;
   d.centre();
 }
 
@@ -228,10 +221,10 @@ void internal_leakage(Driver& d, const Plan& plan, const StepPlan& s, std::vecto
   if (s.decay) {
     // piston at the extended end, cap side at the rated pressure, then line A shut: the cap
     // chamber's pressure decays by the leakage past the piston into the vented rod side
-    u.relief23_set = 0.0;
-    u.throttle9_area = cfg.flow_control.throttle_max_area;
+    u.relief23 = 0.0;
+    u.throttle9 = rig::kThrottleOpen;
     d.to_end(+1);
-    u.relief23_set = plan.rated_pressure;
+    u.relief23 = plan.rated_pressure;
     d.apply();
     d.run_for(1.0);
     d.begin(s.id, "decay", condition_of(d, 0.0, 0.0));
@@ -241,15 +234,15 @@ void internal_leakage(Driver& d, const Plan& plan, const StepPlan& s, std::vecto
     d.mark("shut");
     d.run_for(s.settle + s.measure);
     u.line_a_shut = false;
-    u.relief23_set = 0.0;
+    u.relief23 = 0.0;
     d.apply();
     out.push_back(d.end());
   }
   if (s.creep) {
     // piston to the settle position, line A shut, rod side vented, the load cylinder pushing with the
     // force that holds the cap side at the rated pressure: the piston creeps back by the leakage
-    u.relief23_set = 0.0;
-    u.throttle9_area = throttle_for(cfg, 4e-3 / 60.0);
+    u.relief23 = 0.0;
+    u.throttle9 = 4e-3 / 60.0;
     d.to_end(-1);
     u.valve7 = +1;
     d.apply();
@@ -264,8 +257,8 @@ void internal_leakage(Driver& d, const Plan& plan, const StepPlan& s, std::vecto
     d.begin(s.id, "settle", condition_of(d, p_load, 0.0));
     u.line_a_shut = true;
     u.valve7 = +1;
-    u.relief23_set = std::min(cfg.relief23.max_set, 1.15 * plan.rated_pressure);
-    u.relief25_set = p_load;
+    u.relief23 = std::min(cfg.relief23.max_set, 1.15 * plan.rated_pressure);
+    u.relief25 = p_load;
     u.valve17 = +1;
     d.apply();
     d.mark("load_on");
@@ -274,11 +267,11 @@ void internal_leakage(Driver& d, const Plan& plan, const StepPlan& s, std::vecto
     d.run_for(s.measure);
     d.mark("measure_end");
     u.valve17 = -1;
-    u.relief25_set = Driver::kVentedLoad;
+    u.relief25 = kVentedLoad;
     d.apply();
     d.run_for(0.5);
     u.line_a_shut = false;
-    u.relief23_set = 0.0;
+    u.relief23 = 0.0;
     d.centre();
     out.push_back(d.end());
   }
@@ -286,32 +279,32 @@ void internal_leakage(Driver& d, const Plan& plan, const StepPlan& s, std::vecto
 
 void low_pressure_run(Driver& d, const StepPlan& s, std::vector<Record>& out) {
   auto& u = d.inputs();
-  u.relief23_set = 0.0;
+  u.relief23 = 0.0;
   d.to_end(-1);
-  u.throttle9_area = throttle_for(d.config(), s.flow, s.pressure);
+  u.throttle9 = s.flow;  // converted at the low supply pressure in force
   for (int k = 1; k <= s.cycles; ++k) {
-    u.relief23_set = s.pressure;
+    u.relief23 = s.pressure;
     d.begin(s.id, "extend_" + std::to_string(k), condition_of(d, 0.0, s.flow));
     d.to_end(+1, 300.0);
     out.push_back(d.end());
-    u.relief23_set = 0.0;  // back at the system pressure: only the extension is judged
+    u.relief23 = 0.0;  // back at the system pressure: only the extension is judged
     d.to_end(-1);
   }
-  u.relief23_set = 0.0;
+  u.relief23 = 0.0;
   d.centre();
 }
 
 void load_efficiency(Driver& d, const StepPlan& s, std::vector<Record>& out) {
   auto& u = d.inputs();
-  u.relief23_set = 0.0;
+  u.relief23 = 0.0;
   int k = 0;
   for (double load : s.loads) {
     // the load cylinder pushes the rod back, then holds its pressure at the load while the piston extends
-    u.relief25_set = load;
+    u.relief25 = load;
     u.valve17 = +1;
     d.to_end(-1);
     u.valve17 = 0;
-    u.throttle9_area = rig::throttle_area_for(d.config(), load, s.flow);
+    u.throttle9 = s.flow;
     d.centre();
     d.run_for(0.3);
     d.begin(s.id, "load_" + std::to_string(++k), condition_of(d, load, s.flow));
@@ -327,14 +320,14 @@ void load_efficiency(Driver& d, const StepPlan& s, std::vector<Record>& out) {
     out.push_back(d.end());
   }
   u.valve17 = -1;
-  u.relief25_set = Driver::kVentedLoad;
+  u.relief25 = kVentedLoad;
   d.apply();
 }
 
 void stroke_check(Driver& d, const StepPlan& s, std::vector<Record>& out) {
   auto& u = d.inputs();
-  u.relief23_set = s.pressure;
-  u.throttle9_area = throttle_for(d.config(), s.flow, s.pressure);
+  u.relief23 = s.pressure;
+  u.throttle9 = s.flow;  // converted at the low supply pressure in force
   d.begin(s.id, "retract", condition_of(d, 0.0, s.flow));
   d.to_end(-1);
   d.run_for(0.3);
@@ -343,14 +336,14 @@ void stroke_check(Driver& d, const StepPlan& s, std::vector<Record>& out) {
   d.to_end(+1);
   d.run_for(0.3);
   out.push_back(d.end());
-  u.relief23_set = 0.0;
+  u.relief23 = 0.0;
   d.centre();
 }
 
 }  // namespace
 
-Run run_plan_on_twin(const rig::RigConfig& rig, const Plan& plan, const RunInfo& info,
-                     const TwinRunOptions& opt) {
+Run run_plan(RigPort& port, const Plan& plan, const RunInfo& info, const TwinRunOptions& opt) {
+  const rig::RigConfig& rig = port.config();
   validate_plan(plan, rig);
   Run run;
   run.plan = plan;
@@ -371,9 +364,27 @@ Run run_plan_on_twin(const rig::RigConfig& rig, const Plan& plan, const RunInfo&
       run.records.push_back(r);
     }
   }
-  Driver d(rig, plan, opt.seed);
+  Driver d(port, plan);
   d.run_for(0.5);
   const int n = static_cast<int>(plan.steps.size());
+  // the oil at the test temperature before anything is measured
+  try {
+    const double t_warm = d.time();
+    while (!(std::abs(d.last().measured.temp - plan.temperature) <= 1.0)) {
+      d.sample();
+      if (d.time() - t_warm > opt.warmup_s) {
+        char b[160];
+        std::snprintf(b, sizeof b, "not run: the oil did not reach %.1f degC within %.0f s (%.1f degC)",
+                      plan.temperature, opt.warmup_s, d.last().measured.temp);
+        for (const auto& s : plan.steps) run.aborted[std::string(to_string(s.id))] = b;
+        return run;
+      }
+    }
+  } catch (const StepAbort& e) {
+    for (const auto& s : plan.steps)
+      run.aborted[std::string(to_string(s.id))] = std::string("not run: ") + e.what();
+    return run;
+  }
   for (int i = 0; i < n; ++i) {
     const StepPlan& s = plan.steps[static_cast<size_t>(i)];
     const std::string id(to_string(s.id));
@@ -440,6 +451,20 @@ Run run_plan_on_twin(const rig::RigConfig& rig, const Plan& plan, const RunInfo&
   }
   if (opt.progress) opt.progress(n, n, plan.steps.empty() ? StepId::trial_run : plan.steps.back().id);
   return run;
+}
+
+TwinPort::TwinPort(const rig::RigConfig& rig, const Plan& plan, uint64_t seed)
+    : cfg_(rig), rig_(rig, seed, plan.temperature, kVentedLoad), dt_(1.0 / plan.sample_rate) {}
+
+void TwinPort::apply(const rig::Setpoints& s) { rig_.command(rig::inputs_for(cfg_, s, rig_.inputs())); }
+
+Sample TwinPort::next() { return rig_.next_sample(dt_); }
+
+Run run_plan_on_twin(const rig::RigConfig& rig, const Plan& plan, const RunInfo& info,
+                     const TwinRunOptions& opt) {
+  validate_plan(plan, rig);
+  TwinPort port(rig, plan, opt.seed);
+  return run_plan(port, plan, info, opt);
 }
 
 }  // namespace hydrocast::accept

@@ -266,6 +266,16 @@ void write_body(Writer& w, const SetRelief25& f) {
   w.sep();
   fixed_set_point(w, f.kpa, kKpaDecimals);
 }
+void write_body(Writer& w, const SetRelief23& f) {
+  command(w, f.id, "RV23");
+  w.sep();
+  fixed_set_point(w, f.kpa, kKpaDecimals);
+}
+void write_body(Writer& w, const SetShutoff26& f) {
+  command(w, f.id, "SV26");
+  w.sep();
+  w.put(f.shut ? '1' : '0');
+}
 void write_body(Writer& w, const SetThrottle9& f) {
   command(w, f.id, "TH9");
   w.sep();
@@ -476,6 +486,7 @@ DecodeResult decode_verb(const Fields& in, uint32_t id) {
   if (verb == "ESTOP") return no_arg<EmergencyStop>(in, id);
   if (verb == "CLEAR") return no_arg<ClearSafeState>(in, id);
   if (verb == "RV25") return fixed_arg(in, id, kKpaDecimals, &SetRelief25::kpa);
+  if (verb == "RV23") return fixed_arg(in, id, kKpaDecimals, &SetRelief23::kpa);
   if (verb == "TH9") return fixed_arg(in, id, kFlowDecimals, &SetThrottle9::ml_min);
   if (verb == "SC8") return fixed_arg(in, id, kFlowDecimals, &SetValve8::ml_min);
   if (verb == "HEATSP") return fixed_arg(in, id, kCdegDecimals, &SetHeaterSetpoint::cdeg);
@@ -489,6 +500,12 @@ DecodeResult decode_verb(const Fields& in, uint32_t id) {
     if (in.n != 4) return fail(DecodeError::bad_field_count);
     SetHeater c{id, false};
     HC_FIELD(parse_bool(in.f[3], c.on), 3);
+    return Frame{c};
+  }
+  if (verb == "SV26") {
+    if (in.n != 4) return fail(DecodeError::bad_field_count);
+    SetShutoff26 c{id, false};
+    HC_FIELD(parse_bool(in.f[3], c.shut), 3);
     return Frame{c};
   }
   if (verb == "V7" || verb == "V17") {

@@ -138,6 +138,16 @@ struct SetRelief25 {  ///< RV25,<MPa, 3 decimals>
   int32_t kpa = 0;
   bool operator==(const SetRelief25&) const = default;
 };
+struct SetRelief23 {  ///< RV23,<MPa, 3 decimals>: the system pressure (0: the rig's own setting)
+  uint32_t id = 0;
+  int32_t kpa = 0;
+  bool operator==(const SetRelief23&) const = default;
+};
+struct SetShutoff26 {  ///< SV26,<0|1>: shut-off valve 26 in line A closed (1) or open (0)
+  uint32_t id = 0;
+  bool shut = false;
+  bool operator==(const SetShutoff26&) const = default;
+};
 struct SetThrottle9 {  ///< TH9,<L/min, 3 decimals>
   uint32_t id = 0;
   int32_t ml_min = 0;
@@ -170,7 +180,7 @@ struct ClearSafeState {  ///< CLEAR
 using Frame =
     std::variant<DataFrame, HelloFrame, AckFrame, StatusFrame, EventFrame, StartStreaming, StopStreaming,
                  SetRate, Identify, Heartbeat, SetDirectionalValve, SetRelief25, SetThrottle9, SetValve8,
-                 SetHeater, SetHeaterSetpoint, EmergencyStop, ClearSafeState>;
+                 SetHeater, SetHeaterSetpoint, EmergencyStop, ClearSafeState, SetRelief23, SetShutoff26>;
 
 /// True for the host-to-device alternatives (the `C` frames).
 bool is_command(const Frame& f) noexcept;

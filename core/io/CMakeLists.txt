@@ -23,5 +23,6 @@ hc_core_library(hc_io
     ports.cpp
     modbus_map.hpp modbus_map.cpp ${CMAKE_CURRENT_BINARY_DIR}/modbus_maps_embedded.cpp
     modbus_rtu_source.hpp modbus_rtu_source.cpp
-  DEPS hc_daq hc_data hc_rig nlohmann_json::nlohmann_json Qt6::Core Qt6::SerialPort Qt6::SerialBus)
+    rig_link_port.hpp rig_link_port.cpp
+  DEPS hc_daq hc_data hc_rig hc_accept nlohmann_json::nlohmann_json Qt6::Core Qt6::SerialPort Qt6::SerialBus)
 set_target_properties(hc_io PROPERTIES AUTOMOC ON)

@@ -283,7 +283,7 @@ ModbusMap ModbusMap::parse(const std::string& text, const std::string& origin) {
     static const std::vector<std::string> cmds = {
         "heartbeat",        "valve7",        "valve17", "relief25_kpa",
         "throttle9_ml_min", "valve8_ml_min", "heater",  "heater_setpoint_cdeg",
-        "command",          "rate_hz"};
+        "command",          "rate_hz",       "relief23_kpa", "shutoff26"};
     if (!j["commands"].is_object()) fail(origin, "commands", "must be an object");
     for (const auto& [k, v] : j["commands"].items()) {
       if (std::find(cmds.begin(), cmds.end(), k) == cmds.end())

@@ -112,6 +112,10 @@ class ModbusRtuWorker : public SourceWorker {
             w(c.valve == 7 ? "valve7" : "valve17", pos(c.position));
           } else if constexpr (std::is_same_v<T, daq::SetRelief25>) {
             w("relief25_kpa", std::clamp(c.kpa, 0, 65535));
+          } else if constexpr (std::is_same_v<T, daq::SetRelief23>) {
+            w("relief23_kpa", std::clamp(c.kpa, 0, 65535));
+          } else if constexpr (std::is_same_v<T, daq::SetShutoff26>) {
+            w("shutoff26", c.shut ? 1 : 0);
           } else if constexpr (std::is_same_v<T, daq::SetThrottle9>) {
             w("throttle9_ml_min", std::clamp(c.ml_min, 0, 65535));
           } else if constexpr (std::is_same_v<T, daq::SetValve8>) {

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "rig/campaign_runner.hpp"
+#include "rig/setpoints.hpp"
 #include "rig/simulated_rig.hpp"
 
 namespace hydrocast::io {
@@ -49,20 +50,28 @@ class SimulatedWorker : public SourceWorker {
       safe_ = true;
       u_.valve7 = u_.valve17 = 0;
       u_.heater_on = false;
+      sp_.relief23 = 0.0;
+      sp_.line_a_shut = false;
     }
     if (std::holds_alternative<ClearSafeState>(f)) safe_ = false;
     if (!safe_) {
       if (const auto* v = std::get_if<SetDirectionalValve>(&f))
         (v->valve == 7 ? u_.valve7 : u_.valve17) = sign(v->position);
       if (const auto* v = std::get_if<SetRelief25>(&f)) u_.relief25_set = v->kpa * 1000.0;
-      if (const auto* v = std::get_if<SetThrottle9>(&f)) {
-        const double q = v->ml_min * 1e-3 / 60000.0;
-        u_.throttle9_area = q > 0 ? rig::throttle_area_for(opt_.rig, std::max(u_.relief25_set, 1e5), q) : 0.0;
-      }
-      if (const auto* v = std::get_if<SetValve8>(&f)) u_.valve8_flow = v->ml_min * 1e-3 / 60000.0;
+      if (const auto* v = std::get_if<SetRelief23>(&f)) sp_.relief23 = v->kpa * 1000.0;
+      if (const auto* v = std::get_if<SetShutoff26>(&f)) sp_.line_a_shut = v->shut;
+      if (const auto* v = std::get_if<SetThrottle9>(&f)) sp_.throttle9 = v->ml_min * 1e-3 / 60000.0;
+      if (const auto* v = std::get_if<SetValve8>(&f)) sp_.valve8 = v->ml_min * 1e-3 / 60000.0;
       if (const auto* v = std::get_if<SetHeater>(&f)) u_.heater_on = v->on;
       if (const auto* v = std::get_if<SetHeaterSetpoint>(&f)) u_.heater_set = v->cdeg / 100.0;
     }
+    // the protocol's set points through the twin's one conversion (rig/setpoints.hpp)
+    sp_.valve7 = u_.valve7;
+    sp_.valve17 = u_.valve17;
+    sp_.relief25 = u_.relief25_set;
+    sp_.heater_on = u_.heater_on;
+    sp_.heater_set = u_.heater_set;
+    u_ = rig::inputs_for(opt_.rig, sp_, u_);
     rig_.command(u_);
   }
 
@@ -88,6 +97,7 @@ class SimulatedWorker : public SourceWorker {
   SimulatedOptions opt_;
   rig::SimulatedRig rig_;
   rig::RigInputs u_;
+  rig::Setpoints sp_;  ///< the set points the protocol carries (throttle as a flow, relief 23, valve 26)
   QTimer* timer_ = nullptr;
   QElapsedTimer clock_;
   uint64_t k_ = 0, anchor_k_ = 0;

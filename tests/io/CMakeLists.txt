@@ -25,3 +25,9 @@ if(UNIX AND TARGET hydrocast-rig AND TARGET hydrocast-cli AND HC_MODBUS_INCLUDE 
   hc_gtest(test_io_modbus_soak LABELS soak SOURCES test_io_modbus_soak.cpp modbus_peers.cpp link_harness.cpp
     DEPS hc_io hc_daq hc_data Qt6::Core TIMEOUT 1200)
 endif()
+# an acceptance plan over the line protocol and Modbus RTU, against the same plan on the twin in process
+if(UNIX AND TARGET hydrocast-rig AND TARGET hydrocast-cli)
+  hc_gtest(test_io_acceptance LABELS io SOURCES test_io_acceptance.cpp link_harness.cpp
+    DEPS hc_io hc_accept hc_daq hc_data Qt6::Core TIMEOUT 400)
+  add_dependencies(test_io_acceptance hydrocast-rig hydrocast-cli)
+endif()

@@ -118,6 +118,10 @@ class FrameGen {
         return EmergencyStop{u32()};
       case 17:
         return ClearSafeState{u32()};
+      case 18:
+        return SetRelief23{u32(), counts()};
+      case 19:
+        return SetShutoff26{u32(), pick(2) == 1};
       default:
         return DataFrame{};
     }
