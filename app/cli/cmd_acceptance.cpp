@@ -9,10 +9,9 @@
 #include "accept/judge.hpp"
 #include "cli.hpp"
 #include "data/campaign_store.hpp"
+#include "gui_app.hpp"
 
 #ifdef HC_HAVE_REPORT
-#include <QGuiApplication>
-
 #include "report/certificate.hpp"
 #endif
 
@@ -20,10 +19,6 @@ namespace hydrocast::cli {
 namespace {
 
 #ifdef HC_HAVE_REPORT
-void quiet_messages(QtMsgType type, const QMessageLogContext& ctx, const QString& msg) {
-  if (msg.contains(QLatin1String("XDG_RUNTIME_DIR"))) return;
-  qt_message_output(type, ctx, msg);
-}
 
 /// The certificate in `lang`, HTML or PDF by the extension of `out`; returns its pages.
 int write_certificate(const accept::Run& run, const accept::Verdict& v, const rig::RigConfig& rig,
@@ -33,13 +28,7 @@ int write_certificate(const accept::Run& run, const accept::Verdict& v, const ri
   } catch (const report::ReportError& e) {
     throw UsageError(e.what());
   }
-  if (!std::getenv("QT_QPA_PLATFORM") && !std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY"))
-    setenv("QT_QPA_PLATFORM", "offscreen", 1);
-  qInstallMessageHandler(quiet_messages);
-  static int argc = 1;
-  static char name[] = "hydrocast-cli";
-  static char* argv[] = {name, nullptr};
-  QGuiApplication app(argc, argv);
+  const auto app = make_gui_app();
   if (!report::install_language(QString::fromStdString(lang)))
     throw UsageError("--lang: no translation '" + lang + "' (en, de, zh_CN)");
   return report::write_report(report::build_certificate(run, v, rig), out);

@@ -57,10 +57,7 @@ int run_plan_over_link(const Options& o, QCoreApplication& app, io::Source& link
   std::string failure;
   {
     CampaignStore store = CampaignStore::create(part);
-    store.set_rig_json(rig::rig_to_json(rigc));
-    store.set_protocol_json(accept::plan_to_json(plan));
-    store.set_sensors(rig::sensor_infos(rigc));
-    store.set_meta("source", "acquired");
+    accept::init_campaign(store, rigc, plan, "acquired");
     store.set_meta("port", o.str("port"));
     accept::RunWriter writer(store);
     accept::TwinRunOptions opt;

@@ -2,7 +2,6 @@
 // self-contained HTML file or an A4 PDF (docs/report.md). Drawing needs Qt
 // Gui: without a display the offscreen platform is used.
 #ifdef HC_HAVE_REPORT
-#include <QGuiApplication>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -10,16 +9,11 @@
 #include <nlohmann/json.hpp>
 
 #include "cli.hpp"
+#include "gui_app.hpp"
 #include "report/exports.hpp"
 
 namespace hydrocast::cli {
 namespace {
-
-// Qt's note that XDG_RUNTIME_DIR is unset (usual on a headless machine) is not the user's concern.
-void quiet_messages(QtMsgType type, const QMessageLogContext& ctx, const QString& msg) {
-  if (msg.contains(QLatin1String("XDG_RUNTIME_DIR"))) return;
-  qt_message_output(type, ctx, msg);
-}
 
 int cmd_report(const std::vector<std::string>& args) {
   Options o(
@@ -50,13 +44,7 @@ int cmd_report(const std::vector<std::string>& args) {
   } catch (const report::ReportError& e) {
     throw UsageError(e.what());
   }
-  if (!std::getenv("QT_QPA_PLATFORM") && !std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY"))
-    setenv("QT_QPA_PLATFORM", "offscreen", 1);
-  qInstallMessageHandler(quiet_messages);
-  static int argc = 1;
-  static char name[] = "hydrocast-cli";
-  static char* argv[] = {name, nullptr};
-  QGuiApplication app(argc, argv);
+  const auto app = make_gui_app();
   Progress bar("report");
   in.progress = [&](double f, const std::string& what) {
     bar.update(f, what);

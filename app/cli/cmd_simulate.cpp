@@ -59,11 +59,7 @@ int simulate_acceptance(const Options& o, const rig::RigConfig& rigc, const std:
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   {
     CampaignStore store = CampaignStore::create(part);
-    store.set_rig_json(rig::rig_to_json(rigc));
-    store.set_protocol_json(accept::plan_to_json(plan));
-    store.set_sensors(rig::sensor_infos(rigc));
-    store.set_meta("source", "simulated");
-    store.set_meta("rig_id", rigc.id);
+    accept::init_campaign(store, rigc, plan, "simulated");
     store.set_meta("seed", std::to_string(opt.seed));
     accept::save_run(store, run);
   }

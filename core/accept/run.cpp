@@ -83,6 +83,15 @@ void RunWriter::write(const Run& run) {
   tx.commit();
 }
 
+void init_campaign(CampaignStore& store, const rig::RigConfig& rig, const Plan& plan,
+                   const std::string& source) {
+  store.set_rig_json(rig::rig_to_json(rig));
+  store.set_protocol_json(plan_to_json(plan));
+  store.set_sensors(rig::sensor_infos(rig));
+  store.set_meta("source", source);
+  store.set_meta("rig_id", rig.id);
+}
+
 void save_run(CampaignStore& store, const Run& run) { RunWriter(store).write(run); }
 
 std::optional<Run> load_run(const CampaignStore& store) {

@@ -65,6 +65,11 @@ class RunWriter {
   std::map<std::string, int64_t> ids_;  ///< stroke of each record written, by record_label
 };
 
+/// What a new campaign of an acceptance run holds before its first record: the rig file, the plan, the
+/// sensors, `source` (simulated, acquired) and the rig's id.
+void init_campaign(CampaignStore& store, const rig::RigConfig& rig, const Plan& plan,
+                   const std::string& source);
+
 /// Stores a run in a (new) campaign: its records as strokes, the rest as meta.
 void save_run(CampaignStore& store, const Run& run);
 /// The run a campaign holds; nullopt when it holds none (a prediction campaign).

@@ -7,6 +7,8 @@
 // seal failing, and the seal-wear trend of campaigns whose leakage grows.
 #include <gtest/gtest.h>
 
+#include "cli_support.hpp"
+
 #include <QString>
 #include <QXmlStreamReader>
 #include <cmath>
@@ -22,26 +24,10 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string env(const char* k, const char* def) {
-  const char* v = std::getenv(k);
-  return v ? v : def;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-struct CmdResult {
-  int code = -1;
-  std::string out, err;
-};
-
-CmdResult run(const std::string& cmd, const fs::path& dir) {
-  const fs::path o = dir / "cmd.out", e = dir / "cmd.err";
-  const int rc = std::system((cmd + " > " + o.string() + " 2> " + e.string()).c_str());
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(o), slurp(e)};
-}
+using hctest::e2e::CmdResult;
+using hctest::e2e::env;
+using hctest::e2e::run;
+using hctest::e2e::slurp;
 
 struct Env {
   fs::path dir, src;

@@ -9,6 +9,8 @@
 // clear errors and leaves no file.
 #include <gtest/gtest.h>
 
+#include "cli_support.hpp"
+
 #include <QColor>
 #include <QImage>
 #include <QString>
@@ -32,31 +34,10 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string env(const char* k, const char* def) {
-  const char* v = std::getenv(k);
-  return v ? v : def;
-}
-
-struct CmdResult {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-CmdResult run(const std::string& cmd, const fs::path& dir) {
-  const fs::path o = dir / "cmd.out", e = dir / "cmd.err";
-  const std::string full = cmd + " > " + o.string() + " 2> " + e.string();
-  const int rc = std::system(full.c_str());
-  CmdResult r;
-  r.code = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  r.out = slurp(o);
-  r.err = slurp(e);
-  return r;
-}
+using hctest::e2e::CmdResult;
+using hctest::e2e::env;
+using hctest::e2e::run;
+using hctest::e2e::slurp;
 
 // The series colours of ui/report/chart.cpp's palette (written out here, not
 // included: a change there must be seen by this test).

@@ -121,13 +121,7 @@ bool AcceptanceRunner::start(const AcceptanceRequest& req) {
         if (!partial) std::filesystem::remove(part);
         {
           CampaignStore store = partial ? CampaignStore::open(part) : CampaignStore::create(part);
-          if (!partial) {
-            store.set_rig_json(rig::rig_to_json(req.rig));
-            store.set_protocol_json(accept::plan_to_json(req.plan));
-            store.set_sensors(rig::sensor_infos(req.rig));
-            store.set_meta("source", "simulated");
-            store.set_meta("rig_id", req.rig.id);
-          }
+          if (!partial) accept::init_campaign(store, req.rig, req.plan, "simulated");
           accept::RunWriter writer(store);
           if (partial) {
             // a step aborted last time runs again: its stored records leave the run
