@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hc-render-icon: renders HydroCast's scalable icon to a square PNG of a
 // given size (the hicolor 256x256 icon of the package is made from the SVG
 // at build time, so there is one source for the icon).

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Every Markdown file the sources name must be in the repository: a path
 # (docs/training.md) relative to the top folder, or a bare name (training.md)
 # in docs/ or at the top. Prints each one that is not and exits 1.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # HydroCast: the one complete list of Debian 12 packages that the build, the
 # tests, the fuzzers and the benchmarks need. Idempotent: installs only what
 # is missing. Run as root (or with sudo available).

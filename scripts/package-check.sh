@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # HydroCast's Debian package, checked: builds the .deb with CPack in a build
 # tree, runs lintian on it (fails on any error, prints every tag), checks the
 # file list, the control fields and the dependencies with dpkg-deb, and that

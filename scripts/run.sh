@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # HydroCast main job: installs what is missing, builds into build/ and opens
 # the desktop app on the built-in simulated rig. Where there is no display it
 # says so and runs the headless demo instead: simulate a campaign on the
@@ -15,7 +16,7 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --demo) DEMO=1 ;;
     --strokes) STROKES="$2"; shift ;;
-    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
+    -h|--help) sed -n '3,11p' "$0"; exit 0 ;;
     *) echo "run.sh: unknown option $1" >&2; exit 2 ;;
   esac
   shift

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # HydroCast test run. Installs what is missing, configures and builds into
 # build/ (release, g++) and build/asan (ASan + UBSan, core only), then runs
 # the default labels: core, io, ui, e2e, and the core tests under sanitizers.
@@ -10,7 +11,7 @@ ALL=0
 for a in "$@"; do
   case "$a" in
     --all) ALL=1 ;;
-    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
+    -h|--help) sed -n '3,8p' "$0"; exit 0 ;;
     *) echo "test.sh: unknown option $a" >&2; exit 2 ;;
   esac
 done

@@ -776,6 +776,53 @@
     </message>
 </context>
 <context>
+    <name>hydrocast::ui::Help</name>
+    <message>
+        <source>the desktop app, serial and Modbus acquisition, reports</source>
+        <translation>die Desktop-Anwendung, serielle und Modbus-Messdatenerfassung, Berichte</translation>
+    </message>
+    <message>
+        <source>the rig twin&apos;s stiff solver</source>
+        <translation>der steife Löser des Prüfstandszwillings</translation>
+    </message>
+    <message>
+        <source>networks, trainers, least squares</source>
+        <translation>Netze, Trainer, kleinste Quadrate</translation>
+    </message>
+    <message>
+        <source>the campaign store</source>
+        <translation>der Kampagnenspeicher</translation>
+    </message>
+    <message>
+        <source>rig, protocol, plan and model files</source>
+        <translation>Prüfstands-, Protokoll-, Prüfplan- und Modelldateien</translation>
+    </message>
+    <message>
+        <source>Predicts a hydraulic cylinder&apos;s displacement one horizon ahead from five rig sensors, and runs the cylinder&apos;s acceptance tests.</source>
+        <translation>Sagt den Weg eines Hydraulikzylinders einen Horizont voraus aus fünf Prüfstandssensoren und führt die Abnahmeprüfungen des Zylinders durch.</translation>
+    </message>
+    <message>
+        <source>Licence: GNU General Public License, version 3 or later (GPL-3.0-or-later).</source>
+        <translation>Lizenz: GNU General Public License, Version 3 oder später (GPL-3.0-or-later).</translation>
+    </message>
+    <message>
+        <source>Build: %1. Running on Qt %2.</source>
+        <translation>Build: %1. Läuft mit Qt %2.</translation>
+    </message>
+    <message>
+        <source>Library</source>
+        <translation>Bibliothek</translation>
+    </message>
+    <message>
+        <source>used for</source>
+        <translation>verwendet für</translation>
+    </message>
+    <message>
+        <source>licence</source>
+        <translation>Lizenz</translation>
+    </message>
+</context>
+<context>
     <name>hydrocast::ui::LiveView</name>
     <message>
         <source>pn cap-side pressure</source>
@@ -1179,6 +1226,38 @@
     <message>
         <source>&amp;Seal wear across campaigns…</source>
         <translation>&amp;Dichtungsverschleiß über Kampagnen…</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Hilfe</translation>
+    </message>
+    <message>
+        <source>&amp;User guide</source>
+        <translation>&amp;Benutzerhandbuch</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard shortcuts</source>
+        <translation>&amp;Tastenkürzel</translation>
+    </message>
+    <message>
+        <source>Keyboard shortcuts</source>
+        <translation>Tastenkürzel</translation>
+    </message>
+    <message>
+        <source>&amp;Report a problem</source>
+        <translation>&amp;Problem melden</translation>
+    </message>
+    <message>
+        <source>Version, platform and the last event-log lines copied to the clipboard.</source>
+        <translation>Version, Plattform und die letzten Zeilen des Ereignisprotokolls in die Zwischenablage kopiert.</translation>
+    </message>
+    <message>
+        <source>&amp;About HydroCast</source>
+        <translation>Ü&amp;ber HydroCast</translation>
+    </message>
+    <message>
+        <source>About HydroCast</source>
+        <translation>Über HydroCast</translation>
     </message>
 </context>
 <context>
@@ -2145,6 +2224,17 @@
     <message>
         <source>Displacement (%1)</source>
         <translation>Weg (%1)</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::UserGuideDialog</name>
+    <message>
+        <source>HydroCast user guide</source>
+        <translation>HydroCast-Benutzerhandbuch</translation>
+    </message>
+    <message>
+        <source>The user guide is not built into this copy of HydroCast.</source>
+        <translation>Das Benutzerhandbuch ist in diese HydroCast-Version nicht eingebaut.</translation>
     </message>
 </context>
 </TS>

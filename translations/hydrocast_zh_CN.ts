@@ -776,6 +776,53 @@
     </message>
 </context>
 <context>
+    <name>hydrocast::ui::Help</name>
+    <message>
+        <source>the desktop app, serial and Modbus acquisition, reports</source>
+        <translation>桌面应用、串口与 Modbus 数据采集、报告</translation>
+    </message>
+    <message>
+        <source>the rig twin&apos;s stiff solver</source>
+        <translation>试验台数字孪生的刚性求解器</translation>
+    </message>
+    <message>
+        <source>networks, trainers, least squares</source>
+        <translation>神经网络、训练器、最小二乘</translation>
+    </message>
+    <message>
+        <source>the campaign store</source>
+        <translation>试验数据存储</translation>
+    </message>
+    <message>
+        <source>rig, protocol, plan and model files</source>
+        <translation>试验台、规程、试验计划和模型文件</translation>
+    </message>
+    <message>
+        <source>Predicts a hydraulic cylinder&apos;s displacement one horizon ahead from five rig sensors, and runs the cylinder&apos;s acceptance tests.</source>
+        <translation>根据试验台的五个传感器预测液压缸在一个预测时域后的位移，并进行液压缸出厂试验。</translation>
+    </message>
+    <message>
+        <source>Licence: GNU General Public License, version 3 or later (GPL-3.0-or-later).</source>
+        <translation>许可证：GNU 通用公共许可证第 3 版或更高版本（GPL-3.0-or-later）。</translation>
+    </message>
+    <message>
+        <source>Build: %1. Running on Qt %2.</source>
+        <translation>构建：%1。运行于 Qt %2。</translation>
+    </message>
+    <message>
+        <source>Library</source>
+        <translation>库</translation>
+    </message>
+    <message>
+        <source>used for</source>
+        <translation>用途</translation>
+    </message>
+    <message>
+        <source>licence</source>
+        <translation>许可证</translation>
+    </message>
+</context>
+<context>
     <name>hydrocast::ui::LiveView</name>
     <message>
         <source>pn cap-side pressure</source>
@@ -1179,6 +1226,38 @@
     <message>
         <source>&amp;Seal wear across campaigns…</source>
         <translation>密封磨损趋势(&amp;S)…</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>帮助(&amp;H)</translation>
+    </message>
+    <message>
+        <source>&amp;User guide</source>
+        <translation>用户指南(&amp;U)</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard shortcuts</source>
+        <translation>键盘快捷键(&amp;K)</translation>
+    </message>
+    <message>
+        <source>Keyboard shortcuts</source>
+        <translation>键盘快捷键</translation>
+    </message>
+    <message>
+        <source>&amp;Report a problem</source>
+        <translation>报告问题(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Version, platform and the last event-log lines copied to the clipboard.</source>
+        <translation>版本、平台和事件日志的最后几行已复制到剪贴板。</translation>
+    </message>
+    <message>
+        <source>&amp;About HydroCast</source>
+        <translation>关于 HydroCast(&amp;A)</translation>
+    </message>
+    <message>
+        <source>About HydroCast</source>
+        <translation>关于 HydroCast</translation>
     </message>
 </context>
 <context>
@@ -2145,6 +2224,17 @@
     <message>
         <source>Displacement (%1)</source>
         <translation>位移 (%1)</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::UserGuideDialog</name>
+    <message>
+        <source>HydroCast user guide</source>
+        <translation>HydroCast 用户指南</translation>
+    </message>
+    <message>
+        <source>The user guide is not built into this copy of HydroCast.</source>
+        <translation>此版本的 HydroCast 未内置用户指南。</translation>
     </message>
 </context>
 </TS>

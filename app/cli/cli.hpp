@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hydrocast-cli: command registry and a small option parser shared by every
 // command, so that the same option name means the same thing everywhere.
 #pragma once

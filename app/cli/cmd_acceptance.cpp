@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hydrocast-cli acceptance: judges a campaign that holds an acceptance run
 // (docs/acceptance.md) and writes the cylinder's test certificate.
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hydrocast-cli acquire: records from a DAQ device (or hydrocast-rig) on a
 // serial port into a campaign store, with stroke detection and link
 // statistics (docs/acquisition.md).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hydrocast-cli export-csv / import-csv: a campaign's samples to and from
 // the campaign CSV format (docs/file-formats.md, "Campaign CSV").
 #include <filesystem>

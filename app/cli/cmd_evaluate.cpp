@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hydrocast-cli evaluate: metrics of every model of a model file on the
 // campaign's test strokes (docs/training.md "Metrics").
 #include <cmath>

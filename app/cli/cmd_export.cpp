@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hydrocast-cli export: writes a model's weights and biases as JSON, CSV or a
 // dependency-free C99 header and source for a controller.
 #include <iostream>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hydrocast-cli position: the predictive valve-closing experiment on the
 // rig's digital twin (docs/positioning.md). --calibrate measures the rig's
 // effective stopping delay on the conditions of the campaign's training

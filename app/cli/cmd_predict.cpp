@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hydrocast-cli predict: runs a model's real-time predictor on CSV samples
 // from stdin and writes the predictions and envelope flags to stdout.
 #include <charconv>

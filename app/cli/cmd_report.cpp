@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hydrocast-cli report: the HydroCast report of a model on a campaign as a
 // self-contained HTML file or an A4 PDF (docs/report.md). Drawing needs Qt
 // Gui: without a display the offscreen platform is used.

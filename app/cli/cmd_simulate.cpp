@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hydrocast-cli simulate: runs the experimental protocol on the rig's digital
 // twin and writes a campaign store.
 #include <chrono>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hydrocast-cli template: writes the built-in rig or protocol as a file to edit.
 #include <fstream>
 #include <iostream>

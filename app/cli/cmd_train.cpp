@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hydrocast-cli train: node search and training of every HydroCast model on a
 // campaign (docs/training.md); writes the model file.
 #include <algorithm>

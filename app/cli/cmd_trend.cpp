@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hydrocast-cli trend: seal wear of one cylinder across campaigns (internal
 // leakage, starting pressures, eq. 17 leakage coefficients) with warnings
 // (docs/acceptance.md, "Seal wear").

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Qt Gui application the drawing commands (report, acceptance --out) need:
 // offscreen when there is no display, without Qt's note that XDG_RUNTIME_DIR is
 // unset (usual on a headless machine and not the user's concern).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hydrocast-cli: the command-line front end of HydroCast.
 #include <exception>
 #include <iostream>

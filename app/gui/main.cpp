@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hydrocast: the desktop application (composition root of the GUI): the
 // settings' theme and language are applied before the main window is built.
 #include <QApplication>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What a UART receiver set to the wrong baud rate makes of a byte stream:
 // the sender's 8N1 bit stream sampled at the receiver's bit period. Used by
 // hydrocast-rig --wrong-baud.

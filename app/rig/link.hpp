@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hydrocast-rig's end of the serial link: a pseudo-terminal whose slave side
 // is published as a symlink (--link), or an existing character device such
 // as one end of a socat pair (--device). POSIX only: this belongs to the

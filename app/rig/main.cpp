@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hydrocast-rig: HydroCast's digital twin as a DAQ device on a serial link
 // (docs/acquisition.md). Creates a pseudo-terminal with a symlink at --link
 // (or opens --device), runs the rig model in real time at --rate, streams

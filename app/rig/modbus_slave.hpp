@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // hydrocast-rig --wire modbus: the rig twin as a Modbus RTU server (slave)
 // serving the register map of docs/modbus.md. Frames are delimited by a
 // silence of 3.5 characters at the chosen baud; since a pseudo-terminal

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The simulated DAQ device behind hydrocast-rig: the digital twin stepped in
 // real time, its samples encoded as protocol v1 data frames, the host's
 // commands executed (docs/daq-protocol.md), the heartbeat watchdog and the

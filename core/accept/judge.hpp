@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Judges an acceptance run (docs/acceptance.md): from each step's records the
 // figure the step measures (starting pressure, pressure drop, leakage, speed
 // variation, efficiency, stroke) against the plan's limit. Only the measured

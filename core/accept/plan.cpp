@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "accept/plan.hpp"
 
 #include <cmath>
@@ -203,7 +204,7 @@ Plan parse_plan_json(std::string_view text) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // a syntax error, or a number out of range
     throw PlanError("", std::string("not valid JSON: ") + e.what());
   }
   if (!j.is_object()) throw PlanError("", "expected a JSON object");

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Acceptance-test plans as data (docs/acceptance.md): the steps a rig runs on
 // every cylinder before it leaves the line (trial run, minimum starting
 // pressure both ways, proof pressure, internal leakage, low-pressure run,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // One acceptance run: what was recorded at each step of a plan (the samples,
 // the moments the procedure acted, the operator's answers) and who ran it on
 // which cylinder. Written into and read from a campaign store: each record is

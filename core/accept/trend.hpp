@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Seal wear across campaigns of one cylinder (docs/acceptance.md, "Seal
 // wear"): per campaign, in the order of the test dates, the internal leakage
 // and the starting pressures its acceptance run measured, and the eq. 17

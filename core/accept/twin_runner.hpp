@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Runs an acceptance plan on a rig, as the operator and the rig controller
 // would: for each step the set points of the procedure in docs/acceptance.md
 // (in the DAQ protocol's terms, rig/setpoints.hpp), the recording of what the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // One table of names per enum (header only, no dependency): to_string and
 // the parser of every enum HydroCast writes to files, JSON or the command
 // line read the same table, and a parse error lists the accepted names.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The five channels of a DAQ data frame (docs/daq-protocol.md): their wire
 // names, engineering units, fixed decimals, and the map between the integer
 // counts a frame carries and HydroCast's SI units.

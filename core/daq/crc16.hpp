@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // CRC-16/CCITT-FALSE, the checksum of every DAQ protocol frame
 // (docs/daq-protocol.md): poly 0x1021, init 0xFFFF, no reflection, no final
 // XOR; check value crc16("123456789") = 0x29B1.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Frames and commands of the DAQ line protocol, version 1
 // (docs/daq-protocol.md), with their encoder and decoder.
 //

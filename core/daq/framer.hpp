@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Streaming line framer for the DAQ protocol: fed arbitrary chunks of the
 // serial byte stream, it yields complete frames and keeps statistics of what
 // it had to throw away (docs/daq-protocol.md, "Receiving").

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Serial link budget of the DAQ protocol: bytes per data frame and the lowest
 // standard baud rate that carries a sample rate (docs/daq-protocol.md,
 // "Link budget").

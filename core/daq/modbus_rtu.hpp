@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Modbus RTU framing for a server (slave), Qt-free and I/O-free: the
 // CRC-16/Modbus checksum, the character times and silent intervals of the
 // RTU line at a baud rate, and the request/response handling of function

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tracks the (epoch, sequence) pairs of successive data frames: gaps, duplicates,
 // the wrap of the 32-bit sequence number and device resets (docs/daq-protocol.md,
 // "Sequence numbers and epochs").

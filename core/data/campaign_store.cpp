@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "data/campaign_store.hpp"
 
 #include <sqlite3.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The campaign store: one SQLite file (WAL mode) holding everything a test
 // campaign produces: metadata, the rig and protocol files, sensor metadata,
 // strokes with their condition and status, samples (in strokes or from

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Cleaning of recorded strokes before training (the paper's step: missing
 // values, outliers, duplicates), configurable and reporting what it changed.
 // Pure functions over strokes; the store is not touched.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "data/csv.hpp"
 
 #include <nlohmann/json.hpp>
@@ -941,7 +942,7 @@ ImportOptions parse_import_profile(std::string_view text) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // a syntax error, or a number out of range
     throw CsvError(0, "", std::string("the import profile is not valid JSON: ") + e.what());
   }
   if (!j.is_object() || j.value("format", std::string()) != "hydrocast-import-profile")

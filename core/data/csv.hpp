@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Campaign CSV: export of a campaign's samples with their stroke and
 // condition, and import of logs (from HydroCast or from a real rig with other
 // column names and units). The columns and units are documented in

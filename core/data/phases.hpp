@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The phase of every sample of a stroke (docs/file-formats.md, "Phases"),
 // from the commands the runner or the operator gave and the measured
 // displacement: startup from the valve command until the measured speed first

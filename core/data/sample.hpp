@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Samples, strokes and their conditions: the data every part of HydroCast
 // exchanges. SI units throughout (Pa gauge, m^3/s, degC, m, s).
 #pragma once

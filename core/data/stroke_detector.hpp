@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The one stroke detector of HydroCast (docs/acquisition.md, "Strokes"), used
 // by the protocol runner, the wizard and the acquisition alike: a stroke runs
 // from the start of an extension (x above its rest position by more than

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The baselines every learned HydroCast model must beat (docs/method.md section 4):
 //  - kinematic extrapolation: x1 = x0 + v * horizon, v the least-squares slope
 //    of the measured displacement over the last N samples (N chosen on

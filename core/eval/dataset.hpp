@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Stage datasets of HydroCast (docs/training.md): strokes of a campaign in
 // memory (measured channels only, the true displacement kept aside for
 // metrics), rows at a stated stride with the dx feature over a stated window,

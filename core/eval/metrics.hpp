@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Error metrics of a displacement prediction (docs/method.md section 3): MAE,
 // RMSE, R^2 (eq. 23-25) and the maximum absolute error, in metres.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MPI glue of the distributed node search (docs/training.md "MPI"): built
 // only with HC_WITH_MPI and an MPI implementation (HC_HAVE_MPI defined).
 #pragma once

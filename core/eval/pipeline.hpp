@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Evaluation of HydroCast models on a campaign (docs/training.md): batched
 // predictions of the cascade, the ensemble and the single BP network, metrics
 // on the test strokes (by model, regime, phase and scenario), the robustness

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "eval/positioning.hpp"
 
 #include <Eigen/Dense>
@@ -796,11 +797,10 @@ nlohmann::json summarize(const std::vector<PositioningRun>& runs, const LoadTerc
     for (Strategy s : all) {
       if (!m.count(s)) continue;
       cj[std::string(to_string(s)) + "_mean_mm"] = abs_stats(m[s]).mean * 1e3;
-      cj[std::string(to_string(s)) + "_signed_mean_mm"] = [&] {
-        double a = 0;
-        for (double e : m[s]) a += e;
-        return a / static_cast<double>(m[s].size()) * 1e3;
-      }();
+      const std::vector<double>& errs = m[s];  // (a structured binding is not captured by clang 14)
+      double signed_sum = 0;
+      for (double e : errs) signed_sum += e;
+      cj[std::string(to_string(s)) + "_signed_mean_mm"] = signed_sum / static_cast<double>(errs.size()) * 1e3;
       cj[std::string(to_string(s)) + "_true_mean_mm"] = abs_stats(by_cond_true[k][s]).mean * 1e3;
     }
     if (m.count(Strategy::model) && m.count(Strategy::kinematic)) {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Predictive valve closing (docs/positioning.md): how accurately cylinder 12
 // stops at a target position when directional valve 7 is commanded to centre
 // by one of three strategies, run by a 1 kHz control loop on the measured

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Training one stage network and the node search of HydroCast
 // (docs/training.md): k-fold cross-validation by stroke over train +
 // validation, early stopping on an inner split (by stroke) of the training

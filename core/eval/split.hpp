@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Splits by stroke (never by sample): train / validation / test 6:2:2 and
 // k folds for cross-validation, reproducible from a seed.
 #pragma once

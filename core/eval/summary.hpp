@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The training summary of a HydroCast model as one typed record
 // (docs/model-format.md "summary"): how the model was trained (split, rows,
 // choices, stopping), what the node search found and picked, how each final

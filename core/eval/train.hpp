@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Training every HydroCast model on a campaign (docs/training.md), as stages
 // that each return a typed result:
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The acquisition session: takes a Source's batches, detects strokes on the
 // measured displacement, and writes samples, strokes and events to the
 // campaign store in batches (one transaction every `commit_ms`, WAL mode),

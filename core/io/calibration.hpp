@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Per-channel calibration applied to samples on input: zero and span, or a
 // 4-20 mA transmitter's scaling, and a pressure tare. Stored with the
 // campaign (sensor table zero/span and the metadata key "calibration").

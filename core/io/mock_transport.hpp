@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A Source driven by the test: push samples, states and events by hand;
 // the commands sent to it are recorded.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A Modbus register map template (resources/modbus/*.json, docs/modbus.md):
 // where a device keeps each of the five channels, the sample counter, epoch,
 // device time and status, how each value is encoded (int16, uint16, int32,

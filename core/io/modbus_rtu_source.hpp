@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Modbus RTU acquisition (docs/modbus.md, docs/acquisition.md): polls a
 // device through Qt SerialBus' QModbusRtuSerialClient, created and used in a
 // worker thread, reading the registers a ModbusMap names and scaling them to

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Serial ports of this machine (QSerialPortInfo). Pseudo-terminals are not
 // listed: open them by name.
 #pragma once

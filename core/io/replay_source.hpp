@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A campaign file played back as a Source: its samples (strokes and
 // continuous acquisition, in device-time order within each epoch) in
 // batches, in real time (scaled by `speed`) or as fast as possible (speed 0).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A device over its link as the rig an acceptance plan drives (accept::RigPort,
 // docs/acceptance.md): the procedures' set points become the protocol's
 // commands (only those that changed), a heartbeat keeps the device's watchdog

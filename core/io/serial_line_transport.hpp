@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The DAQ line protocol v1 over a serial port (docs/daq-protocol.md,
 // docs/acquisition.md). The QSerialPort is created and used in a worker
 // thread; per-frame work (framing, decoding, sequence tracking, calibration)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The in-process simulated rig as a Source: the digital twin stepped on a
 // worker thread, in real time or as fast as possible, driven by the same
 // operator commands as the serial rig (V7, V17, RV25, TH9, SC8, HEAT,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The one interface every sample source of HydroCast implements: the serial
 // line protocol, the in-process simulated rig, a campaign replay, and a mock
 // for tests. A source delivers samples in batches at tick rate (never a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Full-batch backpropagation (gradient descent on the MSE of loss.hpp) with
 // the paper's preset: weights and biases uniform in [0, 1], learning rate
 // 0.03, at most 2000 iterations, the nonlinear adaptive decreasing weight

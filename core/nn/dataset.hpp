@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Training data for core/nn: inputs and targets in the batch layout of
 // mlp.hpp (features x samples, one column per sample), already normalised.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Exceptions of core/nn. Each message names what is wrong and where (the JSON
 // field, the column), so that a user who loads a bad model file or fits a
 // scaler on unsuitable data can act on it.

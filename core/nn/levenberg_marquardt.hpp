@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Levenberg-Marquardt training with the semantics of MATLAB's trainlm:
 // step dp = -(J^T J + mu I)^-1 J^T r on the residuals r = y - t; mu starts at
 // 1e-3, is multiplied by 10 after a step that does not lower the training

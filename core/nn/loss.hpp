@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The loss of every HydroCast trainer and its derivatives, written once.
 //
 // Loss: mean squared error over normalised targets,

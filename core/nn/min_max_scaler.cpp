@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "nn/min_max_scaler.hpp"
 
 #include <cmath>

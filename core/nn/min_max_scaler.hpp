@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Min-max normalisation of the paper's eq. 21, x' = (x - min) / (max - min),
 // with min and max fitted on the training data only.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Dense feed-forward network (multilayer perceptron) of HydroCast: logistic
 // (sigmoid) hidden units, a linear or logistic output layer, inverted dropout
 // in the hidden layers during training only.

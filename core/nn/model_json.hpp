@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // JSON form of an Mlp (the "model file" network part), see docs/nn.md:
 //   {"format": "hydrocast.mlp", "version": 1, "inputs": 5, "hidden": [12],
 //    "outputs": 1, "hidden_activation": "sigmoid", "output_activation": "linear",

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Random numbers for core/nn with results that do not depend on the standard
 // library: std::mt19937_64 is specified exactly by the standard, but the
 // std::*_distribution classes are not, so the raw 64-bit output is mapped to

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "nn/training.hpp"
 
 #include "common/enum_names.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What every HydroCast trainer shares: progress reports with cancellation,
 // the result record and the reasons a run stops.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The nonlinear adaptive decreasing weight omega(t) of the paper's section 4
 // (eq. 26), applied by train_backprop as a factor on the learning rate:
 // the step at iteration t is learning_rate * omega(t).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Linear least squares of HydroCast, written once: min |A w - b| by
 // column-pivoting Householder QR (Eigen) on A with its columns scaled to
 // unit norm (so that parameters of different units, Pa and m^3/s, are

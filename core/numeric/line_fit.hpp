@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The least-squares straight line of HydroCast, written once (header only,
 // no dependency, allocation-free: the predictor's dx feature uses it too).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Leakage and the cap-side flow balance of the test cylinder (paper eq. 3-4,
 // 12-17, 20). SI units: Pa, m^3/s, m, m^2, s.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Seal friction of the cylinder pair: Stribeck curve with viscous part,
 // smoothed through zero speed (tanh) so the equations stay differentiable.
 #pragma once

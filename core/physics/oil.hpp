@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Oil properties: compressibility, bulk modulus with entrained air, thermal
 // expansion and viscosity (paper eq. 1-2, 5-11). SI units: Pa (gauge unless
 // said), m^3, degC, Pa*s.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Flow through restrictions: turbulent orifices with a laminar region near
 // zero pressure drop (so that the flow is smooth for a stiff solver), and
 // orifices in series. SI units.

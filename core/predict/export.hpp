@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Exports of a HydroCast model for use outside HydroCast:
 //  - JSON: the model file itself (model_file.hpp);
 //  - CSV: the weights and biases of every network, one row per number

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The cascade with gating evaluated by FANN's fann_run (libfann, double
 // build) on the same weights, for the latency comparison of latency.hpp and
 // the benchmark. FANN's sigmoid is 1 / (1 + exp(-2 s z)) and it multiplies a

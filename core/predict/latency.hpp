@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Latency of one prediction of the whole cascade with gating, measured the
 // same way for the real-time predictor and for FANN's fann_run on the same
 // networks (fann_cascade.hpp), in the same run.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The trained HydroCast model: the three-stage cascade of docs/method.md section 2,
 // the regime ensemble, the single-network baseline and the fitted physics
 // baselines, with everything needed to use them on new sensor readings.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The HydroCast model file: one JSON document holding everything in Model
 // (model.hpp). Format described in docs/model-format.md.
 //

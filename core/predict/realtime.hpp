@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Real-time inference of a HydroCast model: the whole cascade of docs/method.md
 // section 2 with the ensemble's regime gating, from one set of sensor
 // readings, without allocating, throwing or locking.

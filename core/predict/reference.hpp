@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Reference predictions of every learned HydroCast model, one sample at a
 // time with Eigen (allocations allowed): the definition the real-time
 // predictor is checked against. Stage wiring as in model.hpp:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Runtime tables as the paper's Tables 3 and 5 (docs/method.md section 3): per
 // group of test strokes, the maximum and median time of one prediction and
 // the lead time left of the horizon for valve switching and oil buffering.

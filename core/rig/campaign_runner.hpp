@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Runs the experimental protocol on the simulated rig: for every condition of
 // the test matrix it acts as the operator would (set relief valve 25, bring
 // the load cylinder up, set the flow, extend cylinder 12, retract), detects

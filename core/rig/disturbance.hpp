@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Disturbances during a stroke (docs/disturbances.md): load steps, ramps, a
 // sinusoid and band-limited random fluctuation on the load cylinder (as a
 // trajectory of relief valve 25's setting or as an external force), flow

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The experimental protocol as data (docs/rig.md, paper section 3.1): the steps the
 // operator follows, the test matrix, and the recording and validation
 // settings of the runner. Read from resources/protocols/*.json.

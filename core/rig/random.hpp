@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A small, portable, seeded random source (SplitMix64 seeding a xoshiro256**
 // generator) with its own uniform and normal mappings, so that a campaign is
 // the same bit for bit on every standard library.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The test rig's description (docs/rig.md): geometry, oil, valves, pump, thermal
 // plant and sensors. Read from a JSON rig file whose keys carry their units
 // (bore_mm, dead_volume_cap_L, ...); held here in SI units.

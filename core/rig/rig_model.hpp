@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The rig's equations: a dynamic model of the whole test rig of docs/rig.md as a
 // system of ordinary differential equations dx/dt = f(x, u). One body for
 // the coupled pistons of cylinders 12 and 16, chamber pressures with the

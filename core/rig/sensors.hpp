@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The five sensors of the rig (docs/rig.md "Sensors"): first-order lag, a fixed
 // calibration error per sensor (offset and gain, drawn once from the
 // sensor's serial number), a smooth linearity error, white noise,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The operator's settings in the DAQ protocol's terms (docs/daq-protocol.md,
 // "Commands"): valve positions, relief-valve set points, flow set points,
 // the shut-off valve, the heater. The twin turns them into its internal

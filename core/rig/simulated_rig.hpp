@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The digital twin as a device: the rig model integrated in time, read by its
 // sensors at a fixed sample period, driven by the operator's settings. Used
 // by the protocol runner, the simulated DAQ device and the in-process source.

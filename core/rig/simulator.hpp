@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Time integration of the rig model with Boost.Odeint's Rosenbrock stepper
 // (4th order, L-stable, adaptive, with dense output). The pressure states are
 // stiff (hydraulic natural frequencies of 140-250+ Hz, relief and sensor

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Compiled with -std=c++17 (see stiff_solver.hpp).
 #include "rig/stiff_solver.hpp"
 

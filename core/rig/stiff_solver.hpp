@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A thin wrapper over Boost.Odeint's Rosenbrock-4 dense-output stepper
 // (adaptive step size, L-stable, for stiff systems) behind a plain interface.
 // Its implementation is compiled as C++17: Boost 1.74's uBLAS, which

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What the end-to-end tests of hydrocast-cli share: the environment's folders,
 // reading a file whole, and running a command with its output captured.
 #pragma once

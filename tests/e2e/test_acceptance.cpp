@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Acceptance tests end to end through hydrocast-cli: the default plan run on
 // the twin (`simulate --protocol acceptance.json`), judged (`acceptance
 // --json`), its certificate written as HTML and PDF in en, de and zh_CN (the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The default campaign (the paper's whole matrix on the rig twin) through
 // `hydrocast-cli simulate`: its size, its cost, and its ranges against the
 // paper's (docs/rig.md). The campaign is kept in build/e2e/ for later e2e tests.

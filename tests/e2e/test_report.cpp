@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `hydrocast-cli report` end to end on a small campaign made here (45
 // strokes of the paper's protocol, quick LM training, a short positioning
 // run): the HTML is parsed as XML (QXmlStreamReader) for every section,

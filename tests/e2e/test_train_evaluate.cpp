@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `hydrocast-cli train --search quick --preset lm` and `evaluate --json` on
 // the default campaign (built by e2e_default_campaign): the evaluation object
 // has every key of docs/training.md with finite numbers, and it was computed

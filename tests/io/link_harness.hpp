@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Test harness: runs hydrocast-rig and hydrocast-cli acquire as processes
 // over a pseudo-terminal and reads back the rig's log and the campaign store.
 #pragma once

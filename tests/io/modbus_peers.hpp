@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Helpers of the Modbus tests: background processes (hydrocast-rig, socat,
 // the libmodbus test slave), mbpoll runs and their parsed output, and the
 // Modbus lines of the rig's --log.

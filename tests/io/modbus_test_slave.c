@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /* A Modbus RTU slave that is not HydroCast's own, for the client tests:
  * libmodbus on one end of a pseudo-terminal pair, serving known values.
  *

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // An acceptance plan over the real path: hydrocast-rig on a pseudo-terminal
 // (line protocol, then Modbus RTU), hydrocast-cli acquire --protocol driving
 // it in real time (relief valve 23 ramps and the proof pressure through RV23,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Integration tests: hydrocast-rig <-> hydrocast-cli acquire over a
 // pseudo-terminal. The count of record is the rig's --log.
 #include <fcntl.h>

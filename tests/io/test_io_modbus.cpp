@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Modbus RTU against independent peers: mbpoll (a Modbus master from
 // Debian) reads and writes hydrocast-rig's registers and gets the values of
 // docs/modbus.md; HydroCast's Qt SerialBus client reads a libmodbus slave

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Modbus RTU figures (label bench): hydrocast-cli acquire --wire modbus
 // polling hydrocast-rig --wire modbus as fast as the link allows at 115200
 // baud (the rig holds every answer for its wire time), at rising sample

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Modbus RTU soak (label soak): hydrocast-rig --wire modbus at 40 Hz, read by
 // hydrocast-cli acquire --wire modbus for HC_SOAK_SECONDS (default 600):
 // every sample the rig served is stored, and every sample it took but did not

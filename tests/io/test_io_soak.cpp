@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Soak: 1 kHz for 10 minutes, and a 10 s burst at 10 kHz, from hydrocast-rig.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // core/io without a link: stroke detection, calibration, and the acquisition
 // session driven by a MockTransport into a real campaign store.
 #include <gtest/gtest.h>

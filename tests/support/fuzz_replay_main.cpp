@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Replays a libFuzzer corpus through the fuzz target's entry point, so that
 // every input the fuzzer kept is an ordinary regression test of the default
 // (g++) run. Usage: <target>_replay DIR_OR_FILE...

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // GUI-thread benchmark (label bench): the main window with the simulated rig
 // sampled at 1 kHz, the cylinder stroking back and forth, the live view
 // shown. Prints redraws per second (repaints of the plots) and GUI-thread

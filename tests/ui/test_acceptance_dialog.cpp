@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The acceptance dialog driven as an operator would, headless: serial number,
 // start, each prompt answered in the dialog (a reading typed in), a pause
 // that holds the run before its next step and a resume, the verdict per step

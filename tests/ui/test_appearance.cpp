@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The light and dark themes: screenshots of the main window on the simulated
 // rig in both, and of the other main views (training, results); run with
 // QT_SCALE_FACTOR=2, the same at twice the pixel density, checked to be

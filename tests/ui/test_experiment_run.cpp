@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The experiment run on the simulated rig, without widgets: a reduced matrix
 // to recorded, validated strokes; an interrupted run resumed with nothing
 // recorded twice; a cable pull that pauses and recovers; an alarm and the

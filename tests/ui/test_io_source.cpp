@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The app on a real serial link: IoSource over io::SerialLineTransport to
 // hydrocast-rig on a pseudo-terminal. The operator's settings reach the rig
 // as protocol commands (the piston moves at the speed the flow gives), the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Switching the language: after install_language() a new main window shows
 // the menu and window titles, the live view's axis titles and the
 // preferences dialog in that language, as the committed .ts files say
@@ -21,7 +22,7 @@ using namespace hydrocast::ui;
 
 namespace {
 const char* kMain = "hydrocast::ui::MainWindow";
-const QStringList kMenus = {"&Campaign", "&Edit", "&Source", "&Run"};
+const QStringList kMenus = {"&Campaign", "&Edit", "&Source", "&Run", "&Help"};
 
 QStringList menu_titles(MainWindow& w) {
   QStringList l;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The main window offscreen: start time, the wizard walked to a stored run
 // on the simulated rig, the emergency-stop key reaching the rig, the event
 // log filter, and screenshots of the window, the live view, each wizard page

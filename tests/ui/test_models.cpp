@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Models and helpers without widgets: min/max decimation against a brute
 // force, the matrix text parser, the event filter proxy, the settings facade.
 #include <QtTest>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ui/report without a campaign: the chart painter against hand values (tick
 // positions, the pixel a data point must land on), the HTML and PDF writers
 // on a hand-made report read back (QXmlStreamReader; pdfinfo, pdftotext),

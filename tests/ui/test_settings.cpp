@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Settings: a schema-1 file (written here as text, the way HydroCast 0.1
 // wrote it) migrates to schema 2 keeping its values; a file of a newer
 // schema is read and left untouched; bad values read as defaults; the

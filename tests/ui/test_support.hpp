@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Shared set-up of the ui test programs: isolated settings, quiet offscreen warnings.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The training view on a small simulated campaign (hydrocast-cli simulate):
 // cancel leaves no model file (nor a partial one); the quick search
 // completes, fills the CV curves and the stage-2 pair map while it runs, and

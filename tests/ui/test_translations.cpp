@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The translations against the sources: lupdate run on ui/ and app/gui into
 // a copy of each committed .ts must find nothing new (a string without a
 // translation) and nothing vanished that the committed file still lists as

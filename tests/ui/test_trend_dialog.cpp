@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The seal-wear dialog on three acceptance campaigns of one cylinder whose
 // seal leaks more each time (K1 x 1, 1.5, 2.25), added out of date order:
 // the table in date order with the leakage growing by the K1 ratios (within

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The real main window under Xvfb (a real X server), driven with mouse and
 // key events as a person would: open the wizard from the toolbar, tick the
 // checklists of steps 1-3 by clicking, press Next, edit the matrix by typing.

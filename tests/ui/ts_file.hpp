@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Reads a Qt Linguist .ts file (the committed translations) for the
 // translation tests: every message with its context, source, translation
 // and state, without going through QTranslator.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The campaign's event log (setpoints, commands, confirmations, alarms, link
 // faults, info) as a table, a filter by kind and text, and CSV export.
 #pragma once

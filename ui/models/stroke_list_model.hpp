@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The campaign's strokes as a table: condition (matrix position, load,
 // flow, temperature) and status with its reason, display units.
 #pragma once

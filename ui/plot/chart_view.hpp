@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A widget showing one report chart (report/chart.hpp): the training view's
 // CV curves and pair map and the results view's figures are the report's
 // charts, drawn by the same paint() as the PDF and HTML.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The live view's plot: one value axis in one unit against device time, a
 // legend, and line series updated by replacing their points. Painted with
 // QPainter alone (grid, ticks, labels, polylines): at 1 kHz input and 40

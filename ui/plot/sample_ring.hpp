@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The live view's own ring buffer of samples and its min/max decimation to
 // about the plot's pixel width: each bucket contributes its minimum and its
 // maximum (in time order), so spikes survive and the point count stays

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // An acceptance plan run on the simulated rig off the GUI thread
 // (docs/acceptance.md): each step announced before it runs, the operator's
 // prompts asked on the GUI thread (the run waits for the answer), a pause

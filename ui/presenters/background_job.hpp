@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // One job at a time off the GUI thread (evaluating a model for the results
 // view, writing a report or an export): the work runs on a std::thread, its
 // result or error comes back on the owner's thread, and the destructor

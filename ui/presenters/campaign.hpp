@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // An open campaign: its store, its rig and its protocol (as stored in the
 // campaign file), and whether a run over its matrix was interrupted.
 #pragma once

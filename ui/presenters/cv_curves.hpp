@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The node-search curves of the training view as they fill in: every
 // (candidate, fold) score reported by the search, averaged per candidate
 // over the folds done so far, as the report's charts: CV error against

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The run of an experiment campaign over its test matrix (paper protocol
 // steps 4-10): for each condition it gives the operator's instruction, acts
 // through the source's commands when the rig can be commanded (or waits for

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Text form of the test matrix's axes for the matrix editor: comma-separated
 // values and ranges "start:step:end" in display units ("1.5:0.5:10" MPa).
 #pragma once

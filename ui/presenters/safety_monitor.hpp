@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The rig's safety limits on pressure and temperature (from the rig file):
 // a warning near a limit, an alarm beyond it. An alarm, the emergency-stop
 // button and its key all put the rig into its safe state: directional valves

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Training off the GUI thread (docs/gui.md, "Training view"): loads the
 // campaign, runs eval::train_model with its progress and per-fold CV
 // callbacks, and writes the model file only when training completed (to a

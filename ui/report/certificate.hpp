@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The test certificate of one cylinder (docs/acceptance.md): who tested which
 // cylinder on which rig, with which oil at which temperature, and for every
 // step of the plan its curve, value, limit and verdict, then the overall

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Charts of the HydroCast report, drawn with QPainter alone (no Widgets, no
 // Qt Charts): line and scatter plots with axes, ticks, units and a legend,
 // grouped bars, and a heat map for the stage-2 node-pair table. The same

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Exports the desktop app offers (and hydrocast-cli through the same code):
 // a model's weights as JSON, CSV or C99 source (core/predict/export.hpp,
 // the code behind `hydrocast-cli export`), a campaign's samples as CSV

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The HydroCast report: a campaign and a model file turned into one document
 // (rig and sensors, the campaign's conditions, the model and its node
 // search, metrics against every baseline, per-regime errors, predicted

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // build_report: gathers the campaign, the model and its evaluation and lays
 // them out as sections of tables and charts.
 #include <QDateTime>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Writers of the HydroCast report: one self-contained HTML file (charts as
 // inline SVG, tables as HTML tables) and an A4 PDF laid out page by page
 // with QPainter on a QPdfWriter (charts as vectors, text as text).

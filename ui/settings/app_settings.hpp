@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The one typed facade over QSettings for the desktop app. Stable strings in
 // the file (source kinds "simulated", "serial", "modbus-rtu", "replay";
 // units "MPa", "bar", "L/min", "mm"; themes "light", "dark"; languages

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The user interface language: English (the source texts), Deutsch and
 // 简体中文. Installs HydroCast's compiled catalogue from the resources
 // (:/i18n/hydrocast_<code>.qm) and qtbase's own one when the system has it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Light and dark theme of the desktop app: Qt's Fusion style with a palette
 // per theme and a small application style sheet (group box titles, tool tips).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The one place that turns HydroCast's SI values into what the user sees:
 // the chosen units (pressure in MPa or bar, flow in L/min, displacement in
 // mm, temperature in degC), their symbols, decimals, readout texts and axis

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The desktop app's view of a core/io source (io::Source): the DAQ line
 // protocol over a serial port, Modbus RTU, or any other transport of
 // core/io. Converts its batches, statistics and link states to the app's

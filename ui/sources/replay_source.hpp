@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // File replay as a sample source: the samples of a campaign file (its
 // strokes, then its continuous acquisition) played back at their recorded
 // pace from a worker thread. Not commandable.

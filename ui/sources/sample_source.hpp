@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A source of samples for the desktop app: the built-in simulated rig, a
 // serial or Modbus DAQ, a file replay. It delivers samples in batches at tick
 // rate (20-50 Hz) on the GUI thread, reports link health, and accepts the

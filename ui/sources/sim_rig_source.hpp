@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The built-in simulated rig as a sample source: the rig's digital twin runs
 // in its own thread, sampled at the protocol's rate, paced against the wall
 // clock (optionally faster than real time), and delivers batches at tick

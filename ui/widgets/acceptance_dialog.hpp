@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The acceptance test of a cylinder on the simulated rig (docs/acceptance.md):
 // who tests which cylinder, the plan, the campaign file to write; then the
 // plan's steps with their state as they run, the operator's prompts answered

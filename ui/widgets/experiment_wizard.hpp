@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The experiment wizard for the paper's protocol: checklists for steps 1-3,
 // the test-matrix editor (defaults from the protocol file), then the run over
 // the matrix (ExperimentRun) with the operator's instruction, the live value

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The live view: the five channels against device time (pressures, flow,
 // temperature, displacement) with units, a legend and numeric readouts.
 // Samples go into the view's ring buffer at tick rate; a redraw timer

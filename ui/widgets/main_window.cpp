@@ -1,13 +1,16 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "widgets/main_window.hpp"
 
 #include <QAction>
 #include <QApplication>
+#include <QClipboard>
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFrame>
+#include <QGuiApplication>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -38,6 +41,7 @@
 #include "sources/sim_rig_source.hpp"
 #include "widgets/acceptance_dialog.hpp"
 #include "widgets/experiment_wizard.hpp"
+#include "widgets/help.hpp"
 #include "widgets/live_view.hpp"
 #include "widgets/preferences_dialog.hpp"
 #include "widgets/resources.hpp"
@@ -137,6 +141,26 @@ void MainWindow::buildUi() {
   estop_action->setShortcutContext(Qt::ApplicationShortcut);
   connect(estop_action, &QAction::triggered, this, [this] { emergencyStop(tr("emergency stop key")); });
   addAction(estop_action);
+
+  auto* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&User guide"), QKeySequence::HelpContents, this, [this] {
+    auto* d = new UserGuideDialog(this);
+    d->setAttribute(Qt::WA_DeleteOnClose);
+    d->show();
+  });
+  help->addAction(tr("&Keyboard shortcuts"), this, [this] {
+    QMessageBox box(this);
+    box.setWindowTitle(tr("Keyboard shortcuts"));
+    box.setText(shortcut_lines(*this).join(QLatin1Char('\n')));
+    box.exec();
+  });
+  help->addAction(tr("&Report a problem"), this, [this] {
+    QGuiApplication::clipboard()->setText(problem_report(events_));
+    statusBar()->showMessage(tr("Version, platform and the last event-log lines copied to the clipboard."),
+                             8000);
+  });
+  help->addAction(tr("&About HydroCast"), this,
+                  [this] { QMessageBox::about(this, tr("About HydroCast"), about_html()); });
 
   auto* tb = addToolBar(tr("Main"));
   tb->setObjectName(QStringLiteral("main-toolbar"));

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // HydroCast's main window: campaigns (new, open, recent, resume an
 // interrupted run), the data source and its settings, the live view, the
 // stroke list, the event log, the emergency stop and the link health in the

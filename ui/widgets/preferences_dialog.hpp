@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Edit -> Preferences: units (pressure in MPa or bar; flow in L/min and
 // displacement in mm), the language and the theme. Units and theme apply at
 // once; the language applies to the whole window when HydroCast next starts.

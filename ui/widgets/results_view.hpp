@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The results view (docs/gui.md, "Results view"): a model judged on its
 // campaign's test strokes, shown as the report's sections (report/report.hpp,
 // the same numbers as `hydrocast-cli evaluate`): predicted against measured

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Choosing the data source and its settings: the built-in simulated rig
 // (default), a serial port from the listed ports (or typed by name, as for a
 // pseudo-terminal), Modbus RTU, or a file replay.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The training view (docs/gui.md, "Training view"): data, split, folds, node
 // ranges per stage, pick rule and trainer; training off the GUI thread with
 // progress, ETA and cancel; the CV curves (paper Figs. 8, 9, 13) and the

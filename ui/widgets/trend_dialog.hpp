@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Seal wear of one cylinder across campaigns (docs/acceptance.md, "Seal
 // wear"): the campaigns chosen, their figures by test date in a table
 // (internal leakage, starting pressures, eq. 17 K1), the leakage and eq. 17's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Decode and encode rates of the DAQ codec. The stream benchmark reports
 // frames/s and `realtime_10kHz`, the multiple of a 10 kHz stream it decodes.
 #include <benchmark/benchmark.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // One full-batch backpropagation epoch of core/nn against FANN 2.2's
 // fann_train_epoch with FANN_TRAIN_BATCH, same network shape, same weights,
 // same 20,000 samples. FANN is set up to compute the same logistic network:

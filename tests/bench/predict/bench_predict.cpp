@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Latency of one prediction of the whole cascade with gating (5-12-1,
 // 6-9-10-5, 8-8-1 per regime member), real-time predictor against FANN's
 // fann_run on the same weights, same run. First checks that the outputs are

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Acceptance plans as data: the shipped file is the built-in plan, bad plans
 // and plans the rig cannot run are refused with the field named.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The twin checks the acceptance methods: run on the paper rig, each method
 // must recover what the rig file says (the leakage coefficient with eq. 10's
 // viscosity, the static friction, the stroke), a worn seal must fail the

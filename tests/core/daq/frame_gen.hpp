@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Seeded random frames of every kind, for the DAQ codec tests.
 #pragma once
 

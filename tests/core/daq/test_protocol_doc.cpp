@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // docs/daq-protocol.md against the codec: its examples decode and re-encode to
 // themselves, its rejected lines are rejected for the stated reason, and its
 // link-budget tables match the figures the code computes.

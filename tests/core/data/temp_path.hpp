@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A unique temporary file name for a test, with the file and its SQLite
 // side files removed when the test ends.
 #pragma once

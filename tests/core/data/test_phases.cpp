@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Phase labels worked out by hand, the phase and scenario columns of the
 // store (round trip, upgrade of a version-1 file) and of the CSV (round
 // trip, a bad phase named by row and column).

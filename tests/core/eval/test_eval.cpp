@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of core/eval and core/predict/reference: splits, rows, lag, pick
 // rules, baselines, metrics against hand values and second implementations.
 #include <gtest/gtest.h>

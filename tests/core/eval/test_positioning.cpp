@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The positioning experiment pinned by cases computed by hand: a plant at
 // constant speed with a dead time plus first-order valve overshoots by
 // speed * (dead time + time constant) after a close, so every strategy's

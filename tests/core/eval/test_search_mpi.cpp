@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The distributed node search under mpirun (-n 2, -n 4 --oversubscribe):
 // every process runs its share of the (candidate, fold) tasks, the results
 // are combined by MPI_Allreduce, and the CV errors and picks equal those of

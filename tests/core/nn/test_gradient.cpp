@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The shared loss: dE/dp against central finite differences, and the
 // blockwise J^T J, J^T r against a full Jacobian built by finite differences.
 #include <gtest/gtest.h>

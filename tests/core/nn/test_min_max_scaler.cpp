@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MinMaxScaler: eq. 21 against hand values, constant-column error, fixed
 // columns, inverse transform, JSON round trip.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Mlp: shapes, parameter layout, forward pass against hand computation,
 // initialisation determinism, dropout only in training passes.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Mlp JSON: bit-exact round trip, errors that name the field.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Trainers on a known smooth function, y = sin(x1) + x2^2 on [0, 1]^2:
 // LM reaches a low MSE, the paper preset decreases the error; stop reasons,
 // early stopping, cancellation, determinism.

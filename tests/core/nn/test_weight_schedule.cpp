@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // omega(t): hand values at t = 0, t_max / 2, t_max and monotonic decrease.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The shared least-squares fits against analytic lines and planted solutions,
 // with the one NaN policy (non-finite points left out) and far-from-origin
 // data; the enum name tables round trip.

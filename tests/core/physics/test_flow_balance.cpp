@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Leakage, the flow balance and the one-step displacement of eq. 17.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Oil properties against published values (docs/rig.md's bulk-modulus table) and
 // hand calculations.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The real-time predictor allocates nothing after construction: every global
 // allocation of this test binary is counted.
 #include <gtest/gtest.h>

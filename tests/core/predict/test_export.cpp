@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Exports: the generated C, compiled with gcc -std=c99 -Wall -Werror at run
 // time, against the C++ predictor on 10,000 samples; the CSV read back gives
 // the weights bit for bit.

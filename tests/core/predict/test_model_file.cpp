@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Model file: bit-exact round trip, every corruption an error naming the field.
 #include <gtest/gtest.h>
 

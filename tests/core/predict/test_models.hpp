@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Models with random weights and scalers fitted on random data, for the tests
 // of core/predict. Inputs are drawn in plausible SI ranges so that the
 // scalers' bounds look like a rig's.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Real-time predictor against a second implementation: the networks of
 // core/nn (Mlp::forward_one) with the scalers' own transforms.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Disturbances against independent truth: the profiles' closed forms (a
 // raised-cosine step, a ramp's slope, a sinusoid's amplitude, a random load's
 // RMS and spectrum band), the twin's response to a load step against the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The protocol file and the test matrix arithmetic of docs/rig.md.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The rig twin against hand calculations from the rig file's numbers and the
 // set points: steady speed, the force balance, pressure build-up in a blocked
 // chamber, the volume balance of a stroke, solver convergence, reproducibility

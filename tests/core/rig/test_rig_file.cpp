@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The rig file: shipped defaults, round trip, and errors that name the field.
 #include <gtest/gtest.h>
 

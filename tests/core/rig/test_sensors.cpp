@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The sensors: resolution, linearity bound, lag identified from traces.
 #include <gtest/gtest.h>
 

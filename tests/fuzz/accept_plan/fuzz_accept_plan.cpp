@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz target: the acceptance-plan parser with its check against the paper rig,
 // and the import-profile parser. Any input either parses (and survives a round
 // trip) or is refused with PlanError / CsvError; anything else is a bug.

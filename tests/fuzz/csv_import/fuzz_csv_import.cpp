@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzzes the campaign CSV parser: any input must either parse or raise
 // CsvError; any other exception, crash or sanitizer report is a bug.
 #include <cstddef>

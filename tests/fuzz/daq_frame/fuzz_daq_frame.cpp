@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz target for the DAQ line protocol: the input is fed to LineFramer in
 // chunks whose sizes come from the input itself, every line is decoded, and
 // every decoded frame must re-encode to the same line and decode to the same

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz target for the Modbus RTU server (core/daq/modbus_rtu.hpp): every
 // input is one request frame for unit 1 against a bank of 32 input and 32
 // holding registers. An answer must carry a valid CRC and unit 1; an

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // libFuzzer target for the model file loader: any byte string is either a
 // model or a ModelFileError; a loaded model serialises back to a document
 // that loads to the same text, and the real-time predictor built from it

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz target: the rig-file and protocol-file parsers. Any input either
 // parses to a valid configuration (which must survive a round trip) or is
 // refused with RigFileError / ProtocolError; anything else is a bug.
