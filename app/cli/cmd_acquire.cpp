@@ -30,9 +30,8 @@ namespace {
 
 /// An acceptance plan run over the link (the command line as the wizard, prompts answered by the plan's
 /// defaults): docs/acceptance.md, "Over the serial link".
-int run_plan_over_link(const Options& o, QCoreApplication& app, io::Source& link, const accept::Plan& plan,
+int run_plan_over_link(const Options& o, io::Source& link, const accept::Plan& plan,
                        const std::filesystem::path& path) {
-  (void)app;
   const rig::RigConfig rigc = o.has("rig") ? rig::load_rig_file(o.str("rig")) : rig::default_rig();
   try {
     accept::validate_plan(plan, rigc);
@@ -196,7 +195,7 @@ int cmd_acquire(const std::vector<std::string>& args) {
     source = std::make_unique<io::SerialLineTransport>(so);
   }
   io::Source& link = *source;
-  if (plan) return run_plan_over_link(o, app, link, *plan, path);
+  if (plan) return run_plan_over_link(o, link, *plan, path);
   CampaignStore& store = *store_p;
   io::AcquisitionSession session(store, link);
   io::LinkStats stats;

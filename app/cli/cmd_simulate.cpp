@@ -26,13 +26,13 @@ std::string read_text(const std::string& path) {
 }
 
 /// An acceptance plan on the twin, unattended (prompts answered by the plan's defaults), into a new campaign.
-int simulate_acceptance(const Options& o, const rig::RigConfig& rigc, const std::filesystem::path& out,
-                        const std::filesystem::path& part) {
+int simulate_acceptance(const Options& o, const std::string& plan_text, const rig::RigConfig& rigc,
+                        const std::filesystem::path& out, const std::filesystem::path& part) {
   accept::Plan plan;
   try {
-    plan = accept::load_plan_file(o.str("protocol"));
+    plan = accept::parse_plan_json(plan_text);
   } catch (const accept::PlanError& e) {
-    throw UsageError(e.what());
+    throw UsageError("plan file '" + o.str("protocol") + "': " + e.what());
   }
   accept::RunInfo info;
   info.serial = o.str("serial");
@@ -107,8 +107,10 @@ int cmd_simulate(const std::vector<std::string>& args) {
   std::filesystem::path part = out;
   part += ".part";
   std::filesystem::remove(part);
-  if (o.has("protocol") && accept::is_acceptance_plan(read_text(o.str("protocol"))))
-    return simulate_acceptance(o, rigc, out, part);
+  if (o.has("protocol")) {
+    const std::string text = read_text(o.str("protocol"));
+    if (accept::is_acceptance_plan(text)) return simulate_acceptance(o, text, rigc, out, part);
+  }
   const rig::Protocol proto =
       o.has("protocol") ? rig::load_protocol_file(o.str("protocol")) : rig::paper_protocol();
 

@@ -38,7 +38,7 @@ int cmd_trend(const std::vector<std::string>& args) {
   opt.max_change = o.num("max-change") / 100.0;
   accept::Trend t;
   try {
-    t = accept::seal_trend(points, opt, accept::trend_limits(files.back()));
+    t = accept::seal_trend(points, opt);
   } catch (const accept::PlanError& e) {
     throw UsageError(e.what());
   }

@@ -21,12 +21,21 @@ std::string fmt(const char* f, double v) {
   return b;
 }
 
+/// The samples of a record with t in [t0, t1], as indices [first, last): a record's samples are in time
+/// order (one device epoch), so the window is found by bisection, not by a scan.
+std::pair<size_t, size_t> time_window(const std::vector<Sample>& s, double t0, double t1) {
+  const auto lo = std::lower_bound(s.begin(), s.end(), t0, [](const Sample& x, double t) { return x.t < t; });
+  const auto hi = std::upper_bound(lo, s.end(), t1, [](double t, const Sample& x) { return t < x.t; });
+  return {static_cast<size_t>(lo - s.begin()), static_cast<size_t>(hi - s.begin())};
+}
+
 double mean_of(const std::vector<Sample>& s, Channel c, double t0, double t1) {
   double sum = 0;
   int n = 0;
-  for (const auto& x : s) {
-    const double v = x.measured[c];
-    if (x.t >= t0 && x.t <= t1 && std::isfinite(v)) {
+  const auto [first, last] = time_window(s, t0, t1);
+  for (size_t i = first; i < last; ++i) {
+    const double v = s[i].measured[c];
+    if (std::isfinite(v)) {
       sum += v;
       ++n;
     }
@@ -43,10 +52,10 @@ double median_of(std::vector<double> v) {
 
 /// Median of a channel over the last `span` seconds of a record.
 double tail_median(const std::vector<Sample>& s, Channel c, double span) {
-  std::vector<double> v;
   if (s.empty()) return kNaN;
-  for (const auto& x : s)
-    if (x.t >= s.back().t - span) v.push_back(x.measured[c]);
+  const auto [first, last] = time_window(s, s.back().t - span, s.back().t);
+  std::vector<double> v;
+  for (size_t i = first; i < last; ++i) v.push_back(s[i].measured[c]);
   return median_of(v);
 }
 
@@ -66,9 +75,9 @@ double slope_over(const std::vector<Sample>& s, const std::vector<size_t>& idx, 
 }
 
 std::vector<size_t> in_time(const std::vector<Sample>& s, double t0, double t1) {
-  std::vector<size_t> idx;
-  for (size_t i = 0; i < s.size(); ++i)
-    if (s[i].t >= t0 && s[i].t <= t1) idx.push_back(i);
+  const auto [first, last] = time_window(s, t0, t1);
+  std::vector<size_t> idx(last - first);
+  for (size_t i = first; i < last; ++i) idx[i - first] = i;
   return idx;
 }
 

@@ -47,6 +47,9 @@ TrendPoint trend_point(const std::string& path) {
     p.serial = run->info.serial;
     p.date = run->info.date;
     const Verdict v = judge(*run, rig);
+    if (const auto* s = v.find(StepId::internal_leakage)) p.leakage_limit = s->limit;
+    if (const auto* s = v.find(StepId::starting_pressure_extend)) p.start_extend_limit = s->limit;
+    if (const auto* s = v.find(StepId::starting_pressure_retract)) p.start_retract_limit = s->limit;
     if (const auto* s = v.find(StepId::internal_leakage); s && s->run) {
       p.leakage = s->value;
       p.leakage_coeff = std::isfinite(s->detail("settle.coefficient")) ? s->detail("settle.coefficient")
@@ -75,20 +78,7 @@ TrendPoint trend_point(const std::string& path) {
   return p;
 }
 
-std::vector<std::pair<StepId, double>> trend_limits(const std::string& path) {
-  const CampaignStore store = CampaignStore::open(path);
-  std::vector<std::pair<StepId, double>> out;
-  if (const auto run = load_run(store)) {
-    for (StepId id :
-         {StepId::internal_leakage, StepId::starting_pressure_extend, StepId::starting_pressure_retract})
-      if (const StepPlan* s = run->plan.find(id))
-        out.emplace_back(id, id == StepId::internal_leakage ? s->limit * 60e6 : s->limit / 1e6);
-  }
-  return out;
-}
-
-Trend seal_trend(std::vector<TrendPoint> points, const TrendOptions& opt,
-                 const std::vector<std::pair<StepId, double>>& limits) {
+Trend seal_trend(std::vector<TrendPoint> points, const TrendOptions& opt) {
   Trend t;
   for (const auto& p : points) {
     if (p.serial.empty()) continue;
@@ -99,28 +89,29 @@ Trend seal_trend(std::vector<TrendPoint> points, const TrendOptions& opt,
   }
   std::stable_sort(points.begin(), points.end(),
                    [](const TrendPoint& a, const TrendPoint& b) { return a.date < b.date; });
-  auto limit_of = [&](StepId id) {
-    for (const auto& [s, v] : limits)
-      if (s == id) return v;
-    return kNaN;
-  };
   struct Fig {
     const char* name;
     double TrendPoint::*member;
-    StepId limit_step;
-    bool has_limit;
+    double TrendPoint::*limit;  ///< nullptr: no limit
   };
   const Fig figs[] = {
-      {"internal_leakage", &TrendPoint::leakage, StepId::internal_leakage, true},
-      {"starting_pressure_extend", &TrendPoint::start_extend, StepId::starting_pressure_extend, true},
-      {"starting_pressure_retract", &TrendPoint::start_retract, StepId::starting_pressure_retract, true},
-      {"eq17_k1", &TrendPoint::eq17_k1, StepId::internal_leakage, false}};
+      {"internal_leakage", &TrendPoint::leakage, &TrendPoint::leakage_limit},
+      {"starting_pressure_extend", &TrendPoint::start_extend, &TrendPoint::start_extend_limit},
+      {"starting_pressure_retract", &TrendPoint::start_retract, &TrendPoint::start_retract_limit},
+      {"eq17_k1", &TrendPoint::eq17_k1, nullptr}};
+  // the limit of a figure: the newest campaign's plan that has one
+  auto limit_of = [&](const Fig& f) {
+    if (!f.limit) return kNaN;
+    for (size_t j = points.size(); j-- > 0;)
+      if (std::isfinite(points[j].*f.limit)) return points[j].*f.limit;
+    return kNaN;
+  };
   for (size_t i = 0; i < points.size(); ++i) {
     const TrendPoint& p = points[i];
     for (const Fig& f : figs) {
       const double v = p.*f.member;
       if (!std::isfinite(v)) continue;
-      const double lim = f.has_limit ? limit_of(f.limit_step) : kNaN;
+      const double lim = limit_of(f);
       char b[200];
       if (std::isfinite(lim) && v > lim) {
         std::snprintf(b, sizeof b, "%.4g above the limit %.4g", v, lim);

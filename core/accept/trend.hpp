@@ -25,6 +25,8 @@ struct TrendPoint {
   double eq17_k1 = kNaN;        ///< m^3/(s*Pa), from the ordinary strokes
   double eq17_k2 = kNaN;        ///< m^3/(s*Pa)
   int eq17_strokes = 0;         ///< strokes the eq. 17 fit used
+  // the limits of the campaign's plan, in the figures' units (NaN without an acceptance run)
+  double leakage_limit = kNaN, start_extend_limit = kNaN, start_retract_limit = kNaN;
 };
 
 struct TrendWarning {
@@ -43,12 +45,9 @@ struct TrendOptions {
 
 /// The figures of a campaign file (an acceptance run, prediction strokes, or both).
 TrendPoint trend_point(const std::string& campaign_path);
-/// Orders the points by date, checks one serial number (throws PlanError "serial" naming the odd campaign),
-/// and warns on limits (those of the newest plan found) and on changes.
-Trend seal_trend(std::vector<TrendPoint> points, const TrendOptions& opt = {},
-                 const std::vector<std::pair<StepId, double>>& limits = {});
-/// Limits to judge the trend by, from a campaign's plan: (step, limit in the step's display unit).
-std::vector<std::pair<StepId, double>> trend_limits(const std::string& campaign_path);
+/// Orders the points by date, checks one serial number (throws PlanError "serial" naming the odd
+/// campaign), and warns on the limits of the newest campaign that has them and on changes.
+Trend seal_trend(std::vector<TrendPoint> points, const TrendOptions& opt = {});
 std::string trend_to_json(const Trend& t);
 
 }  // namespace hydrocast::accept

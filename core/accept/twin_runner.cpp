@@ -43,7 +43,6 @@ class Driver {
   rig::Setpoints& inputs() { return u_; }
   void apply() { port_.apply(u_); }
   double time() const { return last_.t; }
-  double dt() const { return dt_; }
   double temperature() const { return temperature_; }
   bool recording() const { return recording_; }
   void set_alarm(double pa) { alarm_ = pa; }
@@ -368,6 +367,13 @@ Run run_plan(RigPort& port, const Plan& plan, const RunInfo& info, const TwinRun
   Driver d(port, plan);
   d.run_for(0.5);
   const int n = static_cast<int>(plan.steps.size());
+  // steps from `from` on that will not run (those a resumed run finished keep their records)
+  auto stop_from = [&](int from, const std::string& why) {
+    for (int j = from; j < n; ++j) {
+      const StepId id = plan.steps[static_cast<size_t>(j)].id;
+      if (!finished.count(id)) run.aborted[std::string(to_string(id))] = why;
+    }
+  };
   // the oil at the test temperature before anything is measured
   try {
     const double t_warm = d.time();
@@ -377,13 +383,12 @@ Run run_plan(RigPort& port, const Plan& plan, const RunInfo& info, const TwinRun
         char b[160];
         std::snprintf(b, sizeof b, "not run: the oil did not reach %.1f degC within %.0f s (%.1f degC)",
                       plan.temperature, opt.warmup_s, d.last().measured.temp);
-        for (const auto& s : plan.steps) run.aborted[std::string(to_string(s.id))] = b;
+        stop_from(0, b);
         return run;
       }
     }
   } catch (const StepAbort& e) {
-    for (const auto& s : plan.steps)
-      run.aborted[std::string(to_string(s.id))] = std::string("not run: ") + e.what();
+    stop_from(0, std::string("not run: ") + e.what());
     return run;
   }
   for (int i = 0; i < n; ++i) {
@@ -391,8 +396,7 @@ Run run_plan(RigPort& port, const Plan& plan, const RunInfo& info, const TwinRun
     const std::string id(to_string(s.id));
     if (finished.count(s.id)) continue;
     if (opt.progress && !opt.progress(i, n, s.id)) {
-      for (int j = i; j < n; ++j)
-        run.aborted[std::string(to_string(plan.steps[static_cast<size_t>(j)].id))] = "cancelled";
+      stop_from(i, "cancelled");
       break;
     }
     bool answered = true;
@@ -406,8 +410,7 @@ Run run_plan(RigPort& port, const Plan& plan, const RunInfo& info, const TwinRun
       run.answers[id + "." + p.id] = *a;
     }
     if (!answered) {
-      for (int j = i; j < n; ++j)
-        run.aborted[std::string(to_string(plan.steps[static_cast<size_t>(j)].id))] = "cancelled";
+      stop_from(i, "cancelled");
       break;
     }
     std::vector<Record> recs;
@@ -442,9 +445,7 @@ Run run_plan(RigPort& port, const Plan& plan, const RunInfo& info, const TwinRun
       run.aborted[id] = e.what();
       if (d.recording()) recs.push_back(d.end());
       for (auto& r : recs) run.records.push_back(std::move(r));
-      for (int j = i + 1; j < n; ++j)
-        run.aborted[std::string(to_string(plan.steps[static_cast<size_t>(j)].id))] =
-            "not run: the plan stopped at " + id;
+      stop_from(i + 1, "not run: the plan stopped at " + id);
       break;
     }
     for (auto& r : recs) run.records.push_back(std::move(r));

@@ -17,9 +17,10 @@ class SimulatedWorker : public SourceWorker {
  public:
   explicit SimulatedWorker(SimulatedOptions opt)
       : opt_(std::move(opt)), rig_(opt_.rig, opt_.seed, 24.0, 1.5e6) {
-    u_ = rig_.inputs();
-    u_.heater_on = false;
-    rig_.command(u_);
+    sp_.relief25 = rig_.inputs().relief25_set;
+    sp_.heater_set = rig_.inputs().heater_set;
+    sp_.heater_on = false;
+    rig_.command(rig::inputs_for(opt_.rig, sp_, rig_.inputs()));
   }
 
  public slots:
@@ -49,31 +50,25 @@ class SimulatedWorker : public SourceWorker {
     }
     if (std::holds_alternative<EmergencyStop>(f)) {
       safe_ = true;
-      u_.valve7 = u_.valve17 = 0;
-      u_.heater_on = false;
+      sp_.valve7 = sp_.valve17 = 0;
+      sp_.heater_on = false;
       sp_.relief23 = 0.0;
       sp_.line_a_shut = false;
     }
     if (std::holds_alternative<ClearSafeState>(f)) safe_ = false;
     if (!safe_) {
       if (const auto* v = std::get_if<SetDirectionalValve>(&f))
-        (v->valve == 7 ? u_.valve7 : u_.valve17) = sign(v->position);
-      if (const auto* v = std::get_if<SetRelief25>(&f)) u_.relief25_set = v->kpa * 1000.0;
+        (v->valve == 7 ? sp_.valve7 : sp_.valve17) = sign(v->position);
+      if (const auto* v = std::get_if<SetRelief25>(&f)) sp_.relief25 = v->kpa * 1000.0;
       if (const auto* v = std::get_if<SetRelief23>(&f)) sp_.relief23 = v->kpa * 1000.0;
       if (const auto* v = std::get_if<SetShutoff26>(&f)) sp_.line_a_shut = v->shut;
       if (const auto* v = std::get_if<SetThrottle9>(&f)) sp_.throttle9 = v->ml_min * 1e-3 / 60000.0;
       if (const auto* v = std::get_if<SetValve8>(&f)) sp_.valve8 = v->ml_min * 1e-3 / 60000.0;
-      if (const auto* v = std::get_if<SetHeater>(&f)) u_.heater_on = v->on;
-      if (const auto* v = std::get_if<SetHeaterSetpoint>(&f)) u_.heater_set = v->cdeg / 100.0;
+      if (const auto* v = std::get_if<SetHeater>(&f)) sp_.heater_on = v->on;
+      if (const auto* v = std::get_if<SetHeaterSetpoint>(&f)) sp_.heater_set = v->cdeg / 100.0;
     }
     // the protocol's set points through the twin's one conversion (rig/setpoints.hpp)
-    sp_.valve7 = u_.valve7;
-    sp_.valve17 = u_.valve17;
-    sp_.relief25 = u_.relief25_set;
-    sp_.heater_on = u_.heater_on;
-    sp_.heater_set = u_.heater_set;
-    u_ = rig::inputs_for(opt_.rig, sp_, u_);
-    rig_.command(u_);
+    rig_.command(rig::inputs_for(opt_.rig, sp_, rig_.inputs()));
   }
 
  private:
@@ -97,8 +92,7 @@ class SimulatedWorker : public SourceWorker {
 
   SimulatedOptions opt_;
   rig::SimulatedRig rig_;
-  rig::RigInputs u_;
-  rig::Setpoints sp_;  ///< the set points the protocol carries (throttle as a flow, relief 23, valve 26)
+  rig::Setpoints sp_;  ///< the operator's settings as the protocol carries them
   QTimer* timer_ = nullptr;
   QElapsedTimer clock_;
   uint64_t k_ = 0, anchor_k_ = 0;

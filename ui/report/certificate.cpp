@@ -41,13 +41,11 @@ Cell text(const QString& t, bool strong = false) {
   return c;
 }
 
-Cell value_cell(double v, const QString& unit, const QString& key) {
-  Cell c;
-  c.text = number(v, decimals_for(unit)) + QChar(0x2009) + unit;
-  if (std::isfinite(v)) c.value = v;
-  c.key = key;
-  c.source = QStringLiteral("acceptance");
-  return c;
+}  // namespace
+
+QString value_text(double v, const std::string& unit) {
+  const QString u = q(unit);
+  return std::isfinite(v) ? number(v, decimals_for(u)) + QChar(0x2009) + u : number(v, 0);
 }
 
 QString limit_text(const accept::StepResult& s) {
@@ -55,6 +53,17 @@ QString limit_text(const accept::StepResult& s) {
   if (s.limit_type == "max") return QStringLiteral("≤ ") + n + QChar(0x2009) + u;
   if (s.limit_type == "min") return QStringLiteral("≥ ") + n + QChar(0x2009) + u;
   return number(s.nominal, decimals_for(u)) + QStringLiteral(" ± ") + n + QChar(0x2009) + u;
+}
+
+namespace {
+
+Cell value_cell(double v, const QString& unit, const QString& key) {
+  Cell c;
+  c.text = value_text(v, unit.toStdString());
+  if (std::isfinite(v)) c.value = v;
+  c.key = key;
+  c.source = QStringLiteral("acceptance");
+  return c;
 }
 
 QString verdict_word(bool pass) { return pass ? Certificate::tr("pass") : Certificate::tr("FAIL"); }

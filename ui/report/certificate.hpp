@@ -21,6 +21,11 @@ Report build_certificate(const accept::Run& run, const accept::Verdict& verdict,
 /// The step's title in the installed language ("Proof pressure").
 QString step_title(accept::StepId id);
 
+/// A value with its unit in the installed language's notation ("0,200 MPa"; "–" when there is none).
+QString value_text(double v, const std::string& unit);
+/// A step's limit as people read it: "≤ 0.300 MPa", "≥ 90.0 %", "250.00 ± 1.00 mm".
+QString limit_text(const accept::StepResult& s);
+
 /// A step's failure reason (written in English by core/accept) in the installed language where it is one
 /// of the common ones, as written otherwise.
 QString reason_text(const std::string& reason);

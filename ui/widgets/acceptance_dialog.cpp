@@ -16,7 +16,6 @@
 #include <QStandardPaths>
 #include <QTableWidget>
 #include <QVBoxLayout>
-#include <cmath>
 #include <set>
 
 #include "presenters/acceptance_run.hpp"
@@ -26,13 +25,6 @@ namespace hydrocast::ui {
 
 namespace {
 enum Column { kStep = 0, kState, kValue, kLimit, kNote, kColumns };
-
-QString value_text(double v, const std::string& unit) {
-  if (!std::isfinite(v)) return QStringLiteral("–");
-  const QString u = QString::fromStdString(unit);
-  const int dec = u == QLatin1String("MPa") ? 3 : u == QLatin1String("mm") ? 2 : 1;
-  return QLocale().toString(v, 'f', dec) + QChar(0x2009) + u;
-}
 }  // namespace
 
 AcceptanceDialog::AcceptanceDialog(const rig::RigConfig& rig, QWidget* parent)
@@ -252,12 +244,8 @@ void AcceptanceDialog::showResults(bool pass) {
     const auto& s = r->verdict.steps[static_cast<size_t>(row)];
     steps_->item(row, kState)->setText(!s.run ? tr("not run") : s.pass ? tr("pass") : tr("FAIL"));
     steps_->item(row, kState)->setForeground(s.pass ? QColor(0x1a, 0x7f, 0x37) : QColor(0xc0, 0x14, 0x1a));
-    steps_->item(row, kValue)->setText(value_text(s.value, s.unit));
-    const QString lim = value_text(s.limit, s.unit);
-    steps_->item(row, kLimit)
-        ->setText(s.limit_type == "max"   ? QStringLiteral("≤ ") + lim
-                  : s.limit_type == "min" ? QStringLiteral("≥ ") + lim
-                                          : value_text(s.nominal, s.unit) + QStringLiteral(" ± ") + lim);
+    steps_->item(row, kValue)->setText(report::value_text(s.value, s.unit));
+    steps_->item(row, kLimit)->setText(report::limit_text(s));
     steps_->item(row, kNote)->setText(report::reason_text(s.reason));
     steps_->item(row, kNote)->setToolTip(QString::fromStdString(s.reason));
   }

@@ -109,9 +109,7 @@ void TrendDialog::refresh() {
         for (const auto& f : files) pts.push_back(accept::trend_point(f.toStdString()));
         accept::TrendOptions o;
         o.max_change = max_change;
-        std::vector<std::pair<accept::StepId, double>> limits;
-        if (!files.isEmpty()) limits = accept::trend_limits(files.back().toStdString());
-        return accept::seal_trend(pts, o, limits);
+        return accept::seal_trend(pts, o);
       },
       [this](std::shared_ptr<accept::Trend> t) {
         trend_ = std::move(*t);
