@@ -15,7 +15,9 @@ PACKAGES=(
   libfann-dev libopenmpi-dev openmpi-bin libmodbus-dev
   # Qt 6
   qt6-base-dev qt6-base-dev-tools qt6-serialport-dev qt6-serialbus-dev
-  qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools qt6-svg-dev libgl-dev
+  qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools qt6-svg-dev qt6-charts-dev libgl-dev
+  # Qt Charts' CMake package needs Qt OpenGL's, which qt6-charts-dev does not pull in
+  libqt6opengl6-dev
   # test peers and viewers
   socat mbpoll xvfb xauth poppler-utils imagemagick lintian desktop-file-utils
   # qtbase's own German and Chinese strings, loaded by the desktop app when present

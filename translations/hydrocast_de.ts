@@ -381,7 +381,7 @@
     </message>
     <message>
         <source> (simulated)</source>
-        <translation> (simuliert)</translation>
+        <translation type="vanished"> (simuliert)</translation>
     </message>
     <message>
         <source>Campaign file</source>
@@ -511,6 +511,10 @@
         <source>An interrupted run of cylinder %1 is in this campaign&apos;s file (%2 of %3 steps finished): Resume continues it, Start begins afresh.</source>
         <translation>In der Datei dieser Kampagne liegt eine unterbrochene Prüfung des Zylinders %1 (%2 von %3 Schritten erledigt): Fortsetzen setzt sie fort, Starten beginnt neu.</translation>
     </message>
+    <message>
+        <source>Run on</source>
+        <translation>Ausführen auf</translation>
+    </message>
 </context>
 <context>
     <name>hydrocast::ui::AcceptanceRunner</name>
@@ -525,6 +529,65 @@
     <message>
         <source>Choose a new campaign file (this one exists): %1</source>
         <translation>Eine neue Kampagnendatei wählen (diese gibt es schon): %1</translation>
+    </message>
+    <message>
+        <source>Serial line %1, %2 Bd</source>
+        <translation>Serielle Leitung %1, %2 Bd</translation>
+    </message>
+    <message>
+        <source>Modbus RTU %1</source>
+        <translation>Modbus RTU %1</translation>
+    </message>
+    <message>
+        <source>Simulated rig (in process)</source>
+        <translation>Simulierter Prüfstand (im Programm)</translation>
+    </message>
+    <message>
+        <source>Choose the serial port of the rig.</source>
+        <translation>Wählen Sie die serielle Schnittstelle des Prüfstands.</translation>
+    </message>
+    <message>
+        <source>%1 (%2). The steps finished are kept; Resume continues the run.</source>
+        <translation>%1 (%2). Die abgeschlossenen Schritte bleiben erhalten; „Fortsetzen“ setzt den Lauf fort.</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::ChartView</name>
+    <message>
+        <source>Cannot write %1</source>
+        <translation>%1 kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <source>Save as .png or .svg: %1</source>
+        <translation>Als .png oder .svg speichern: %1</translation>
+    </message>
+    <message>
+        <source>Copy chart</source>
+        <translation>Diagramm kopieren</translation>
+    </message>
+    <message>
+        <source>Save chart</source>
+        <translation>Diagramm speichern</translation>
+    </message>
+    <message>
+        <source>Save as PNG…</source>
+        <translation>Als PNG speichern…</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png)</source>
+        <translation>PNG-Bild (*.png)</translation>
+    </message>
+    <message>
+        <source>Save as SVG…</source>
+        <translation>Als SVG speichern…</translation>
+    </message>
+    <message>
+        <source>SVG drawing (*.svg)</source>
+        <translation>SVG-Zeichnung (*.svg)</translation>
+    </message>
+    <message>
+        <source>Reset zoom (Home)</source>
+        <translation>Zoom zurücksetzen (Pos1)</translation>
     </message>
 </context>
 <context>
@@ -820,6 +883,58 @@
     <message>
         <source>licence</source>
         <translation>Lizenz</translation>
+    </message>
+    <message>
+        <source>the analysis charts (zoom, pan, crosshair)</source>
+        <translation>die Auswertediagramme (Zoom, Verschieben, Fadenkreuz)</translation>
+    </message>
+    <message>
+        <source>Wheel</source>
+        <translation>Mausrad</translation>
+    </message>
+    <message>
+        <source>Chart: zoom about the cursor (in Results: click the chart first, or hold Ctrl)</source>
+        <translation>Diagramm: um den Mauszeiger zoomen (in Ergebnisse: erst das Diagramm anklicken oder Strg halten)</translation>
+    </message>
+    <message>
+        <source>Left drag</source>
+        <translation>Ziehen mit linker Taste</translation>
+    </message>
+    <message>
+        <source>Chart: zoom to the rectangle</source>
+        <translation>Diagramm: auf das Rechteck zoomen</translation>
+    </message>
+    <message>
+        <source>Middle drag, Ctrl+left drag, arrow keys</source>
+        <translation>Ziehen mit mittlerer Taste, Strg+linke Taste, Pfeiltasten</translation>
+    </message>
+    <message>
+        <source>Chart: pan</source>
+        <translation>Diagramm: verschieben</translation>
+    </message>
+    <message>
+        <source>Double click, Home</source>
+        <translation>Doppelklick, Pos1</translation>
+    </message>
+    <message>
+        <source>Chart: back to the whole chart</source>
+        <translation>Diagramm: zurück zum ganzen Diagramm</translation>
+    </message>
+    <message>
+        <source>Click on a legend entry</source>
+        <translation>Klick auf einen Legendeneintrag</translation>
+    </message>
+    <message>
+        <source>Chart: hide or show the series</source>
+        <translation>Diagramm: Datenreihe aus- oder einblenden</translation>
+    </message>
+    <message>
+        <source>Right click</source>
+        <translation>Rechtsklick</translation>
+    </message>
+    <message>
+        <source>Chart: copy, save as PNG or SVG</source>
+        <translation>Diagramm: kopieren, als PNG oder SVG speichern</translation>
     </message>
 </context>
 <context>
@@ -1258,6 +1373,22 @@
     <message>
         <source>About HydroCast</source>
         <translation>Über HydroCast</translation>
+    </message>
+    <message>
+        <source>the acceptance test holds the port</source>
+        <translation>die Abnahmeprüfung belegt die Schnittstelle</translation>
+    </message>
+    <message>
+        <source>%1: held by the acceptance test</source>
+        <translation>%1: von der Abnahmeprüfung belegt</translation>
+    </message>
+    <message>
+        <source>acceptance test on %1</source>
+        <translation>Abnahmeprüfung an %1</translation>
+    </message>
+    <message>
+        <source>acceptance test released %1</source>
+        <translation>Abnahmeprüfung hat %1 freigegeben</translation>
     </message>
 </context>
 <context>

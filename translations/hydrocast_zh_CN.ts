@@ -381,7 +381,7 @@
     </message>
     <message>
         <source> (simulated)</source>
-        <translation>（仿真）</translation>
+        <translation type="vanished">（仿真）</translation>
     </message>
     <message>
         <source>Campaign file</source>
@@ -511,6 +511,10 @@
         <source>An interrupted run of cylinder %1 is in this campaign&apos;s file (%2 of %3 steps finished): Resume continues it, Start begins afresh.</source>
         <translation>该试验数据文件中有液压缸 %1 的一次中断试验（已完成 %2/%3 个步骤）：“继续”将接着进行，“开始”将重新开始。</translation>
     </message>
+    <message>
+        <source>Run on</source>
+        <translation>运行于</translation>
+    </message>
 </context>
 <context>
     <name>hydrocast::ui::AcceptanceRunner</name>
@@ -525,6 +529,65 @@
     <message>
         <source>Choose a new campaign file (this one exists): %1</source>
         <translation>请选择新的试验数据文件（该文件已存在）：%1</translation>
+    </message>
+    <message>
+        <source>Serial line %1, %2 Bd</source>
+        <translation>串行线路 %1，%2 Bd</translation>
+    </message>
+    <message>
+        <source>Modbus RTU %1</source>
+        <translation>Modbus RTU %1</translation>
+    </message>
+    <message>
+        <source>Simulated rig (in process)</source>
+        <translation>仿真试验台（进程内）</translation>
+    </message>
+    <message>
+        <source>Choose the serial port of the rig.</source>
+        <translation>请选择试验台的串口。</translation>
+    </message>
+    <message>
+        <source>%1 (%2). The steps finished are kept; Resume continues the run.</source>
+        <translation>%1（%2）。已完成的步骤已保留；“继续”可接着运行。</translation>
+    </message>
+</context>
+<context>
+    <name>hydrocast::ui::ChartView</name>
+    <message>
+        <source>Cannot write %1</source>
+        <translation>无法写入 %1</translation>
+    </message>
+    <message>
+        <source>Save as .png or .svg: %1</source>
+        <translation>请保存为 .png 或 .svg：%1</translation>
+    </message>
+    <message>
+        <source>Copy chart</source>
+        <translation>复制图表</translation>
+    </message>
+    <message>
+        <source>Save chart</source>
+        <translation>保存图表</translation>
+    </message>
+    <message>
+        <source>Save as PNG…</source>
+        <translation>另存为 PNG…</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png)</source>
+        <translation>PNG 图像 (*.png)</translation>
+    </message>
+    <message>
+        <source>Save as SVG…</source>
+        <translation>另存为 SVG…</translation>
+    </message>
+    <message>
+        <source>SVG drawing (*.svg)</source>
+        <translation>SVG 图形 (*.svg)</translation>
+    </message>
+    <message>
+        <source>Reset zoom (Home)</source>
+        <translation>重置缩放（Home）</translation>
     </message>
 </context>
 <context>
@@ -820,6 +883,58 @@
     <message>
         <source>licence</source>
         <translation>许可证</translation>
+    </message>
+    <message>
+        <source>the analysis charts (zoom, pan, crosshair)</source>
+        <translation>分析图表（缩放、平移、十字光标）</translation>
+    </message>
+    <message>
+        <source>Wheel</source>
+        <translation>滚轮</translation>
+    </message>
+    <message>
+        <source>Chart: zoom about the cursor (in Results: click the chart first, or hold Ctrl)</source>
+        <translation>图表：以光标为中心缩放（在结果页中：先单击图表，或按住 Ctrl）</translation>
+    </message>
+    <message>
+        <source>Left drag</source>
+        <translation>左键拖动</translation>
+    </message>
+    <message>
+        <source>Chart: zoom to the rectangle</source>
+        <translation>图表：缩放到矩形区域</translation>
+    </message>
+    <message>
+        <source>Middle drag, Ctrl+left drag, arrow keys</source>
+        <translation>中键拖动、Ctrl+左键拖动、方向键</translation>
+    </message>
+    <message>
+        <source>Chart: pan</source>
+        <translation>图表：平移</translation>
+    </message>
+    <message>
+        <source>Double click, Home</source>
+        <translation>双击、Home</translation>
+    </message>
+    <message>
+        <source>Chart: back to the whole chart</source>
+        <translation>图表：回到完整图表</translation>
+    </message>
+    <message>
+        <source>Click on a legend entry</source>
+        <translation>单击图例项</translation>
+    </message>
+    <message>
+        <source>Chart: hide or show the series</source>
+        <translation>图表：隐藏或显示该数据系列</translation>
+    </message>
+    <message>
+        <source>Right click</source>
+        <translation>右键单击</translation>
+    </message>
+    <message>
+        <source>Chart: copy, save as PNG or SVG</source>
+        <translation>图表：复制，另存为 PNG 或 SVG</translation>
     </message>
 </context>
 <context>
@@ -1258,6 +1373,22 @@
     <message>
         <source>About HydroCast</source>
         <translation>关于 HydroCast</translation>
+    </message>
+    <message>
+        <source>the acceptance test holds the port</source>
+        <translation>验收试验正在占用该端口</translation>
+    </message>
+    <message>
+        <source>%1: held by the acceptance test</source>
+        <translation>%1：被验收试验占用</translation>
+    </message>
+    <message>
+        <source>acceptance test on %1</source>
+        <translation>在 %1 上进行验收试验</translation>
+    </message>
+    <message>
+        <source>acceptance test released %1</source>
+        <translation>验收试验已释放 %1</translation>
     </message>
 </context>
 <context>

@@ -1,6 +1,7 @@
 # ui/: the desktop app's widgets, presenters and models (library hc_ui).
 # Presenters, models and sources need Qt Core only and are tested without
-# widgets. The live view paints its plots with QPainter (plot/plot_panel.cpp).
+# widgets. The live view paints its plots with QPainter (plot/plot_panel.cpp); the
+# analysis charts are Qt Charts views (plot/chart_view.cpp).
 # ui/report: the report and exports (hc_report), Qt Gui only, shared with hydrocast-cli.
 add_subdirectory(report)
 qt_add_resources(HC_UI_RESOURCES ${PROJECT_SOURCE_DIR}/resources/hydrocast.qrc)
@@ -40,7 +41,7 @@ add_library(hc_ui STATIC
   settings/language.cpp
   ${HC_UI_RESOURCES})
 target_include_directories(hc_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(hc_ui PUBLIC Qt6::Widgets Qt6::SerialPort hc_rig hc_data hc_eval hc_predict hc_report hc_io)
+target_link_libraries(hc_ui PUBLIC Qt6::Widgets Qt6::Charts Qt6::Svg Qt6::SerialPort hc_rig hc_data hc_eval hc_predict hc_report hc_io)
 target_compile_definitions(hc_ui PUBLIC HC_VERSION="${PROJECT_VERSION}")
 hc_target_defaults(hc_ui)
 

@@ -62,6 +62,8 @@ class TestHelp : public QObject {
     const QStringList keys = shortcut_lines(w);
     const QString all = keys.join('\n');
     QVERIFY2(all.contains(QStringLiteral("F12")), qPrintable(all));
+    QVERIFY2(all.contains(QStringLiteral("Double click, Home\tChart: back to the whole chart")),
+             qPrintable(all));
     QVERIFY2(all.contains(QKeySequence(QKeySequence::Open).toString(QKeySequence::NativeText) +
                           QStringLiteral("\tCampaign › Open campaign")),
              qPrintable(all));

@@ -41,6 +41,8 @@ constexpr Library kLibraries[] = {
     {"Qt 6 (Core, Gui, Widgets, Svg, SerialPort, SerialBus)",
      QT_TRANSLATE_NOOP("hydrocast::ui::Help", "the desktop app, serial and Modbus acquisition, reports"),
      "LGPL-3.0-only or GPL-2.0-or-later"},
+    {"Qt Charts", QT_TRANSLATE_NOOP("hydrocast::ui::Help", "the analysis charts (zoom, pan, crosshair)"),
+     "GPL-3.0-only"},
     {"Boost.Odeint", QT_TRANSLATE_NOOP("hydrocast::ui::Help", "the rig twin's stiff solver"), "BSL-1.0"},
     {"Eigen", QT_TRANSLATE_NOOP("hydrocast::ui::Help", "networks, trainers, least squares"), "MPL-2.0"},
     {"SQLite", QT_TRANSLATE_NOOP("hydrocast::ui::Help", "the campaign store"), "public domain"},
@@ -122,6 +124,15 @@ QStringList shortcut_lines(const QMainWindow& window) {
         listed = listed || l.startsWith(a->shortcut().toString(QKeySequence::NativeText) + '\t');
       if (!listed) out << line;
     }
+  // the analysis charts' mouse and keys (plot/chart_view.hpp)
+  const QString tab = QStringLiteral("\t");
+  out << Help::tr("Wheel") + tab +
+             Help::tr("Chart: zoom about the cursor (in Results: click the chart first, or hold Ctrl)")
+      << Help::tr("Left drag") + tab + Help::tr("Chart: zoom to the rectangle")
+      << Help::tr("Middle drag, Ctrl+left drag, arrow keys") + tab + Help::tr("Chart: pan")
+      << Help::tr("Double click, Home") + tab + Help::tr("Chart: back to the whole chart")
+      << Help::tr("Click on a legend entry") + tab + Help::tr("Chart: hide or show the series")
+      << Help::tr("Right click") + tab + Help::tr("Chart: copy, save as PNG or SVG");
   return out;
 }
 

@@ -33,6 +33,7 @@
 #include "io/modbus_rtu_source.hpp"
 #include "io/serial_line_transport.hpp"
 #include "io/source.hpp"
+#include "plot/chart_view.hpp"
 #include "predict/model_file.hpp"
 #include "presenters/experiment_run.hpp"
 #include "settings/theme.hpp"
@@ -73,6 +74,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), safety_(rig::defa
   });
   applySource(settings_.source());
   live_->setUnits(settings_.display().units());
+  results_->setUnits(settings_.display().units());
   const QByteArray g = settings_.windowGeometry();
   if (!g.isEmpty())
     restoreGeometry(g);
@@ -110,6 +112,7 @@ void MainWindow::buildUi() {
   file->addAction(tr("&Seal wear across campaigns\u2026"), this, [this] {
     auto* d = new TrendDialog(this);
     d->setAttribute(Qt::WA_DeleteOnClose);
+    d->chart()->setUnits(settings_.display().units());
     d->show();
   });
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
@@ -464,6 +467,7 @@ void MainWindow::applyDisplay(const DisplaySettings& d) {
   settings_.setDisplay(d);
   if (d.theme != before.theme) apply_theme(d.theme);
   live_->setUnits(d.units());
+  results_->setUnits(d.units());
   if (d.language != before.language)
     statusBar()->showMessage(tr("The new language applies when HydroCast is started again."), 8000);
 }

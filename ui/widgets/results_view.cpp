@@ -276,6 +276,8 @@ void ResultsView::showReport(std::shared_ptr<report::Report> r) {
           auto* c = new ChartView(box);
           c->setObjectName(b.chart.id);
           c->setAspect(b.chart_height);
+          c->setWheelNeedsFocus(true);  // the wheel scrolls the page until the chart is clicked
+          c->setUnits(units_);
           c->setChart(b.chart);
           c->setMinimumHeight(280);
           bl->addWidget(c);
@@ -295,6 +297,11 @@ void ResultsView::showReport(std::shared_ptr<report::Report> r) {
                        .arg(charts_.size())
                        .arg(report_->created_utc));
   emit shownChanged();
+}
+
+void ResultsView::setUnits(const Units& u) {
+  units_ = u;
+  for (ChartView* c : charts_) c->setUnits(u);
 }
 
 std::vector<QString> ResultsView::exportWeights(const QString& dir, const QString& format) {

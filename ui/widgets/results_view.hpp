@@ -7,6 +7,8 @@
 // characteristic plots; and the exports (weights, data, report).
 #pragma once
 
+#include "settings/units.hpp"
+
 #include <QWidget>
 #include <memory>
 
@@ -37,6 +39,8 @@ class ResultsView : public QWidget {
   /// Optional `hydrocast-cli position --json` results shown with the report.
   void setPositioning(const QString& path);
   QString campaign() const { return campaign_; }
+  /// The units the charts' pressure axes are shown in.
+  void setUnits(const Units& u);
   /// Evaluates the model on the campaign off the GUI thread.
   void evaluate();
   /// The report last shown (null before the first evaluation).
@@ -77,6 +81,7 @@ class ResultsView : public QWidget {
   std::vector<QWidget*> section_boxes_;
   std::vector<QTableWidget*> tables_;
   std::vector<ChartView*> charts_;
+  Units units_;
   std::shared_ptr<report::Report> report_;
   BackgroundJob job_;
   std::atomic<double> progress_{0.0};
