@@ -57,6 +57,9 @@ target_compile_definitions(test_ui_translations PRIVATE HC_LUPDATE="$<TARGET_FIL
 if(TARGET hydrocast-rig)
   hc_qtest(test_ui_io_source LABELS ui SOURCES test_io_source.cpp)
   add_dependencies(test_ui_io_source hydrocast-rig)
+  # Run -> Acceptance test over the app's serial and Modbus sources, the port handed over and back
+  hc_qtest(test_ui_acceptance_link LABELS ui SOURCES test_acceptance_link.cpp)
+  add_dependencies(test_ui_acceptance_link hydrocast-rig)
 endif()
 if(TARGET hydrocast)
   # the start options: a language and theme for one start; a bad value is refused with a message

@@ -18,6 +18,7 @@
 #include "io/serial_line_transport.hpp"
 #include "rig/campaign_runner.hpp"
 #include "rig/rig_config.hpp"
+#include "rig_process.hpp"
 #include "sources/io_source.hpp"
 #include "test_support.hpp"
 
@@ -26,28 +27,9 @@ using namespace hydrocast::ui;
 
 namespace {
 
-QString rig_binary() { return qEnvironmentVariable("HC_BIN_DIR") + QStringLiteral("/hydrocast-rig"); }
-
-/// hydrocast-rig on a pty at `link`, logging to `log`.
-struct RigProcess {
-  QProcess p;
-  RigProcess(const QString& link, const QString& log, const QStringList& extra = {}) {
-    p.setProcessChannelMode(QProcess::ForwardedErrorChannel);
-    p.start(rig_binary(), QStringList{"--link", link, "--log", log} + extra);
-  }
-  ~RigProcess() {
-    p.terminate();
-    if (!p.waitForFinished(5000)) p.kill();
-    p.waitForFinished(2000);
-  }
-};
-
-bool wait_for_file(const QString& path, int ms) {
-  QElapsedTimer t;
-  t.start();
-  while (!QFile::exists(path) && t.elapsed() < ms) QTest::qWait(20);
-  return QFile::exists(path);
-}
+using test::rig_binary;
+using test::RigProcess;
+using test::wait_for_file;
 
 std::unique_ptr<IoSource> serial_source(const QString& link) {
   io::SerialLineOptions o;

@@ -1,10 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "presenters/acceptance_run.hpp"
 
+#include <QCoreApplication>
+#include <QEventLoop>
 #include <filesystem>
+#include <memory>
 
 #include "accept/twin_runner.hpp"
 #include "data/campaign_store.hpp"
+#include "io/modbus_rtu_source.hpp"
+#include "io/rig_link_port.hpp"
+#include "io/serial_line_transport.hpp"
 
 namespace hydrocast::ui {
 
@@ -14,7 +20,37 @@ std::filesystem::path part_of(const std::filesystem::path& out) {
   p += ".part";
   return p;
 }
+
+/// The device behind `l` as an io::Source, owned by the calling thread.
+std::unique_ptr<io::Source> open_link(const AcceptanceLink& l) {
+  if (l.kind == AcceptanceLink::Kind::serial_line) {
+    io::SerialLineOptions o;
+    o.port = l.port;
+    if (l.baud > 0) o.baud = l.baud;
+    return std::make_unique<io::SerialLineTransport>(o);
+  }
+  io::ModbusOptions o;
+  o.port = l.port;
+  o.map = io::ModbusMap::load("hydrocast-rig");  // the register map the set-point commands are written in
+  o.baud = l.baud;
+  o.slave_id = l.unit;
+  return std::make_unique<io::ModbusRtuSource>(std::move(o));
+}
 }  // namespace
+
+QString AcceptanceLink::describe() const {
+  switch (kind) {
+    case Kind::twin:
+      break;
+    case Kind::serial_line:
+      return QCoreApplication::translate("hydrocast::ui::AcceptanceRunner", "Serial line %1, %2 Bd")
+          .arg(port)
+          .arg(baud > 0 ? baud : io::SerialLineOptions{}.baud);
+    case Kind::modbus_rtu:
+      return QCoreApplication::translate("hydrocast::ui::AcceptanceRunner", "Modbus RTU %1").arg(port);
+  }
+  return QCoreApplication::translate("hydrocast::ui::AcceptanceRunner", "Simulated rig (in process)");
+}
 
 std::optional<accept::Run> interrupted_run(const QString& campaign) {
   const auto part = part_of(campaign.toStdString());
@@ -87,6 +123,10 @@ bool AcceptanceRunner::start(const AcceptanceRequest& req) {
     emit failed(tr("The plan cannot run on this rig: %1").arg(QString::fromUtf8(e.what())));
     return false;
   }
+  if (req.link.kind != AcceptanceLink::Kind::twin && req.link.port.isEmpty()) {
+    emit failed(tr("Choose the serial port of the rig."));
+    return false;
+  }
   const std::filesystem::path out = req.campaign.toStdString();
   if (req.campaign.isEmpty() || std::filesystem::exists(out)) {
     emit failed(tr("Choose a new campaign file (this one exists): %1").arg(req.campaign));
@@ -122,7 +162,11 @@ bool AcceptanceRunner::start(const AcceptanceRequest& req) {
         if (!partial) std::filesystem::remove(part);
         {
           CampaignStore store = partial ? CampaignStore::open(part) : CampaignStore::create(part);
-          if (!partial) accept::init_campaign(store, req.rig, req.plan, "simulated");
+          const bool over_link = req.link.kind != AcceptanceLink::Kind::twin;
+          if (!partial) {
+            accept::init_campaign(store, req.rig, req.plan, over_link ? "acquired" : "simulated");
+            if (over_link) store.set_meta("port", req.link.port.toStdString());
+          }
           accept::RunWriter writer(store);
           if (partial) {
             // a step aborted last time runs again: its stored records leave the run
@@ -136,7 +180,27 @@ bool AcceptanceRunner::start(const AcceptanceRequest& req) {
             opt.resume = &*partial;
           }
           opt.step_done = [&writer](const accept::Run& run) { writer.write(run); };
-          r.run = accept::run_plan_on_twin(req.rig, req.plan, req.info, opt);
+          if (over_link) {
+            // the device's source lives on this thread: RigLinkPort runs this thread's event loop while it
+            // waits for samples (the event dispatcher is made before the port opens its notifiers)
+            QEventLoop dispatcher;
+            (void)dispatcher;
+            const auto link = open_link(req.link);
+            io::RigLinkPort port(*link, req.rig);
+            link->start();
+            try {
+              r.run = accept::run_plan(port, req.plan, req.info, opt);
+            } catch (const std::runtime_error& e) {
+              link->stop();
+              // what ran is stored step by step: the .part file stays for Resume
+              throw std::runtime_error(tr("%1 (%2). The steps finished are kept; Resume continues the run.")
+                                           .arg(QString::fromUtf8(e.what()), req.link.describe())
+                                           .toStdString());
+            }
+            link->stop();
+          } else {
+            r.run = accept::run_plan_on_twin(req.rig, req.plan, req.info, opt);
+          }
           writer.write(r.run);
         }
         r.verdict = accept::judge(r.run, req.rig);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// An acceptance plan run on the simulated rig off the GUI thread
-// (docs/acceptance.md): each step announced before it runs, the operator's
+// An acceptance plan run off the GUI thread, on the simulated rig in process
+// or on a device over its serial link (line protocol or Modbus RTU, through
+// io::RigLinkPort; docs/acceptance.md): each step announced before it runs, the operator's
 // prompts asked on the GUI thread (the run waits for the answer), a pause
 // that holds the run before the next step, cancel, and at the end the run
 // stored in a new campaign file (written to a temporary name and renamed, so
@@ -19,8 +20,20 @@
 
 namespace hydrocast::ui {
 
+/// Where a plan runs: the twin in process, or a device behind a serial port.
+struct AcceptanceLink {
+  enum class Kind { twin, serial_line, modbus_rtu };
+  Kind kind = Kind::twin;
+  QString port;  ///< device name or path (COM3, /dev/ttyUSB0, a hydrocast-rig link)
+  int baud = 0;  ///< 0: the protocol's default (921600 for the line protocol, the register map's for Modbus)
+  int unit = 0;  ///< Modbus slave address (0: the register map's)
+  /// A line for the dialog ("Serial line /dev/ttyUSB0, 921600 Bd").
+  QString describe() const;
+};
+
 struct AcceptanceRequest {
-  rig::RigConfig rig;
+  rig::RigConfig rig;  ///< the rig the plan runs on (behind the link, it must describe the device's rig)
+  AcceptanceLink link;
   accept::Plan plan;
   accept::RunInfo info;
   QString campaign;  ///< campaign file to create (.hcdb)
@@ -64,6 +77,7 @@ class AcceptanceRunner : public QObject {
   void prompt(const QString& step, const QString& text, bool reading, const QString& unit,
               const QString& answer);
   void finished(bool pass);
+  /// The run stopped with an error; over a link, the steps finished stay in the campaign's .part file.
   void failed(const QString& message);
 
  private:

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "widgets/acceptance_dialog.hpp"
 
+#include <QComboBox>
 #include <QDate>
 #include <QDir>
 #include <QFileDialog>
@@ -18,7 +19,6 @@
 #include <QVBoxLayout>
 #include <set>
 
-#include "presenters/acceptance_run.hpp"
 #include "report/certificate.hpp"
 
 namespace hydrocast::ui {
@@ -47,9 +47,12 @@ AcceptanceDialog::AcceptanceDialog(const rig::RigConfig& rig, QWidget* parent)
   form->addRow(tr("Cylinder serial number"), serial_);
   form->addRow(tr("Operator"), operator_);
   form->addRow(tr("Test plan"), plan_row);
-  form->addRow(
-      tr("Rig"),
-      new QLabel(QString::fromStdString(rig_.name.empty() ? rig_.id : rig_.name) + tr(" (simulated)"), this));
+  form->addRow(tr("Rig"), new QLabel(QString::fromStdString(rig_.name.empty() ? rig_.id : rig_.name), this));
+  link_ = new QComboBox(this);
+  link_->setObjectName(QStringLiteral("link"));
+  links_.push_back(AcceptanceLink{});
+  link_->addItem(links_.back().describe());
+  form->addRow(tr("Run on"), link_);
   form->addRow(tr("Campaign file"), campaign_);
   v->addLayout(form);
 
@@ -143,9 +146,16 @@ AcceptanceDialog::AcceptanceDialog(const rig::RigConfig& rig, QWidget* parent)
             prompt_box_->show();
             (reading ? static_cast<QWidget*>(answer_) : confirm_)->setFocus();
           });
-  connect(runner_, &AcceptanceRunner::finished, this, &AcceptanceDialog::showResults);
+  connect(runner_, &AcceptanceRunner::finished, this, [this](bool pass) {
+    releasePort();
+    showResults(pass);
+  });
   connect(runner_, &AcceptanceRunner::failed, this, [this](const QString& msg) {
+    releasePort();
+    prompt_box_->hide();
+    checkInterrupted();  // a link that failed mid-run leaves the finished steps for Resume
     verdict_->setText(msg);
+    link_->setEnabled(true);
     start_->setEnabled(true);
     pause_->setEnabled(false);
     abort_->setEnabled(false);
@@ -154,7 +164,30 @@ AcceptanceDialog::AcceptanceDialog(const rig::RigConfig& rig, QWidget* parent)
   updateDefaultCampaign();
 }
 
-AcceptanceDialog::~AcceptanceDialog() { runner_->cancel(); }
+AcceptanceDialog::~AcceptanceDialog() {
+  runner_->cancel();
+  delete runner_;  // waits for the run: the port is free before it is given back
+  runner_ = nullptr;
+  releasePort();
+}
+
+void AcceptanceDialog::offerLink(const AcceptanceLink& link, bool choose) {
+  links_.push_back(link);
+  link_->addItem(link.describe());
+  if (choose) link_->setCurrentIndex(link_->count() - 1);
+}
+
+const AcceptanceLink& AcceptanceDialog::link() const {
+  const int i = link_->currentIndex();
+  return links_.at(i < 0 ? 0 : static_cast<size_t>(i));
+}
+
+void AcceptanceDialog::releasePort() {
+  if (claimed_port_.isEmpty()) return;
+  const QString port = claimed_port_;
+  claimed_port_.clear();
+  emit portClaimed(false, port);
+}
 
 void AcceptanceDialog::setPlan(const accept::Plan& plan) {
   plan_ = plan;
@@ -221,11 +254,21 @@ void AcceptanceDialog::start(bool resume) {
   req.info.date = QDate::currentDate().toString(Qt::ISODate).toStdString();
   req.campaign = campaign_->text();
   req.resume = resume;
+  req.link = link();
   QDir().mkpath(QFileInfo(req.campaign).absolutePath());
   fillSteps();
   verdict_->clear();
   certificate_->setEnabled(false);
-  if (!runner_->start(req)) return;
+  // the port is let go by its holder before the run opens it
+  if (req.link.kind != AcceptanceLink::Kind::twin && !req.link.port.isEmpty()) {
+    claimed_port_ = req.link.port;
+    emit portClaimed(true, claimed_port_);
+  }
+  if (!runner_->start(req)) {
+    releasePort();
+    return;
+  }
+  link_->setEnabled(false);
   start_->setEnabled(false);
   resume_->setEnabled(false);
   pause_->setEnabled(true);
@@ -234,6 +277,7 @@ void AcceptanceDialog::start(bool resume) {
 
 void AcceptanceDialog::showResults(bool pass) {
   prompt_box_->hide();
+  link_->setEnabled(true);
   pause_->setChecked(false);
   pause_->setEnabled(false);
   abort_->setEnabled(false);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The acceptance test of a cylinder on the simulated rig (docs/acceptance.md):
-// who tests which cylinder, the plan, the campaign file to write; then the
+// The acceptance test of a cylinder (docs/acceptance.md), on the simulated rig
+// or on the rig behind the app's serial data source (line protocol or Modbus
+// RTU): who tests which cylinder, the plan, the campaign file to write; then the
 // plan's steps with their state as they run, the operator's prompts answered
 // in the dialog, pause/resume before the next step, abort, and at the end each
 // step's value, limit and verdict and the test certificate (PDF or HTML, in
@@ -10,9 +11,13 @@
 
 #include <QDialog>
 
+#include <vector>
+
 #include "accept/plan.hpp"
+#include "presenters/acceptance_run.hpp"
 #include "rig/rig_config.hpp"
 
+class QComboBox;
 class QGroupBox;
 class QLabel;
 class QLineEdit;
@@ -21,8 +26,6 @@ class QTableWidget;
 
 namespace hydrocast::ui {
 
-class AcceptanceRunner;
-
 class AcceptanceDialog : public QDialog {
   Q_OBJECT
  public:
@@ -30,6 +33,11 @@ class AcceptanceDialog : public QDialog {
   ~AcceptanceDialog() override;
 
   void setPlan(const accept::Plan& plan);
+  /// Offers a device link beside the simulated rig (and chooses it when `choose`).
+  void offerLink(const AcceptanceLink& link, bool choose = true);
+  /// The link the next run uses.
+  const AcceptanceLink& link() const;
+  QComboBox* linkCombo() const { return link_; }
   const accept::Plan& plan() const { return plan_; }
   AcceptanceRunner* runner() const { return runner_; }
   QLineEdit* serialEdit() const { return serial_; }
@@ -48,7 +56,13 @@ class AcceptanceDialog : public QDialog {
   /// failure.
   bool writeCertificate(const QString& path);
 
+ signals:
+  /// A run over a link takes the serial port (true) and gives it back when it ends (false): whoever holds
+  /// the port meanwhile (the app's live source) lets it go and takes it again.
+  void portClaimed(bool held, const QString& port);
+
  private:
+  void releasePort();
   void start(bool resume = false);
   void checkInterrupted();
   void fillSteps();
@@ -61,6 +75,9 @@ class AcceptanceDialog : public QDialog {
   QLineEdit* serial_;
   QLineEdit* operator_;
   QLineEdit* campaign_;
+  QComboBox* link_;
+  std::vector<AcceptanceLink> links_;
+  QString claimed_port_;
   QLabel* plan_label_;
   QTableWidget* steps_;
   QGroupBox* prompt_box_;

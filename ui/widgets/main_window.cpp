@@ -88,6 +88,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), safety_(rig::defa
 
 MainWindow::~MainWindow() {
   if (wizard_) delete wizard_.data();
+  // an acceptance dialog still open ends its run (and gives its port back) while this window is whole
+  for (auto* d : findChildren<AcceptanceDialog*>()) delete d;
   if (source_) source_->stop();
 }
 
@@ -134,6 +136,13 @@ void MainWindow::buildUi() {
   run->addAction(tr("&Acceptance test\u2026"), this, [this] {
     auto* d = new AcceptanceDialog(campaign_ ? campaign_->rig() : rig::default_rig(), this);
     d->setAttribute(Qt::WA_DeleteOnClose);
+    // the app's serial data source is offered (and chosen): the plan runs on the rig behind it
+    const SourceSettings s = settings_.source();
+    if (s.kind == QLatin1String("serial") && !s.serial_port.isEmpty())
+      d->offerLink({AcceptanceLink::Kind::serial_line, s.serial_port, s.serial_baud, 0});
+    else if (s.kind == QLatin1String("modbus-rtu") && !s.modbus_port.isEmpty())
+      d->offerLink({AcceptanceLink::Kind::modbus_rtu, s.modbus_port, s.modbus_baud, s.modbus_unit});
+    connect(d, &AcceptanceDialog::portClaimed, this, &MainWindow::onPortClaimed);
     d->show();
   });
   record_action_ = run->addAction(tr("&Manual recording"));
@@ -418,6 +427,7 @@ void MainWindow::applySource(const SourceSettings& s) {
         io::make_event(kNaN, QStringLiteral("link"), up ? tr("link up") : tr("link lost: %1").arg(why));
     if (!(wizard_ && wizard_->run())) logEvent(e);  // the run logs its own link events
   });
+  if (port_held_) return;  // started again when the acceptance test gives the port back
   source_->start();
   link_label_->setText(source_->name());
 }
@@ -430,6 +440,23 @@ void MainWindow::onHealth(const LinkHealth& h) {
                                   .arg(h.reconnects)
                             : tr("LINK DOWN: %1").arg(h.reason));
   link_label_->setStyleSheet(h.up ? QString() : QStringLiteral("color: white; background: #b01010;"));
+}
+
+void MainWindow::onPortClaimed(bool held, const QString& port) {
+  port_held_ = held;
+  if (held) {
+    if (wizard_ && wizard_->run() && !wizard_->run()->finished())
+      wizard_->run()->pause(tr("the acceptance test holds the port"));
+    if (source_) source_->stop();
+    link_label_->setText(tr("%1: held by the acceptance test").arg(port));
+    logEvent(io::make_event(kNaN, QStringLiteral("link"), tr("acceptance test on %1").arg(port)));
+  } else {
+    if (source_) {
+      source_->start();
+      link_label_->setText(source_->name());
+    }
+    logEvent(io::make_event(kNaN, QStringLiteral("link"), tr("acceptance test released %1").arg(port)));
+  }
 }
 
 void MainWindow::logEvent(const Event& e) {

@@ -85,6 +85,7 @@ class MainWindow : public QMainWindow {
   void refreshTitle();
   void rebuildRecent();
   void logEvent(const Event& e);
+  void onPortClaimed(bool held, const QString& port);
   void onHealth(const LinkHealth& h);
   void toggleManualRecording(bool on);
   void onSamplesForRecording(const SampleBatch& b);
@@ -110,6 +111,7 @@ class MainWindow : public QMainWindow {
   QLabel* banner_text_ = nullptr;
   QPushButton* estop_ = nullptr;
   QLabel* link_label_ = nullptr;
+  bool port_held_ = false;  ///< an acceptance test runs over the data source's port
   QLabel* safety_label_ = nullptr;
   QLabel* campaign_label_ = nullptr;
   QMenu* recent_menu_ = nullptr;
