@@ -380,10 +380,6 @@
         <translation>Prüfstand</translation>
     </message>
     <message>
-        <source> (simulated)</source>
-        <translation type="vanished"> (simuliert)</translation>
-    </message>
-    <message>
         <source>Campaign file</source>
         <translation>Kampagnendatei</translation>
     </message>
@@ -1055,6 +1051,26 @@
         <source>Closing law: the model&apos;s horizon, %1 ms</source>
         <translation>Schließgesetz: Horizont des Modells, %1 ms</translation>
     </message>
+    <message>
+        <source>Scroll back over the last 10 minutes (the view pauses; End or Space: live again)</source>
+        <translation>Über die letzten 10 Minuten zurückblättern (die Ansicht hält an; Ende oder Leertaste: wieder live)</translation>
+    </message>
+    <message>
+        <source>Pause live view</source>
+        <translation>Live-Ansicht anhalten</translation>
+    </message>
+    <message>
+        <source>Mark in live view</source>
+        <translation>Markierung in der Live-Ansicht</translation>
+    </message>
+    <message>
+        <source>PAUSED (acquiring) – Space: live</source>
+        <translation>ANGEHALTEN (Erfassung läuft) – Leertaste: live</translation>
+    </message>
+    <message>
+        <source>Mark %1</source>
+        <translation>Markierung %1</translation>
+    </message>
 </context>
 <context>
     <name>hydrocast::ui::MainWindow</name>
@@ -1389,6 +1405,10 @@
     <message>
         <source>acceptance test released %1</source>
         <translation>Abnahmeprüfung hat %1 freigegeben</translation>
+    </message>
+    <message>
+        <source>%1 at %2 s</source>
+        <translation>%1 bei %2 s</translation>
     </message>
 </context>
 <context>

@@ -380,10 +380,6 @@
         <translation>试验台</translation>
     </message>
     <message>
-        <source> (simulated)</source>
-        <translation type="vanished">（仿真）</translation>
-    </message>
-    <message>
         <source>Campaign file</source>
         <translation>试验数据文件</translation>
     </message>
@@ -1055,6 +1051,26 @@
         <source>Closing law: the model&apos;s horizon, %1 ms</source>
         <translation>关闭规则：模型的预测时域，%1 ms</translation>
     </message>
+    <message>
+        <source>Scroll back over the last 10 minutes (the view pauses; End or Space: live again)</source>
+        <translation>回看最近 10 分钟（视图暂停；End 或空格键：恢复实时）</translation>
+    </message>
+    <message>
+        <source>Pause live view</source>
+        <translation>暂停实时视图</translation>
+    </message>
+    <message>
+        <source>Mark in live view</source>
+        <translation>在实时视图中标记</translation>
+    </message>
+    <message>
+        <source>PAUSED (acquiring) – Space: live</source>
+        <translation>已暂停（仍在采集）– 空格键：实时</translation>
+    </message>
+    <message>
+        <source>Mark %1</source>
+        <translation>标记 %1</translation>
+    </message>
 </context>
 <context>
     <name>hydrocast::ui::MainWindow</name>
@@ -1389,6 +1405,10 @@
     <message>
         <source>acceptance test released %1</source>
         <translation>验收试验已释放 %1</translation>
+    </message>
+    <message>
+        <source>%1 at %2 s</source>
+        <translation>%1，位于 %2 s</translation>
     </message>
 </context>
 <context>

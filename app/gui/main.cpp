@@ -15,8 +15,10 @@
 
 namespace {
 const char* kUsage =
-    "usage: hydrocast [--version] [--language en|de|zh_CN] [--theme light|dark] [--quit-after-show]\n"
-    "  --language, --theme   for this start only (Edit > Preferences stores them)\n";
+    "usage: hydrocast [--version] [--language en|de|zh_CN] [--theme light|dark] [--no-reopen] "
+    "[--quit-after-show]\n"
+    "  --language, --theme   for this start only (Edit > Preferences stores them)\n"
+    "  --no-reopen           do not open the campaign used last\n";
 }
 
 int main(int argc, char** argv) {
@@ -38,12 +40,14 @@ int main(int argc, char** argv) {
   QApplication::setApplicationVersion(QStringLiteral(HC_VERSION));
   hydrocast::ui::init_resources();
   hydrocast::ui::DisplaySettings display = hydrocast::ui::AppSettings().display();
-  bool quit_after_show = false;
+  bool quit_after_show = false, reopen = true;
   const QStringList args = QApplication::arguments();
   for (qsizetype i = 1; i < args.size(); ++i) {
     const QString& a = args[i];
     if (a == QLatin1String("--quit-after-show")) {
       quit_after_show = true;
+    } else if (a == QLatin1String("--no-reopen")) {
+      reopen = false;
     } else if (a == QLatin1String("--language") || a == QLatin1String("--theme")) {
       if (i + 1 >= args.size()) {
         std::fprintf(stderr, "hydrocast: %s needs a value\n%s", qPrintable(a), kUsage);
@@ -77,6 +81,7 @@ int main(int argc, char** argv) {
                  qPrintable(hydrocast::ui::installed_language()));
   hydrocast::ui::MainWindow w;
   w.show();
+  if (reopen) w.reopenLastCampaign();  // the last campaign (and, from the settings, the last model) again
   if (quit_after_show) {
     QTimer::singleShot(0, &app, [&] {
       std::printf("main window shown in %lld ms\n", static_cast<long long>(clock.elapsed()));

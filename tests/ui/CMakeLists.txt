@@ -30,6 +30,8 @@ hc_qtest(test_ui_acceptance LABELS ui SOURCES test_acceptance_dialog.cpp)
 hc_qtest(test_ui_trend LABELS ui SOURCES test_trend_dialog.cpp)
 # the analysis charts on Qt Charts: zoom, pan, reset, legend, crosshair, units, exports
 hc_qtest(test_ui_chart_view LABELS ui SOURCES test_chart_view.cpp)
+# the live view paused, scrolled back, zoomed, read off and marked
+hc_qtest(test_ui_live_explore LABELS ui SOURCES test_live_explore.cpp)
 hc_qtest(test_ui_help LABELS ui SOURCES test_help.cpp)
 hc_qtest(test_ui_main_window LABELS ui SOURCES test_main_window.cpp TIMEOUT 400)
 hc_qtest(test_ui_wizard_xvfb XVFB LABELS ui SOURCES test_wizard_xvfb.cpp)

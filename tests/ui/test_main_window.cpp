@@ -6,6 +6,7 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSplitter>
@@ -21,6 +22,7 @@
 #include "widgets/experiment_wizard.hpp"
 #include "widgets/live_view.hpp"
 #include "widgets/main_window.hpp"
+#include "widgets/results_view.hpp"
 
 using namespace hydrocast;
 using namespace hydrocast::ui;
@@ -183,6 +185,27 @@ class TestMainWindow : public QObject {
     QCOMPARE(static_cast<int>(fin.size()), 2);
     QCOMPARE(fin[0], 1);
     QCOMPARE(fin[1], 1);
+  }
+
+  void reopensTheLastCampaign() {
+    QTemporaryDir dir;
+    const QString a = dir.filePath("a.hcdb"), b = dir.filePath("b.hcdb");
+    {
+      MainWindow w;
+      QVERIFY(w.newCampaign(a));
+      QVERIFY(w.newCampaign(b));  // b is now the last used
+    }
+    {
+      MainWindow w;
+      QVERIFY(!w.campaign());  // the window alone opens nothing; the app asks for it
+      QVERIFY(w.reopenLastCampaign());
+      QCOMPARE(w.campaign()->path(), b);
+      QCOMPARE(w.resultsView()->campaign(), b);
+    }
+    QVERIFY(QFile::remove(b));  // gone: the one before it
+    MainWindow w;
+    QVERIFY(w.reopenLastCampaign());
+    QCOMPARE(w.campaign()->path(), a);
   }
 };
 

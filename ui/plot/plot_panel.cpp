@@ -46,6 +46,8 @@ struct PlotPanel::Impl {
   QString y_title;
   double x0 = 0, x1 = 1, y0 = 0, y1 = 1;
   std::vector<Series> series;
+  QList<QPair<double, QString>> markers;
+  double cursor_x = NAN;
   QPolygonF scratch;
   int label_w = -1;     ///< width of the widest y tick label (font dependent, measured once)
   int legend_w = -1;    ///< width of the longest series name
@@ -116,6 +118,30 @@ void PlotPanel::setYRange(double lo, double hi) {
 
 double PlotPanel::yMin() const { return d_->y0; }
 double PlotPanel::yMax() const { return d_->y1; }
+double PlotPanel::xMin() const { return d_->x0; }
+double PlotPanel::xMax() const { return d_->x1; }
+
+void PlotPanel::setMarkers(const QList<QPair<double, QString>>& m) {
+  if (m == d_->markers) return;
+  d_->markers = m;
+  update(plotArea());
+}
+
+void PlotPanel::setCursorX(double x) {
+  if (x == d_->cursor_x || (std::isnan(x) && std::isnan(d_->cursor_x))) return;
+  d_->cursor_x = x;
+  update(plotArea());
+}
+
+double PlotPanel::xAt(double px) const {
+  const QRect a = plotArea();
+  return d_->x0 + (px - a.left()) * (d_->x1 - d_->x0) / std::max(1, a.width());
+}
+
+double PlotPanel::pixelOf(double x) const {
+  const QRect a = plotArea();
+  return a.left() + (x - d_->x0) * a.width() / (d_->x1 - d_->x0);
+}
 
 QRect PlotPanel::plotArea() const {
   const QFontMetrics fm(font());
@@ -226,6 +252,20 @@ void PlotPanel::paintEvent(QPaintEvent* event) {
     p.translate(0, 1);
     p.drawPolyline(d_->scratch);
     p.translate(0, -1);
+  }
+  // marks (labelled, dashed) and the crosshair
+  for (const auto& [mx, label] : d_->markers) {
+    if (mx < d_->x0 || mx > d_->x1) continue;
+    const int x = static_cast<int>(std::lround(px(mx)));
+    p.setPen(QPen(QColor(0xff, 0x7f, 0x0e), 0, Qt::DashLine));
+    p.drawLine(x, area.top(), x, area.bottom());
+    p.setPen(text);
+    const QStaticText& t = d_->label(label, font());
+    p.drawStaticText(QPointF(x + 3, area.top() + 2), t);
+  }
+  if (std::isfinite(d_->cursor_x) && d_->cursor_x >= d_->x0 && d_->cursor_x <= d_->x1) {
+    const int x = static_cast<int>(std::lround(px(d_->cursor_x)));
+    p.fillRect(QRect(x, area.top(), 1, area.height()), text);
   }
   p.restore();
 

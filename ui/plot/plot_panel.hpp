@@ -8,6 +8,7 @@
 
 #include <QColor>
 #include <QList>
+#include <QPair>
 #include <QPointF>
 #include <QRect>
 #include <QString>
@@ -31,6 +32,16 @@ class PlotPanel : public QWidget {
   void setYRange(double lo, double hi);
   double yMin() const;
   double yMax() const;
+  double xMin() const;
+  double xMax() const;
+  /// Labelled vertical markers at these x (the live view's marks).
+  void setMarkers(const QList<QPair<double, QString>>& markers);
+  /// A crosshair line at x (NaN: none).
+  void setCursorX(double x);
+  /// x at a horizontal position in this widget.
+  double xAt(double px) const;
+  /// The horizontal position of x in this widget.
+  double pixelOf(double x) const;
   /// The plot area in this widget's coordinates and its width in pixels.
   QRect plotArea() const;
   /// The widget the plot paints on (to count repaints).

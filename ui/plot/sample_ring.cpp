@@ -8,10 +8,11 @@ namespace hydrocast::ui {
 
 SampleRing::SampleRing(size_t capacity) : buf_(std::max<size_t>(capacity, 1)) {}
 
-void SampleRing::clear() { start_ = count_ = 0; }
+void SampleRing::clear() { start_ = count_ = pushed_ = 0; }
 
 void SampleRing::push(std::span<const Sample> samples) {
   const size_t cap = buf_.size();
+  pushed_ += samples.size();
   if (samples.size() >= cap) samples = samples.subspan(samples.size() - cap);
   for (const Sample& s : samples) {
     if (count_ < cap) {
@@ -22,6 +23,14 @@ void SampleRing::push(std::span<const Sample> samples) {
       start_ = (start_ + 1) % cap;
     }
   }
+}
+
+size_t SampleRing::nearest(double t) const {
+  if (count_ == 0) return 0;
+  const size_t i = lower_bound(t);
+  if (i == 0) return 0;
+  if (i >= count_) return count_ - 1;
+  return t - at(i - 1).t <= at(i).t - t ? i - 1 : i;
 }
 
 size_t SampleRing::lower_bound(double t) const {

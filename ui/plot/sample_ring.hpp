@@ -27,6 +27,11 @@ class SampleRing {
   /// i-th oldest sample (0 <= i < size()).
   const Sample& at(size_t i) const { return buf_[(start_ + i) % buf_.size()]; }
   const Sample& back() const { return at(count_ - 1); }
+  const Sample& front() const { return at(0); }
+  /// Index of the sample nearest device time t (size() when empty).
+  size_t nearest(double t) const;
+  /// Samples pushed since construction or clear(), including those the ring has dropped since.
+  size_t pushed() const { return pushed_; }
   /// Min/max decimation of channel c over device time [t0, t1] into `buckets`
   /// buckets; values multiplied by scale; NaN readings skipped. Out is replaced.
   void decimate(Channel c, double t0, double t1, int buckets, double scale,
@@ -35,7 +40,7 @@ class SampleRing {
  private:
   size_t lower_bound(double t) const;
   std::vector<Sample> buf_;
-  size_t start_ = 0, count_ = 0;
+  size_t start_ = 0, count_ = 0, pushed_ = 0;
 };
 
 }  // namespace hydrocast::ui

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "widgets/live_view.hpp"
 
+#include <QAction>
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QEvent>
@@ -8,9 +9,12 @@
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
+#include <QKeyEvent>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScrollBar>
 #include <QVBoxLayout>
+#include <QWheelEvent>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -54,7 +58,12 @@ QColor LiveView::channelColor(Channel c) {
   return Qt::black;
 }
 
-LiveView::LiveView(QWidget* parent) : QWidget(parent), ring_(60000), pred_ring_(60000) {
+namespace {
+constexpr std::size_t kRingSamples = 600000;  // 10 minutes at 1 kHz
+constexpr double kScrollUnit = 0.01;          // the scroll bar counts in 10 ms
+}  // namespace
+
+LiveView::LiveView(QWidget* parent) : QWidget(parent), ring_(kRingSamples), pred_ring_(kRingSamples) {
   auto* plots = new QVBoxLayout();
   plots->setSpacing(2);
   const QString titles[4] = {units_.axisTitle(Quantity::pressure), units_.axisTitle(Quantity::flow),
@@ -65,7 +74,10 @@ LiveView::LiveView(QWidget* parent) : QWidget(parent), ring_(60000), pred_ring_(
     panels_.push_back(p);
     plots->addWidget(p, 1);
     p->canvas()->installEventFilter(this);
+    p->setMouseTracking(true);
+    p->setFocusPolicy(Qt::ClickFocus);
   }
+  setFocusPolicy(Qt::StrongFocus);
   panels_[0]->addSeries(tr("pn cap-side pressure"), channelColor(Channel::pn));
   panels_[0]->addSeries(tr("pr rod-side pressure"), channelColor(Channel::pr));
   panels_[1]->addSeries(tr("Qs inlet flow"), channelColor(Channel::qs));
@@ -148,6 +160,39 @@ LiveView::LiveView(QWidget* parent) : QWidget(parent), ring_(60000), pred_ring_(
   connect(target_on_, &QCheckBox::toggled, this, apply_target);
   connect(target_box_, &QDoubleSpinBox::valueChanged, this, apply_target);
   grid->setRowStretch(2 * kChannelCount + 4, 1);
+  // exploring: the scroll bar over the ring's 10 minutes, the crosshair's read-out, pause and mark
+  scroll_ = new QScrollBar(Qt::Horizontal, this);
+  scroll_->setObjectName(QStringLiteral("live-scroll"));
+  scroll_->setToolTip(tr("Scroll back over the last 10 minutes (the view pauses; End or Space: live again)"));
+  auto* crow = new QHBoxLayout();
+  pause_label_ = new QLabel(this);
+  pause_label_->setObjectName(QStringLiteral("pause-label"));
+  crow->addWidget(pause_label_);
+  crow->addWidget(scroll_, 1);
+  plots->addLayout(crow);
+  // the crosshair's read-out, one line per channel, under the readings
+  cursor_label_ = new QLabel(box);
+  cursor_label_->setObjectName(QStringLiteral("crosshair-label"));
+  cursor_label_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  grid->addWidget(cursor_label_, 2 * kChannelCount + 4, 0);
+  grid->setRowStretch(2 * kChannelCount + 4, 0);
+  grid->setRowStretch(2 * kChannelCount + 5, 1);
+  pause_action_ = new QAction(tr("Pause live view"), this);
+  pause_action_->setCheckable(true);
+  pause_action_->setShortcut(QKeySequence(Qt::Key_Space));
+  pause_action_->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+  connect(pause_action_, &QAction::toggled, this, &LiveView::setPaused);
+  mark_action_ = new QAction(tr("Mark in live view"), this);
+  mark_action_->setShortcut(QKeySequence(Qt::Key_M));
+  mark_action_->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+  connect(mark_action_, &QAction::triggered, this, [this] { mark(); });
+  addAction(pause_action_);
+  addAction(mark_action_);
+  connect(scroll_, &QScrollBar::valueChanged, this, [this](int v) {
+    if (!scroll_updating_) scrollTo(v * kScrollUnit);
+  });
+  updateScrollBar();
+
   auto* lay = new QHBoxLayout(this);
   lay->setContentsMargins(2, 2, 2, 2);
   lay->addLayout(plots, 1);
@@ -269,7 +314,142 @@ void LiveView::updateModelReadouts() {
 void LiveView::clear() {
   ring_.clear();
   pred_ring_.clear();
+  marks_.clear();
+  mark_count_ = 0;
+  setPaused(false);
+  setCrosshair(std::numeric_limits<double>::quiet_NaN());
   dirty_ = true;
+}
+
+void LiveView::setWindowSeconds(double s) {
+  window_s_ = std::clamp(s, kMinWindowSeconds, kHistorySeconds);
+  dirty_ = true;
+}
+
+double LiveView::viewEnd() const {
+  if (paused_) return view_t1_;
+  return ring_.size() ? ring_.back().t : 0.0;
+}
+
+void LiveView::setPaused(bool on) {
+  if (on == paused_) return;
+  // the picture stands as last drawn
+  view_t1_ = redraws_ > 0 ? round_t1_ : ring_.size() ? ring_.back().t : 0.0;
+  paused_ = on;
+  {
+    const QSignalBlocker b(pause_action_);
+    pause_action_->setChecked(on);
+  }
+  pause_label_->setText(on ? tr("PAUSED (acquiring) – Space: live") : QString());
+  pause_label_->setStyleSheet(on ? tone_style(Tone::warning) + QStringLiteral(" font-weight: bold;")
+                                 : QString());
+  if (!on) dirty_ = true;
+  emit pausedChanged(on);
+}
+
+void LiveView::scrollTo(double t) {
+  if (ring_.size() == 0) return;
+  setPaused(true);
+  const double first = ring_.front().t, last = ring_.back().t;
+  view_t1_ = std::clamp(t, std::min(last, first + window_s_), last);
+  dirty_ = true;
+}
+
+void LiveView::zoomTime(double f, double at) {
+  const double end = viewEnd();
+  const double w = std::clamp(window_s_ * f, kMinWindowSeconds, kHistorySeconds);
+  if (std::isfinite(at) && paused_) {
+    // keep `at` where it is on the axis
+    const double frac = (end - at) / window_s_;
+    window_s_ = w;
+    scrollTo(at + frac * w);
+  } else {
+    window_s_ = w;  // live: the window still ends at the newest sample
+  }
+  dirty_ = true;
+}
+
+double LiveView::mark(const QString& label) {
+  const double t = ring_.size() ? ring_.back().t : 0.0;
+  const QString l = label.isEmpty() ? tr("Mark %1").arg(++mark_count_) : label;
+  marks_.append({t, l});
+  updateMarkers();
+  dirty_ = true;
+  emit marked(t, l);
+  return t;
+}
+
+void LiveView::updateMarkers() {
+  for (PlotPanel* p : panels_) p->setMarkers(marks_);
+}
+
+void LiveView::setCrosshair(double t) {
+  cursor_t_ = t;
+  for (PlotPanel* p : panels_) p->setCursorX(t);
+  cursor_label_->setText(crosshairText());
+}
+
+QString LiveView::crosshairText() const {
+  if (!std::isfinite(cursor_t_) || ring_.size() == 0) return {};
+  const Sample& s = ring_.at(ring_.nearest(cursor_t_));
+  QStringList parts;
+  parts << QStringLiteral("t = %1 s").arg(QLocale().toString(s.t, 'f', 3));
+  const char* names[kChannelCount] = {"pn", "pr", "Qs", "T", "x"};
+  for (int c = 0; c < kChannelCount; ++c) {
+    const auto ch = static_cast<Channel>(c);
+    parts << QString::fromLatin1(names[c]) + QLatin1Char(' ') + units_.format(ch, s.measured[ch]);
+  }
+  return parts.join(QLatin1Char('\n'));
+}
+
+void LiveView::updateScrollBar() {
+  scroll_updating_ = true;
+  if (ring_.size() == 0) {
+    scroll_->setRange(0, 0);
+  } else {
+    const double first = ring_.front().t, last = ring_.back().t;
+    const int lo = static_cast<int>(std::lround(std::min(last, first + window_s_) / kScrollUnit));
+    const int hi = static_cast<int>(std::lround(last / kScrollUnit));
+    scroll_->setRange(lo, hi);
+    scroll_->setPageStep(std::max(1, static_cast<int>(std::lround(window_s_ / kScrollUnit))));
+    scroll_->setSingleStep(std::max(1, static_cast<int>(std::lround(0.1 * window_s_ / kScrollUnit))));
+    scroll_->setValue(static_cast<int>(std::lround(viewEnd() / kScrollUnit)));
+  }
+  scroll_updating_ = false;
+}
+
+void LiveView::keyPressEvent(QKeyEvent* e) {
+  switch (e->key()) {
+    case Qt::Key_Left:
+      scrollTo(viewEnd() - 0.1 * window_s_);
+      break;
+    case Qt::Key_Right:
+      scrollTo(viewEnd() + 0.1 * window_s_);
+      break;
+    case Qt::Key_PageUp:
+      scrollTo(viewEnd() - window_s_);
+      break;
+    case Qt::Key_PageDown:
+      scrollTo(viewEnd() + window_s_);
+      break;
+    case Qt::Key_Home:
+      if (ring_.size()) scrollTo(ring_.front().t + window_s_);
+      break;
+    case Qt::Key_End:
+      setPaused(false);
+      break;
+    case Qt::Key_Plus:
+    case Qt::Key_Equal:
+      zoomTime(0.5, cursor_t_);
+      break;
+    case Qt::Key_Minus:
+      zoomTime(2.0, cursor_t_);
+      break;
+    default:
+      QWidget::keyPressEvent(e);
+      return;
+  }
+  e->accept();
 }
 
 void LiveView::setUnits(const Units& u) {
@@ -318,11 +498,39 @@ void LiveView::onSamples(const SampleBatch& batch) {
     pred_ring_.push(out);
     if (target_) updateModelReadouts();  // the indicator reacts within one batch
   }
-  dirty_ = true;
+  if (!paused_) dirty_ = true;  // paused, the picture stands
 }
 
 bool LiveView::eventFilter(QObject* o, QEvent* e) {
   if (e->type() == QEvent::Paint && !panels_.empty() && o == panels_[0]->canvas()) ++repaints_;
+  auto* panel = qobject_cast<PlotPanel*>(o);
+  if (!panel) return QWidget::eventFilter(o, e);
+  switch (e->type()) {
+    case QEvent::MouseMove: {
+      const auto* m = static_cast<QMouseEvent*>(e);
+      const bool inside = panel->plotArea().contains(m->position().toPoint());
+      setCrosshair(inside ? panel->xAt(m->position().x()) : std::numeric_limits<double>::quiet_NaN());
+      break;
+    }
+    case QEvent::Leave:
+      setCrosshair(std::numeric_limits<double>::quiet_NaN());
+      break;
+    case QEvent::Wheel: {
+      // the wheel zooms the time axis about the cursor (and pauses); with Shift it scrolls
+      const auto* w = static_cast<QWheelEvent*>(e);
+      const int steps = w->angleDelta().y() / 120;
+      if (steps == 0) return true;
+      if (w->modifiers() & Qt::ShiftModifier) {
+        scrollTo(viewEnd() - steps * 0.1 * window_s_);
+      } else {
+        setPaused(true);
+        zoomTime(std::pow(0.8, steps), panel->xAt(w->position().x()));
+      }
+      return true;
+    }
+    default:
+      break;
+  }
   return QWidget::eventFilter(o, e);
 }
 
@@ -331,12 +539,26 @@ void LiveView::redraw() {
   // whole frame, so the GUI thread never stalls for the four plots at once.
   // A round starts on the first panel and fixes the time window for all four.
   if (ring_.size() == 0 || panels_.empty()) return;
+  if (paused_ && ring_.pushed() != paused_shown_ &&
+      (!readout_clock_.isValid() || readout_clock_.elapsed() >= 100)) {
+    // paused: the numbers and the scroll bar still follow the acquisition, ten times a second
+    paused_shown_ = ring_.pushed();
+    readout_clock_.start();
+    for (const ChannelInfo& ci : kChannels)
+      readouts_[static_cast<size_t>(ci.ch)]->setText(units_.format(ci.ch, ring_.back().measured[ci.ch]));
+    updateScrollBar();
+  }
   const std::size_t k = next_panel_;
   if (k == 0) {
     if (!dirty_) return;
+    // a long window decimates many samples per pixel: at most four rounds a second
+    if (window_s_ > 60.0 && !paused_ && round_clock_.isValid() && round_clock_.elapsed() < 250) return;
+    round_clock_.start();
     dirty_ = false;
     ++redraws_;
-    round_t1_ = ring_.back().t;
+    round_t1_ = viewEnd();
+    updateScrollBar();
+    if (std::isfinite(cursor_t_)) cursor_label_->setText(crosshairText());
   }
   next_panel_ = (k + 1) % panels_.size();
   const double t1 = round_t1_;

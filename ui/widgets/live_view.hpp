@@ -3,14 +3,22 @@
 // temperature, displacement) with units, a legend and numeric readouts.
 // Samples go into the view's ring buffer at tick rate; a redraw timer
 // decimates the visible window to the plot width and replaces the series.
+// The ring holds the last 10 minutes at 1 kHz at full resolution: the
+// picture can be paused (Space) while acquisition goes on, scrolled back
+// (scroll bar, arrow keys, Shift + wheel), its time axis zoomed (wheel about
+// the cursor, + and -), read off with a crosshair, and marked (M: a labelled
+// mark in the plots and the event log).
 #pragma once
 
 #include <QElapsedTimer>
 #include <QLabel>
+#include <QList>
+#include <QPair>
 #include <QTimer>
 #include <QWidget>
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -21,9 +29,11 @@
 #include "settings/units.hpp"
 #include "sources/sample_source.hpp"
 
+class QAction;
 class QCheckBox;
 class QDoubleSpinBox;
 class QPushButton;
+class QScrollBar;
 
 namespace hydrocast::ui {
 
@@ -35,7 +45,31 @@ class LiveView : public QWidget {
   explicit LiveView(QWidget* parent = nullptr);
   ~LiveView() override;
   void setSource(SampleSource* source);
-  void setWindowSeconds(double s) { window_s_ = s; }
+  void setWindowSeconds(double s);
+  double windowSeconds() const { return window_s_; }
+  /// The ring's reach at 1 kHz [s], and the longest window.
+  static constexpr double kHistorySeconds = 600.0;
+  static constexpr double kMinWindowSeconds = 0.5;
+
+  /// Pausing: the picture stands (samples still go into the ring), to be scrolled and zoomed.
+  void setPaused(bool on);
+  bool paused() const { return paused_; }
+  /// The device time the view ends at: the newest sample when live.
+  double viewEnd() const;
+  /// Shows the window ending at device time t (pauses; kept within what the ring holds).
+  void scrollTo(double t);
+  /// Scales the time window by f about device time `at` (NaN: about its end), within 0.5 s .. 10 min.
+  void zoomTime(double f, double at = std::numeric_limits<double>::quiet_NaN());
+  /// Drops a mark at the newest sample's device time (label: "Mark N" when empty); emits marked.
+  double mark(const QString& label = {});
+  const QList<QPair<double, QString>>& marks() const { return marks_; }
+  /// The crosshair at device time t (NaN: none) and its read-out of the sample nearest t.
+  void setCrosshair(double t);
+  QString crosshairText() const;
+  QLabel* crosshairLabel() const { return cursor_label_; }
+  QScrollBar* scrollBar() const { return scroll_; }
+  QAction* pauseAction() const { return pause_action_; }
+  QAction* markAction() const { return mark_action_; }
   /// Units of the axis titles, curves and readouts (settings/units.hpp).
   void setUnits(const Units& u);
   const Units& units() const { return units_; }
@@ -86,6 +120,9 @@ class LiveView : public QWidget {
  signals:
   /// A map was loaded (path) or removed (empty).
   void delayMapChanged(const QString& path);
+  /// A mark was dropped at device time t.
+  void marked(double t, const QString& label);
+  void pausedChanged(bool paused);
 
  public slots:
   void onSamples(const hydrocast::ui::SampleBatch& batch);
@@ -93,9 +130,12 @@ class LiveView : public QWidget {
 
  protected:
   bool eventFilter(QObject* o, QEvent* e) override;
+  void keyPressEvent(QKeyEvent* e) override;
 
  private:
   void redraw();
+  void updateScrollBar();
+  void updateMarkers();
   SampleSource* src_ = nullptr;
   SampleRing ring_;
   Units units_;
@@ -126,6 +166,19 @@ class LiveView : public QWidget {
   QLabel* close_label_ = nullptr;
   QDoubleSpinBox* target_box_ = nullptr;
   QCheckBox* target_on_ = nullptr;
+  bool paused_ = false;
+  double view_t1_ = 0.0;          ///< the view's end while paused
+  std::size_t paused_shown_ = 0;  ///< ring_.pushed() when the readings were last set while paused
+  double cursor_t_ = std::numeric_limits<double>::quiet_NaN();
+  QList<QPair<double, QString>> marks_;
+  int mark_count_ = 0;
+  QScrollBar* scroll_ = nullptr;
+  bool scroll_updating_ = false;
+  QLabel* cursor_label_ = nullptr;
+  QLabel* pause_label_ = nullptr;
+  QAction* pause_action_ = nullptr;
+  QAction* mark_action_ = nullptr;
+  QElapsedTimer round_clock_;  ///< long windows redraw at most four times a second
   void updateModelReadouts();
 };
 

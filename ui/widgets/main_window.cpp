@@ -15,6 +15,8 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
+#include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
@@ -132,6 +134,7 @@ void MainWindow::buildUi() {
     }
   });
   auto* run = menuBar()->addMenu(tr("&Run"));
+  run->setObjectName(QStringLiteral("run-menu"));
   run->addAction(tr("&Experiment wizard\u2026"), this, [this] { openWizard(false); });
   run->addAction(tr("&Acceptance test\u2026"), this, [this] {
     auto* d = new AcceptanceDialog(campaign_ ? campaign_->rig() : rig::default_rig(), this);
@@ -208,6 +211,16 @@ void MainWindow::buildUi() {
   auto* split = new QSplitter(Qt::Vertical, central);
   split->setObjectName(QStringLiteral("main-splitter"));
   live_ = new LiveView(split);
+  // a mark dropped in the live view goes into the event log (and the campaign's, when one is open)
+  connect(live_, &LiveView::marked, this, [this](double t, const QString& label) {
+    logEvent(io::make_event(t, QStringLiteral("mark"), label));
+    statusBar()->showMessage(tr("%1 at %2 s").arg(label, QLocale().toString(t, 'f', 3)), 4000);
+  });
+  if (auto* run = findChild<QMenu*>(QStringLiteral("run-menu"))) {
+    run->addSeparator();
+    run->addAction(live_->pauseAction());
+    run->addAction(live_->markAction());
+  }
   tabs_ = new QTabWidget(split);
   stroke_view_ = new QTableView(tabs_);
   stroke_view_->setModel(&strokes_);
@@ -361,6 +374,12 @@ bool MainWindow::openCampaign(const QString& path) {
   safety_.setLimits(campaign_->rig().max_pressure_alarm, campaign_->rig().max_temperature_alarm);
   refreshStrokes();
   return true;
+}
+
+bool MainWindow::reopenLastCampaign() {
+  for (const QString& p : settings_.recentCampaigns())
+    if (QFileInfo::exists(p)) return openCampaign(p);
+  return false;
 }
 
 void MainWindow::closeCampaign() {

@@ -44,6 +44,9 @@ class MainWindow : public QMainWindow {
 
   bool newCampaign(const QString& path);
   bool openCampaign(const QString& path);
+  /// Opens the campaign used last (the first recent one that still exists); false when there is none.
+  /// The app does this at start (hydrocast --no-reopen does not).
+  bool reopenLastCampaign();
   void closeCampaign();
   /// Replaces the data source according to the settings.
   void applySource(const SourceSettings& s);
