@@ -3,6 +3,7 @@
 // force, the matrix text parser, the event filter proxy, the settings facade.
 #include <QtTest>
 #include <cmath>
+#include <deque>
 #include <sstream>
 
 #include "models/event_log_model.hpp"
@@ -47,6 +48,34 @@ class TestModels : public QObject {
     QCOMPARE(mx, bmx);  // the spike survives
     QCOMPARE(mn, bmn);
     for (size_t i = 1; i < out.size(); ++i) QVERIFY(out[i].x >= out[i - 1].x);
+  }
+
+  void ringMatchesADeque() {
+    // batches of every size, a clear on the way, wraps: the ring against a std::deque of the last 700
+    SampleRing ring(700);
+    std::deque<double> ref;
+    std::size_t pushed = 0;
+    int k = 0;
+    for (int round = 0; round < 60; ++round) {
+      if (round == 25) {
+        ring.clear();
+        ref.clear();
+        pushed = 0;
+      }
+      std::vector<Sample> b(static_cast<std::size_t>((round * 37) % 230));
+      for (auto& s : b) {
+        s.t = k++ * 1e-3;
+        ref.push_back(s.t);
+        if (ref.size() > 700) ref.pop_front();
+      }
+      ring.push(b);
+      pushed += b.size();
+      QCOMPARE(ring.size(), ref.size());
+      QCOMPARE(ring.pushed(), pushed);
+      for (std::size_t i = 0; i < ref.size(); ++i) QCOMPARE(ring.at(i).t, ref[i]);
+      if (!ref.empty()) QCOMPARE(ring.at(ring.nearest(ref[ref.size() / 2] + 0.0004)).t, ref[ref.size() / 2]);
+    }
+    QCOMPARE(ring.capacity(), std::size_t(700));
   }
 
   void matrixText() {

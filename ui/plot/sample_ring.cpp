@@ -6,21 +6,24 @@
 
 namespace hydrocast::ui {
 
-SampleRing::SampleRing(size_t capacity) : buf_(std::max<size_t>(capacity, 1)) {}
+SampleRing::SampleRing(size_t capacity) : cap_(std::max<size_t>(capacity, 1)) {}
 
 void SampleRing::clear() { start_ = count_ = pushed_ = 0; }
 
 void SampleRing::push(std::span<const Sample> samples) {
-  const size_t cap = buf_.size();
   pushed_ += samples.size();
-  if (samples.size() >= cap) samples = samples.subspan(samples.size() - cap);
+  if (samples.size() >= cap_) samples = samples.subspan(samples.size() - cap_);
   for (const Sample& s : samples) {
-    if (count_ < cap) {
-      buf_[(start_ + count_) % cap] = s;
+    // the buffer grows to the capacity as samples come (memory follows the data), then wraps
+    if (count_ < buf_.size()) {
+      buf_[(start_ + count_) % buf_.size()] = s;
+      ++count_;
+    } else if (buf_.size() < cap_) {
+      buf_.push_back(s);  // start_ is 0 until the buffer is full
       ++count_;
     } else {
       buf_[start_] = s;
-      start_ = (start_ + 1) % cap;
+      start_ = (start_ + 1) % buf_.size();
     }
   }
 }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The live view's own ring buffer of samples and its min/max decimation to
+// The live view's own ring buffer of samples (its memory grows with the
+// samples up to the capacity) and its min/max decimation to
 // about the plot's pixel width: each bucket contributes its minimum and its
 // maximum (in time order), so spikes survive and the point count stays
 // bounded whatever the input rate.
@@ -23,7 +24,7 @@ class SampleRing {
   void push(std::span<const Sample> samples);
   void clear();
   size_t size() const { return count_; }
-  size_t capacity() const { return buf_.size(); }
+  size_t capacity() const { return cap_; }
   /// i-th oldest sample (0 <= i < size()).
   const Sample& at(size_t i) const { return buf_[(start_ + i) % buf_.size()]; }
   const Sample& back() const { return at(count_ - 1); }
@@ -39,6 +40,7 @@ class SampleRing {
 
  private:
   size_t lower_bound(double t) const;
+  size_t cap_;
   std::vector<Sample> buf_;
   size_t start_ = 0, count_ = 0, pushed_ = 0;
 };
