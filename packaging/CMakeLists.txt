@@ -43,6 +43,7 @@ install(FILES ${PROJECT_SOURCE_DIR}/resources/hydrocast.desktop
 
 # rig and protocol files
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/rigs ${PROJECT_SOURCE_DIR}/resources/protocols
+  ${PROJECT_SOURCE_DIR}/resources/text-profiles
   DESTINATION ${HC_DATA_DIR} FILES_MATCHING PATTERN "*.json")
 
 # documentation, copyright, the changelog (gzip -9n: no time stamp, as Debian wants)

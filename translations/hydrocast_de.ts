@@ -1410,6 +1410,18 @@
         <source>%1 at %2 s</source>
         <translation>%1 bei %2 s</translation>
     </message>
+    <message>
+        <source>Text stream %1, %2 Bd</source>
+        <translation>Textstrom %1, %2 Bd</translation>
+    </message>
+    <message>
+        <source>Text stream not started: %1</source>
+        <translation>Textstrom nicht gestartet: %1</translation>
+    </message>
+    <message>
+        <source>Link up – %1 lines/s, lost lines not counted (no sequence column), %2 reconnects</source>
+        <translation>Verbindung steht – %1 Zeilen/s, verlorene Zeilen nicht zählbar (keine Folgenummer-Spalte), %2 Wiederverbindungen</translation>
+    </message>
 </context>
 <context>
     <name>hydrocast::ui::MatrixPage</name>
@@ -1916,6 +1928,26 @@
     <message>
         <source>Source:</source>
         <translation>Quelle:</translation>
+    </message>
+    <message>
+        <source>Serial port (one line of numbers per sample)</source>
+        <translation>Serielle Schnittstelle (eine Zeile Zahlen je Messpunkt)</translation>
+    </message>
+    <message>
+        <source>the device&apos;s text profile (JSON): columns, units, delimiter</source>
+        <translation>das Textprofil des Geräts (JSON): Spalten, Einheiten, Trennzeichen</translation>
+    </message>
+    <message>
+        <source>Text profile</source>
+        <translation>Textprofil</translation>
+    </message>
+    <message>
+        <source>Text profiles (*.json)</source>
+        <translation>Textprofile (*.json)</translation>
+    </message>
+    <message>
+        <source>Profile:</source>
+        <translation>Profil:</translation>
     </message>
 </context>
 <context>

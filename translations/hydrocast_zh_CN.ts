@@ -1410,6 +1410,18 @@
         <source>%1 at %2 s</source>
         <translation>%1，位于 %2 s</translation>
     </message>
+    <message>
+        <source>Text stream %1, %2 Bd</source>
+        <translation>文本流 %1，%2 Bd</translation>
+    </message>
+    <message>
+        <source>Text stream not started: %1</source>
+        <translation>文本流未启动：%1</translation>
+    </message>
+    <message>
+        <source>Link up – %1 lines/s, lost lines not counted (no sequence column), %2 reconnects</source>
+        <translation>链路正常 – %1 行/秒，无法统计丢失的行（无序号列），重连 %2 次</translation>
+    </message>
 </context>
 <context>
     <name>hydrocast::ui::MatrixPage</name>
@@ -1916,6 +1928,26 @@
     <message>
         <source>Source:</source>
         <translation>数据源：</translation>
+    </message>
+    <message>
+        <source>Serial port (one line of numbers per sample)</source>
+        <translation>串口（每个采样一行数字）</translation>
+    </message>
+    <message>
+        <source>the device&apos;s text profile (JSON): columns, units, delimiter</source>
+        <translation>设备的文本配置文件（JSON）：列、单位、分隔符</translation>
+    </message>
+    <message>
+        <source>Text profile</source>
+        <translation>文本配置文件</translation>
+    </message>
+    <message>
+        <source>Text profiles (*.json)</source>
+        <translation>文本配置文件 (*.json)</translation>
+    </message>
+    <message>
+        <source>Profile:</source>
+        <translation>配置文件：</translation>
     </message>
 </context>
 <context>

@@ -23,6 +23,7 @@
 #include "io/modbus_rtu_source.hpp"
 #include "io/rig_link_port.hpp"
 #include "io/serial_line_transport.hpp"
+#include "io/text_stream_source.hpp"
 #include "rig/rig_config.hpp"
 
 namespace hydrocast::cli {
@@ -106,8 +107,10 @@ int run_plan_over_link(const Options& o, io::Source& link, const accept::Plan& p
 int cmd_acquire(const std::vector<std::string>& args) {
   Options o("acquire", "Records from a DAQ device on a serial port into a campaign file.");
   o.value("port", "PATH", "serial port (COM3, /dev/ttyUSB0, or a hydrocast-rig link)", std::nullopt, true)
-      .value("wire", "line|modbus", "wire protocol", "line")
-      .value("baud", "N", "baud rate (0: 921600 for line, the register map's for modbus)", "0")
+      .value("wire", "line|modbus|text", "wire protocol (text: one line of numbers per sample)", "line")
+      .value("baud", "N",
+             "baud rate (0: 921600 for line, the register map's for modbus, the profile's for text)", "0")
+      .value("profile", "FILE", "text: the device's text profile (JSON, docs/text-stream.md)")
       .value("map", "FILE", "modbus: register map template (JSON), or hydrocast-rig / generic-daq",
              "hydrocast-rig")
       .value("slave-id", "N", "modbus: slave address (0: the register map's)", "0")
@@ -128,8 +131,21 @@ int cmd_acquire(const std::vector<std::string>& args) {
       .value("operator", "NAME", "with --protocol: who runs the test", "hydrocast-cli")
       .flag("json", "print one JSON object with the figures");
   if (!o.parse(args)) return 0;
-  const bool modbus = o.str("wire") == "modbus";
-  if (!modbus && o.str("wire") != "line") throw UsageError("--wire must be line or modbus");
+  const bool modbus = o.str("wire") == "modbus", text = o.str("wire") == "text";
+  if (!modbus && !text && o.str("wire") != "line") throw UsageError("--wire must be line, modbus or text");
+  std::optional<io::TextProfile> profile;
+  if (text) {
+    if (!o.has("profile")) throw UsageError("--wire text needs --profile FILE");
+    try {
+      profile = io::load_text_profile(o.str("profile"));
+    } catch (const io::TextProfileError& e) {
+      throw UsageError(std::string("--profile: ") + e.what());
+    }
+    if (o.has("protocol")) throw UsageError("--protocol needs a device that takes commands (line or modbus)");
+    if (o.num("stroke-flow") > 0) throw UsageError("--stroke-flow: a text device takes no commands");
+    if (o.integer("rate") > 0)
+      throw UsageError("--rate: a text device takes no commands; set its rate on the device");
+  }
   if (o.integer("baud") < 0) throw UsageError("--baud must be a positive number of bit/s");
   if (o.num("poll-hz") < 0) throw UsageError("--poll-hz must be 0 or a positive rate in Hz");
   if (o.integer("slave-id") < 0 || o.integer("slave-id") > 247) throw UsageError("--slave-id must be 1..247");
@@ -177,6 +193,7 @@ int cmd_acquire(const std::vector<std::string>& args) {
   if (store_p) {
     store_p->set_meta("port", o.str("port"));
     if (modbus) store_p->set_meta("modbus_map", map->name);
+    if (text) store_p->set_meta("text_profile", profile->name);
     store_p->set_meta("calibration", so.calibration.to_json());
   }
   const int64_t before = store_p ? store_p->sample_count() : 0;
@@ -191,6 +208,13 @@ int cmd_acquire(const std::vector<std::string>& args) {
     mo.poll_hz = o.num("poll-hz");
     mo.calibration = so.calibration;
     source = std::make_unique<io::ModbusRtuSource>(mo);
+  } else if (text) {
+    io::TextStreamOptions to;
+    to.port = so.port;
+    to.profile = *profile;
+    to.baud = static_cast<qint32>(o.integer("baud"));
+    to.calibration = so.calibration;
+    source = std::make_unique<io::TextStreamSource>(to);
   } else {
     source = std::make_unique<io::SerialLineTransport>(so);
   }
@@ -266,7 +290,10 @@ int cmd_acquire(const std::vector<std::string>& args) {
         {"complete", c.complete},
         {"aborted", c.aborted},
         {"latency_ms", stats.latency_ms},
-        {"wire", modbus ? "modbus" : "line"},
+        {"wire", modbus ? "modbus"
+                 : text ? "text"
+                        : "line"},
+        {"counts_losses", stats.counts_losses},
         {"polls", stats.polls},
         {"polls_per_s", modbus && wall_s > 0 ? static_cast<double>(stats.polls) / wall_s : 0.0},
         {"samples_per_s", wall_s > 0 ? static_cast<double>(received) / wall_s : 0.0},

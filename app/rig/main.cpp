@@ -33,7 +33,8 @@ const char* kUsage =
     "  --link PATH            create a pseudo-terminal, symlink to it at PATH\n"
     "  --device PATH          open an existing serial device or pty end instead\n"
     "  --rate HZ              sample rate (default 1000)\n"
-    "  --wire line|modbus     line protocol v1 (default) or a Modbus RTU slave (docs/modbus.md)\n"
+    "  --wire line|modbus|text  line protocol v1 (default), a Modbus RTU slave (docs/modbus.md), or a\n"
+    "                         text stream: one line per sample, no commands (docs/text-stream.md)\n"
     "  --baud N               Modbus: the line's baud rate for frame timing (default 115200)\n"
     "  --slave-id N           Modbus: the slave address, 1..247 (default 1)\n"
     "  --log FILE             one line per frame written and per fault\n"
@@ -129,11 +130,16 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string wire = opt.count("--wire") ? opt["--wire"] : "line";
-  if (wire != "line" && wire != "modbus") {
-    std::fprintf(stderr, "hydrocast-rig: --wire must be line or modbus, not '%s'\n", wire.c_str());
+  if (wire != "line" && wire != "modbus" && wire != "text") {
+    std::fprintf(stderr, "hydrocast-rig: --wire must be line, modbus or text, not '%s'\n", wire.c_str());
     return 2;
   }
-  const bool modbus = wire == "modbus";
+  const bool modbus = wire == "modbus", text = wire == "text";
+  if (text && (opt.count("--corrupt") || opt.count("--wrong-baud"))) {
+    std::fprintf(stderr,
+                 "hydrocast-rig: --corrupt and --wrong-baud are not served with --wire text (no checksum)\n");
+    return 2;
+  }
   const double baud = num("--baud", 115200);
   const double slave_id = num("--slave-id", 1);
   if (baud < 1200 || baud > 4000000 || slave_id < 1 || slave_id > 247 || slave_id != std::floor(slave_id)) {
@@ -187,7 +193,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "hydrocast-rig: %s -> %s, %u Hz\n", path.c_str(), link.name().c_str(), rate);
     const uint64_t seed = static_cast<uint64_t>(num("--seed", 1));
     rigdev::RigDevice dev(cfg, seed, static_cast<uint32_t>(num("--epoch", 1)), rate, faults, log,
-                          modbus ? rigdev::Wire::modbus : rigdev::Wire::line, num("--oil-temp", 24.0));
+                          modbus ? rigdev::Wire::modbus
+                          : text ? rigdev::Wire::text
+                                 : rigdev::Wire::line,
+                          num("--oil-temp", 24.0));
     rigdev::ModbusSlave slave(dev, static_cast<uint8_t>(slave_id), static_cast<uint32_t>(baud), faults, log,
                               seed);
     if (modbus)

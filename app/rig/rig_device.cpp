@@ -28,7 +28,7 @@ RigDevice::RigDevice(const rig::RigConfig& cfg, uint64_t seed, uint32_t epoch, u
       wire_(wire),
       epoch_(epoch),
       rate_hz_(rate_hz) {
-  streaming_ = wire_ == Wire::modbus;  // the registers always follow the rig
+  streaming_ = wire_ != Wire::line;  // the registers and a text device always follow the rig
   if (faults_.wrong_baud && wire_ == Wire::line) {
     tx_garble_.emplace();
     rx_garble_.emplace();
@@ -74,6 +74,7 @@ void RigDevice::emit_line(const std::string& line, Mark m, uint32_t seq, uint64_
 }
 
 void RigDevice::emit(const daq::Frame& f, Mark m, uint32_t seq, uint64_t t) {
+  if (wire_ == Wire::text) return;  // a text device prints samples only
   scratch_.clear();
   daq::encode_to(f, scratch_);
   emit_line(scratch_, m, seq, t);
@@ -142,7 +143,7 @@ void RigDevice::reset(const std::string& cause) {
   samples_in_epoch_ = 0;
   epoch_t0_ = rig_.time();
   anchor_s_ = -1.0;
-  streaming_ = wire_ == Wire::modbus;  // the registers keep the last sample until the new epoch's first
+  streaming_ = wire_ != Wire::line;  // the registers keep the last sample until the new epoch's first
   safe_ = false;
   wd_ = daq::WatchdogState::off;
   v7_ = v17_ = daq::ValvePosition::centre;
@@ -202,6 +203,10 @@ void RigDevice::advance(double now_s, bool can_send) {
       ++overrun_;
       continue;
     }
+    if (wire_ == Wire::text) {
+      emit_text_sample(s, seq);
+      continue;
+    }
     daq::DataFrame f{epoch_, seq, t_us(), daq::from_reading(s.measured)};
     std::uniform_real_distribution<double> pct(0.0, 100.0);
     if (faults_.drop_pct > 0 && pct(rng_) < faults_.drop_pct) {
@@ -239,6 +244,17 @@ void RigDevice::advance(double now_s, bool can_send) {
   if (faults_.garbage_every_s > 0 && now_s >= next_garbage_s_) {
     next_garbage_s_ = now_s + faults_.garbage_every_s;
     std::uniform_int_distribution<int> len(8, 80), byte(0, 255);
+    if (wire_ == Wire::text) {
+      // a text device's junk is whole lines: a comment (not data: no "D," prefix) or a broken data line
+      std::uniform_int_distribution<int> printable(32, 126);
+      std::string g = (next_junk_comment_ ? "# " : "D,ERR ");
+      next_junk_comment_ = !next_junk_comment_;
+      for (int k = len(rng_); k > 0; --k) g.push_back(static_cast<char>(printable(rng_)));
+      g += "\r\n";
+      if (log_) std::fprintf(log_, "garbage %zu %.6f\n", g.size(), device_time_s());
+      emit_line(g, Mark::other, 0, 0);
+      return;
+    }
     std::string g(static_cast<std::size_t>(len(rng_)), '\0');
     for (char& c : g) {
       c = static_cast<char>(byte(rng_));
@@ -249,7 +265,22 @@ void RigDevice::advance(double now_s, bool can_send) {
   }
 }
 
+void RigDevice::emit_text_sample(const Sample& s, uint32_t seq) {
+  const uint64_t t = t_us();
+  std::uniform_real_distribution<double> pct(0.0, 100.0);
+  if (faults_.drop_pct > 0 && pct(rng_) < faults_.drop_pct) {
+    if (log_) std::fprintf(log_, "drop %u %u %.6f\n", epoch_, seq, t * 1e-6);
+    return;
+  }
+  char buf[160];
+  const int n = std::snprintf(buf, sizeof buf, "D,%u,%.3f,%.4f,%.4f,%.3f,%.2f,%.3f\r\n", seq, t * 1e-3,
+                              s.measured.pn * 1e-6, s.measured.pr * 1e-6, s.measured.qs * 60000.0,
+                              s.measured.temp, s.measured.x * 1e3);
+  emit_line(std::string(buf, static_cast<std::size_t>(n)), Mark::frame, seq, t);
+}
+
 void RigDevice::receive(const char* data, std::size_t size, double now_s) {
+  if (wire_ == Wire::text) return;  // a text device reads nothing
   if (rx_garble_) {
     std::string g;
     rx_garble_->transform(data, size, g);

@@ -29,9 +29,12 @@ struct Faults {
 };
 
 /// The wire the device speaks: the line protocol v1 (frames and commands on
-/// the link), or Modbus RTU, where the device only holds the latest sample
-/// for a register map (modbus_slave.hpp) and takes commands from it.
-enum class Wire : uint8_t { line, modbus };
+/// the link), Modbus RTU, where the device only holds the latest sample
+/// for a register map (modbus_slave.hpp) and takes commands from it, or a
+/// text stream as a microcontroller prints it: one line per sample,
+/// "D,<seq>,<t ms>,<pn MPa>,<pr MPa>,<qs L/min>,<T degC>,<x mm>", no commands
+/// (resources/text-profiles/hydrocast-rig.json describes it).
+enum class Wire : uint8_t { line, modbus, text };
 
 /// The latest sample (Wire::modbus): what the input registers serve.
 struct LatestSample {
@@ -94,6 +97,8 @@ class RigDevice {
 
  private:
   void emit(const daq::Frame& f, Mark m = Mark::other, uint32_t seq = 0, uint64_t t_us = 0);
+  /// Wire::text: one sample as a line (or a drop, by the fault settings).
+  void emit_text_sample(const Sample& s, uint32_t seq);
   void emit_line(const std::string& line, Mark m, uint32_t seq, uint64_t t_us);
   void handle(const daq::Frame& f, double now_s);
   void ack(uint32_t id, daq::AckCode c, const std::string& msg = {});
@@ -126,6 +131,7 @@ class RigDevice {
   double next_garbage_s_ = 0.0;
 
   bool streaming_ = false;
+  bool next_junk_comment_ = true;  ///< Wire::text: junk lines alternate between a comment and an error
   bool safe_ = false;
   daq::WatchdogState wd_ = daq::WatchdogState::off;
   double last_cmd_s_ = 0.0;

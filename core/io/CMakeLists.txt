@@ -15,6 +15,7 @@ hc_core_library(hc_io
   SOURCES
     source.hpp source.cpp
     calibration.cpp
+    serial_port_worker.hpp serial_port_worker.cpp
     serial_line_transport.hpp serial_line_transport.cpp
     simulated_source.hpp simulated_source.cpp
     replay_source.hpp replay_source.cpp
@@ -24,5 +25,7 @@ hc_core_library(hc_io
     modbus_map.hpp modbus_map.cpp ${CMAKE_CURRENT_BINARY_DIR}/modbus_maps_embedded.cpp
     modbus_rtu_source.hpp modbus_rtu_source.cpp
     rig_link_port.hpp rig_link_port.cpp
+    text_profile.hpp text_profile.cpp
+    text_stream_source.hpp text_stream_source.cpp
   DEPS hc_daq hc_data hc_rig hc_accept nlohmann_json::nlohmann_json Qt6::Core Qt6::SerialPort Qt6::SerialBus)
 set_target_properties(hc_io PROPERTIES AUTOMOC ON)

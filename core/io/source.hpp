@@ -55,6 +55,9 @@ struct LinkStats {
   uint64_t timeouts = 0;     ///< requests without an answer in time
   uint64_t exceptions = 0;   ///< exception responses
   double polls_per_s = 0.0;  ///< over the last statistics period
+  /// false: the link has no sequence numbers (a text stream without a seq column), so samples lost on
+  /// the way cannot be counted; gaps and missing stay 0 and say nothing.
+  bool counts_losses = true;
 };
 
 /// An event for the campaign log stamped with the device time t [s] and the

@@ -2,8 +2,12 @@
 # hydrocast-cli acquire over pseudo-terminals. Counts are checked against the
 # rig's --log, never against the acquiring side's own counters.
 hc_gtest(test_io_units LABELS io SOURCES test_io_units.cpp DEPS hc_io hc_rig Qt6::Core TIMEOUT 60)
+hc_gtest(test_io_text LABELS io SOURCES test_io_text.cpp DEPS hc_io TIMEOUT 60)
 if(UNIX AND TARGET hydrocast-rig AND TARGET hydrocast-cli)
   hc_gtest(test_io_link LABELS io SOURCES test_io_link.cpp link_harness.cpp DEPS hc_io hc_daq hc_data Qt6::Core TIMEOUT 300)
+  # a text-stream device (hydrocast-rig --wire text) read through a profile
+  hc_gtest(test_io_text_link LABELS io SOURCES test_io_text_link.cpp link_harness.cpp DEPS hc_io hc_daq hc_data Qt6::Core TIMEOUT 180)
+  target_compile_definitions(test_io_text_link PRIVATE HC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   hc_gtest(test_io_soak LABELS soak SOURCES test_io_soak.cpp link_harness.cpp DEPS hc_io hc_daq hc_data Qt6::Core TIMEOUT 1200)
 endif()
 # Modbus RTU against independent peers: mbpoll, a libmodbus slave (tests/io/modbus_test_slave.c)

@@ -7,7 +7,9 @@
 // throttle conversion inverts rig::throttle_area_for.
 #include <QApplication>
 #include <QFile>
+#include <QLabel>
 #include <QProcess>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -16,11 +18,15 @@
 #include "io/modbus_map.hpp"
 #include "io/modbus_rtu_source.hpp"
 #include "io/serial_line_transport.hpp"
+#include "io/text_profile.hpp"
 #include "rig/campaign_runner.hpp"
 #include "rig/rig_config.hpp"
 #include "rig_process.hpp"
+#include "settings/app_settings.hpp"
 #include "sources/io_source.hpp"
 #include "test_support.hpp"
+#include "widgets/live_view.hpp"
+#include "widgets/main_window.hpp"
 
 using namespace hydrocast;
 using namespace hydrocast::ui;
@@ -153,6 +159,39 @@ class TestIoSource : public QObject {
     QVERIFY(f.open(QIODevice::ReadOnly));
     QVERIFY2(f.readAll().contains("event safe"),
              "the rig's log shows no safe state after the emergency stop");
+  }
+
+  void textStreamThroughTheApp() {
+    // a device printing lines, read through a profile without its sequence column: the app streams it
+    // and says that lost lines cannot be counted
+    const QString link = dir_.filePath("rig-t"), log = dir_.filePath("rig-t.log");
+    RigProcess rigp(link, log, {"--wire", "text", "--rate", "200", "--garbage-every", "0.1"});
+    QVERIFY(wait_for_file(link, 5000));
+    io::TextProfile prof = io::load_text_profile(
+        QStringLiteral(HC_SOURCE_DIR "/resources/text-profiles/hydrocast-rig.json").toStdString());
+    prof.columns[0].channel = "skip";
+    prof.columns[0].unit.clear();
+    const QString pf = dir_.filePath("no-seq.json");
+    {
+      QFile f(pf);
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      f.write(QByteArray::fromStdString(io::text_profile_to_json(prof)));
+    }
+    QSettings().clear();
+    SourceSettings s;
+    s.kind = QStringLiteral("text");
+    s.text_port = link;
+    s.text_profile = pf;
+    AppSettings().setSource(s);
+    MainWindow w;
+    w.show();
+    QVERIFY(w.source()->name().startsWith(QLatin1String("Text stream")));
+    QTRY_VERIFY_WITH_TIMEOUT(w.liveView()->ring().size() > 300, 10000);
+    QTRY_VERIFY_WITH_TIMEOUT(w.linkLabel()->text().contains(QLatin1String("lost lines not counted")), 5000);
+    // the readings are the rig's: at rest the displacement is near 0 mm and the oil at 24 degC
+    const Sample& last = w.liveView()->ring().back();
+    QVERIFY2(std::abs(last.measured.temp - 24.0) < 1.0, qPrintable(QString::number(last.measured.temp)));
+    QVERIFY(std::isnan(last.measured.qs) || last.measured.qs >= 0.0);
   }
 
   void cablePullIsReportedAndRecovered() {

@@ -55,6 +55,9 @@ SourceSettings AppSettings::source() const {
   r.modbus_baud = s_->value("source/modbus-rtu/baud", d.modbus_baud).toInt();
   r.modbus_unit = s_->value("source/modbus-rtu/unit", d.modbus_unit).toInt();
   r.replay_file = s_->value("source/replay/file", d.replay_file).toString();
+  r.text_port = s_->value("source/text/port", d.text_port).toString();
+  r.text_baud = s_->value("source/text/baud", d.text_baud).toInt();
+  r.text_profile = s_->value("source/text/profile", d.text_profile).toString();
   return r;
 }
 
@@ -67,6 +70,9 @@ void AppSettings::setSource(const SourceSettings& r) {
   s_->setValue("source/modbus-rtu/baud", r.modbus_baud);
   s_->setValue("source/modbus-rtu/unit", r.modbus_unit);
   s_->setValue("source/replay/file", r.replay_file);
+  s_->setValue("source/text/port", r.text_port);
+  s_->setValue("source/text/baud", r.text_baud);
+  s_->setValue("source/text/profile", r.text_profile);
 }
 
 DisplaySettings AppSettings::display() const {

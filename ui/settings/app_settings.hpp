@@ -26,6 +26,9 @@ struct SourceSettings {
   int modbus_baud = 19200;
   int modbus_unit = 1;
   QString replay_file;
+  QString text_port;  ///< a device printing one line per sample
+  int text_baud = 115200;
+  QString text_profile;  ///< its text profile (JSON, docs/text-stream.md)
 };
 
 /// What the user sees: units, language, theme.

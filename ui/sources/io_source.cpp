@@ -57,6 +57,7 @@ void IoSource::onStats(const io::LinkStats& s) {
   health_.gaps = static_cast<qint64>(s.gaps);
   health_.lost = static_cast<qint64>(s.missing);
   health_.reconnects = static_cast<int>(s.reconnects);
+  health_.counts_losses = s.counts_losses;
   emit healthChanged(health_);
 }
 

@@ -23,11 +23,12 @@ using SampleBatch = QList<hydrocast::Sample>;
 struct LinkHealth {
   bool up = false;
   double frames_per_s = 0.0;
-  qint64 frames = 0;   ///< samples delivered since start
-  qint64 gaps = 0;     ///< sequence-number discontinuities seen
-  qint64 lost = 0;     ///< frames missing in those gaps
-  int reconnects = 0;  ///< link restored after a loss
-  QString reason;      ///< why the link is down (empty when up)
+  qint64 frames = 0;          ///< samples delivered since start
+  qint64 gaps = 0;            ///< sequence-number discontinuities seen
+  qint64 lost = 0;            ///< frames missing in those gaps
+  int reconnects = 0;         ///< link restored after a loss
+  bool counts_losses = true;  ///< false: no sequence numbers on the link, lost samples cannot be counted
+  QString reason;             ///< why the link is down (empty when up)
 };
 
 class SampleSource : public QObject {

@@ -35,6 +35,7 @@
 #include "io/modbus_rtu_source.hpp"
 #include "io/serial_line_transport.hpp"
 #include "io/source.hpp"
+#include "io/text_stream_source.hpp"
 #include "plot/chart_view.hpp"
 #include "predict/model_file.hpp"
 #include "presenters/experiment_run.hpp"
@@ -411,6 +412,19 @@ void MainWindow::applySource(const SourceSettings& s) {
     source_ =
         std::make_unique<IoSource>(std::make_unique<io::SerialLineTransport>(o),
                                    tr("Serial %1, %2 Bd").arg(s.serial_port).arg(s.serial_baud), rig, true);
+  } else if (s.kind == QLatin1String("text") && !s.text_port.isEmpty()) {
+    // a device printing one line per sample, read through its text profile (docs/text-stream.md)
+    try {
+      io::TextStreamOptions o;
+      o.port = s.text_port;
+      o.profile = io::load_text_profile(s.text_profile.toStdString());
+      o.baud = s.text_baud;
+      source_ = std::make_unique<IoSource>(std::make_unique<io::TextStreamSource>(std::move(o)),
+                                           tr("Text stream %1, %2 Bd").arg(s.text_port).arg(s.text_baud), rig,
+                                           false);
+    } catch (const std::exception& e) {
+      statusBar()->showMessage(tr("Text stream not started: %1").arg(QString::fromUtf8(e.what())), 10000);
+    }
   } else if (s.kind == QLatin1String("modbus-rtu") && !s.modbus_port.isEmpty()) {
     // Modbus RTU polling with the simulated rig's register map (docs/modbus.md)
     try {
@@ -452,12 +466,17 @@ void MainWindow::applySource(const SourceSettings& s) {
 }
 
 void MainWindow::onHealth(const LinkHealth& h) {
-  link_label_->setText(h.up ? tr("Link up \u2013 %1 frames/s, %2 gaps (%3 lost), %4 reconnects")
-                                  .arg(h.frames_per_s, 0, 'f', 0)
-                                  .arg(h.gaps)
-                                  .arg(h.lost)
-                                  .arg(h.reconnects)
-                            : tr("LINK DOWN: %1").arg(h.reason));
+  const QString up =
+      h.counts_losses
+          ? tr("Link up \u2013 %1 frames/s, %2 gaps (%3 lost), %4 reconnects")
+                .arg(h.frames_per_s, 0, 'f', 0)
+                .arg(h.gaps)
+                .arg(h.lost)
+                .arg(h.reconnects)
+          : tr("Link up \u2013 %1 lines/s, lost lines not counted (no sequence column), %2 reconnects")
+                .arg(h.frames_per_s, 0, 'f', 0)
+                .arg(h.reconnects);
+  link_label_->setText(h.up ? up : tr("LINK DOWN: %1").arg(h.reason));
   link_label_->setStyleSheet(h.up ? QString() : QStringLiteral("color: white; background: #b01010;"));
 }
 

@@ -8,16 +8,20 @@
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QSerialPortInfo>
 #include <QSpinBox>
 #include <QStackedWidget>
 #include <QVBoxLayout>
 
+#include "io/text_profile.hpp"
+
 namespace hydrocast::ui {
 
 namespace {
-const char* const kKinds[] = {"simulated", "serial", "modbus-rtu", "replay"};
+const char* const kKinds[] = {"simulated", "serial", "modbus-rtu", "replay", "text"};
+constexpr int kKindCount = 5;
 
 QComboBox* port_box(QWidget* parent, const QString& current) {
   auto* b = new QComboBox(parent);
@@ -44,6 +48,7 @@ SourceDialog::SourceDialog(const SourceSettings& cur, QWidget* parent) : QDialog
   kind_->addItem(tr("Serial port (DAQ line protocol)"));
   kind_->addItem(tr("Modbus RTU"));
   kind_->addItem(tr("File replay"));
+  kind_->addItem(tr("Serial port (one line of numbers per sample)"));
   pages_ = new QStackedWidget(this);
 
   auto* sim = new QWidget(pages_);
@@ -90,11 +95,43 @@ SourceDialog::SourceDialog(const SourceSettings& cur, QWidget* parent) : QDialog
   fr->addRow(tr("Campaign file:"), row);
   pages_->addWidget(rp);
 
+  auto* tx = new QWidget(pages_);
+  auto* ft = new QFormLayout(tx);
+  text_port_ = port_box(tx, cur.text_port);
+  text_baud_ = baud_box(tx, cur.text_baud);
+  auto* prow = new QHBoxLayout();
+  text_profile_ = new QLineEdit(cur.text_profile, tx);
+  text_profile_->setObjectName(QStringLiteral("text-profile"));
+  text_profile_->setPlaceholderText(tr("the device's text profile (JSON): columns, units, delimiter"));
+  auto* pbrowse = new QPushButton(tr("Browse\u2026"), tx);
+  connect(pbrowse, &QPushButton::clicked, this, [this] {
+    const QString f = QFileDialog::getOpenFileName(this, tr("Text profile"), text_profile_->text(),
+                                                   tr("Text profiles (*.json)"));
+    if (!f.isEmpty()) text_profile_->setText(f);
+  });
+  prow->addWidget(text_profile_, 1);
+  prow->addWidget(pbrowse);
+  ft->addRow(tr("Port:"), text_port_);
+  ft->addRow(tr("Baud rate:"), text_baud_);
+  ft->addRow(tr("Profile:"), prow);
+  pages_->addWidget(tx);
+
   connect(kind_, &QComboBox::currentIndexChanged, pages_, &QStackedWidget::setCurrentIndex);
-  for (int i = 0; i < 4; ++i)
+  for (int i = 0; i < kKindCount; ++i)
     if (cur.kind == QLatin1String(kKinds[i])) kind_->setCurrentIndex(i);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
-  connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::accepted, this, [this] {
+    // a text profile that does not make sense is refused here, with its field named
+    if (kind_->currentIndex() == kKindCount - 1) {
+      try {
+        io::load_text_profile(text_profile_->text().toStdString());
+      } catch (const io::TextProfileError& e) {
+        QMessageBox::warning(this, tr("Text profile"), QString::fromUtf8(e.what()));
+        return;
+      }
+    }
+    accept();
+  });
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
   auto* lay = new QVBoxLayout(this);
   auto* top = new QFormLayout();
@@ -106,7 +143,7 @@ SourceDialog::SourceDialog(const SourceSettings& cur, QWidget* parent) : QDialog
 
 SourceSettings SourceDialog::settings() const {
   SourceSettings s;
-  s.kind = QString::fromLatin1(kKinds[std::clamp(kind_->currentIndex(), 0, 3)]);
+  s.kind = QString::fromLatin1(kKinds[std::clamp(kind_->currentIndex(), 0, kKindCount - 1)]);
   s.sim_speed = speed_->value();
   auto port = [](QComboBox* b) {
     const QVariant d = b->currentData();
@@ -119,6 +156,9 @@ SourceSettings SourceDialog::settings() const {
   s.modbus_baud = modbus_baud_->currentText().toInt();
   s.modbus_unit = modbus_unit_->value();
   s.replay_file = replay_file_->text();
+  s.text_port = port(text_port_);
+  s.text_baud = text_baud_->currentText().toInt();
+  s.text_profile = text_profile_->text();
   return s;
 }
 

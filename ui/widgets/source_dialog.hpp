@@ -32,6 +32,9 @@ class SourceDialog : public QDialog {
   QComboBox* modbus_baud_;
   QSpinBox* modbus_unit_;
   QLineEdit* replay_file_;
+  QComboBox* text_port_;
+  QComboBox* text_baud_;
+  QLineEdit* text_profile_;
 };
 
 }  // namespace hydrocast::ui
