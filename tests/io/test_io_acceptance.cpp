@@ -11,6 +11,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "../support/link_plan.hpp"
 #include "accept/judge.hpp"
 #include "accept/twin_runner.hpp"
 #include "link_harness.hpp"
@@ -19,16 +20,7 @@ using namespace hydrocast;
 
 namespace {
 
-/// The default plan's starting pressure, proof (a 2 s hold) and stroke steps, as a file.
-accept::Plan link_plan() {
-  const accept::Plan full = accept::default_plan();
-  accept::Plan p = full;
-  p.id = "acceptance-link";
-  p.steps = {*full.find(accept::StepId::starting_pressure_extend), *full.find(accept::StepId::proof_pressure),
-             *full.find(accept::StepId::stroke)};
-  p.steps[1].hold = 2.0;
-  return p;
-}
+accept::Plan link_plan() { return hctest::link_plan("acceptance-link"); }
 
 std::string plan_file() {
   const std::string f = hctest::tmp_path("link-plan.json");
@@ -36,13 +28,7 @@ std::string plan_file() {
   return f;
 }
 
-const accept::Verdict& in_process() {
-  static const accept::Verdict v = [] {
-    const auto rig = rig::default_rig();
-    return accept::judge(accept::run_plan_on_twin(rig, link_plan(), {}), rig);
-  }();
-  return v;
-}
+const accept::Verdict& in_process() { return hctest::link_plan_in_process(); }
 
 void run_over(const char* wire) {
   const std::string link = hctest::tmp_path(std::string("rig-") + wire),

@@ -17,6 +17,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "../support/link_plan.hpp"
 #include "accept/judge.hpp"
 #include "accept/twin_runner.hpp"
 #include "data/campaign_store.hpp"
@@ -33,24 +34,8 @@ using namespace hydrocast::ui;
 
 namespace {
 
-/// The default plan's starting pressure (extend), proof pressure (a 2 s hold) and stroke steps.
-accept::Plan short_plan() {
-  const accept::Plan full = accept::default_plan();
-  accept::Plan p = full;
-  p.id = "acceptance-ui-link";
-  p.steps = {*full.find(accept::StepId::starting_pressure_extend), *full.find(accept::StepId::proof_pressure),
-             *full.find(accept::StepId::stroke)};
-  p.steps[1].hold = 2.0;
-  return p;
-}
-
-const accept::Verdict& in_process() {
-  static const accept::Verdict v = [] {
-    const auto rig = rig::default_rig();
-    return accept::judge(accept::run_plan_on_twin(rig, short_plan(), {}), rig);
-  }();
-  return v;
-}
+accept::Plan short_plan() { return hctest::link_plan("acceptance-ui-link"); }
+const accept::Verdict& in_process() { return hctest::link_plan_in_process(); }
 
 QAction* action_named(QWidget& w, const QString& text) {
   for (auto* a : w.findChildren<QAction*>())

@@ -62,14 +62,18 @@ class TestLiveExplore : public QObject {
     return t0 + n * 0.1;
   }
 
+  static void show(LiveView& v) {
+    v.resize(1100, 700);
+    v.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&v));
+  }
+
  private slots:
   void initTestCase() { test::init_test_app(); }
 
   void pauseKeepsEverySampleAndThePictureStands() {
     LiveView v;
-    v.resize(1100, 700);
-    v.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&v));
+    show(v);
     double t = feed(v, 0.0, 20.0);
     PlotPanel* p = v.panels()[0];
     QTRY_VERIFY(std::abs(p->xMax() - v.ring().back().t) < 1e-9);
@@ -99,9 +103,7 @@ class TestLiveExplore : public QObject {
 
   void scrollBackAndZoomTheTimeAxis() {
     LiveView v;
-    v.resize(1100, 700);
-    v.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&v));
+    show(v);
     double t = feed(v, 0.0, 60.0);
     PlotPanel* p = v.panels()[3];
     QTRY_VERIFY(std::abs(p->xMax() - v.ring().back().t) < 1e-9);
@@ -148,9 +150,7 @@ class TestLiveExplore : public QObject {
 
   void ringKeepsTenMinutesAtOneKilohertz() {
     LiveView v;
-    v.resize(1100, 700);
-    v.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&v));
+    show(v);
     feed(v, 0.0, 660.0);
     QCOMPARE(v.ring().pushed(), std::size_t(660000));
     QCOMPARE(v.ring().size(), std::size_t(600000));
