@@ -1749,6 +1749,34 @@
         <source>JSON (*.json)</source>
         <translation>JSON (*.json)</translation>
     </message>
+    <message>
+        <source>Stroke:</source>
+        <translation>Hub:</translation>
+    </message>
+    <message>
+        <source>by load</source>
+        <translation>nach Last</translation>
+    </message>
+    <message>
+        <source>by flow</source>
+        <translation>nach Volumenstrom</translation>
+    </message>
+    <message>
+        <source>by temperature</source>
+        <translation>nach Temperatur</translation>
+    </message>
+    <message>
+        <source>by scenario</source>
+        <translation>nach Szenario</translation>
+    </message>
+    <message>
+        <source>Order:</source>
+        <translation>Reihenfolge:</translation>
+    </message>
+    <message>
+        <source>stroke %1 – %2, %3, %4</source>
+        <translation>Hub %1 – %2, %3, %4</translation>
+    </message>
 </context>
 <context>
     <name>hydrocast::ui::RunPage</name>

@@ -1749,6 +1749,34 @@
         <source>JSON (*.json)</source>
         <translation>JSON (*.json)</translation>
     </message>
+    <message>
+        <source>Stroke:</source>
+        <translation>行程：</translation>
+    </message>
+    <message>
+        <source>by load</source>
+        <translation>按负载</translation>
+    </message>
+    <message>
+        <source>by flow</source>
+        <translation>按流量</translation>
+    </message>
+    <message>
+        <source>by temperature</source>
+        <translation>按温度</translation>
+    </message>
+    <message>
+        <source>by scenario</source>
+        <translation>按工况</translation>
+    </message>
+    <message>
+        <source>Order:</source>
+        <translation>排序：</translation>
+    </message>
+    <message>
+        <source>stroke %1 – %2, %3, %4</source>
+        <translation>行程 %1 – %2，%3，%4</translation>
+    </message>
 </context>
 <context>
     <name>hydrocast::ui::RunPage</name>

@@ -4,6 +4,7 @@
 // completes, fills the CV curves and the stage-2 pair map while it runs, and
 // writes a model file that loads; the plots hold drawn series.
 #include <QApplication>
+#include <QChartView>
 #include <QComboBox>
 #include <QDir>
 #include <QFile>
@@ -350,6 +351,45 @@ class TestTrainingView : public QObject {
     }
     QVERIFY(drawn >= 2);
     v.grab().save(test::screenshot_dir() + "/results-view.png");
+    // the stroke picker: every test stroke, in the order chosen; the chosen one's curves are drawn
+    const auto& all = v.shown()->stroke_curves;
+    QVERIFY(all.size() >= 3);
+    QVERIFY(v.strokePicker());
+    QCOMPARE(v.strokePicker()->count(), static_cast<int>(all.size()));
+    auto curves_of = [&](int id) -> const report::StrokeCurves& {
+      for (const auto& c : all)
+        if (c.id == id) return c;
+      return all.front();
+    };
+    for (int order = 0; order < 3; ++order) {
+      v.strokeOrder()->setCurrentIndex(order);
+      for (int i = 1; i < v.strokePicker()->count(); ++i) {
+        const auto& a = curves_of(v.strokePicker()->itemData(i - 1).toInt());
+        const auto& b = curves_of(v.strokePicker()->itemData(i).toInt());
+        const double ka = order == 0 ? a.load_pa : order == 1 ? a.flow_m3s : a.temp_c;
+        const double kb = order == 0 ? b.load_pa : order == 1 ? b.flow_m3s : b.temp_c;
+        QVERIFY2(ka <= kb, qPrintable(v.strokePicker()->itemText(i)));
+      }
+    }
+    v.strokeOrder()->setCurrentIndex(0);
+    v.strokePicker()->setCurrentIndex(v.strokePicker()->count() - 1);  // the highest load
+    const int picked = v.strokePicker()->currentData().toInt();
+    QCOMPARE(v.pickedCurve()->chart().id, QString("curve-%1").arg(picked));
+    QCOMPARE(v.pickedError()->chart().id, QString("error-%1").arg(picked));
+    // the same stroke among the report's pages draws the same points
+    for (ChartView* c : v.charts())
+      if (c->chart().id == v.pickedCurve()->chart().id)
+        QVERIFY(c->chart().series[0].points == v.pickedCurve()->chart().series[0].points);
+    // zoomed in on the chosen stroke's curves (the chart takes the wheel once it has focus)
+    v.resize(1400, 900);
+    v.pickedCurve()->chartView()->setFocus();
+    const QPoint mid = v.pickedCurve()->chartView()->viewport()->rect().center();
+    QWheelEvent wheel(QPointF(mid), QPointF(v.pickedCurve()->mapToGlobal(mid)), QPoint(), QPoint(0, 360),
+                      Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(v.pickedCurve()->chartView()->viewport(), &wheel);
+    QVERIFY(v.pickedCurve()->ranges().x_hi - v.pickedCurve()->ranges().x_lo <
+            0.6 * (v.pickedCurve()->homeRanges().x_hi - v.pickedCurve()->homeRanges().x_lo));
+    v.pickedCurve()->grab().save(test::screenshot_dir() + "/results-stroke-zoom.png");
     // the characteristics against the flow balance: a steady stroke moves at about
     // Qs / S0 (leakage a few per cent), and the unaccounted flow is a small part of Qs
     const double s0 = M_PI / 4 * 0.05 * 0.05;

@@ -60,13 +60,23 @@ struct Section {
   std::vector<Block> blocks;
 };
 
+/// One test stroke's predicted-against-measured and error charts (the results view's stroke picker).
+struct StrokeCurves {
+  int id = -1;  ///< the stroke's id in the campaign
+  double load_pa = 0, flow_m3s = 0, temp_c = 0;
+  QString scenario;  ///< its disturbance scenario (empty: none)
+  Chart curve, error;
+};
+
 struct Report {
   QString title;
   QString created_utc;                             ///< ISO 8601
   QString version;                                 ///< HydroCast version
-  QString language = QStringLiteral("en");          ///< BCP 47 code of the text (HTML lang)
+  QString language = QStringLiteral("en");         ///< BCP 47 code of the text (HTML lang)
   std::vector<std::pair<QString, QString>> facts;  ///< key/value lines under the title
   std::vector<Section> sections;
+  /// Every test stroke's curves, for a viewer to pick from (the pages show the curves section's few).
+  std::vector<StrokeCurves> stroke_curves;
 };
 
 struct ReportInputs {

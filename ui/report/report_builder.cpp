@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -596,8 +597,60 @@ Section phases_section(const json& ev) {
   return s;
 }
 
+/// The predicted-against-measured and error charts of test stroke `idx` (nullopt: no rows to predict).
+std::optional<StrokeCurves> stroke_curves(const eval::CampaignData& data, const predict::Model& m, int idx,
+                                          const eval::RowSettings& dense) {
+  const auto& st = data.strokes[static_cast<std::size_t>(idx)];
+  const Predictions p = predict_rows(data, m, eval::build_rows(data, {idx}, dense), dense);
+  if (p.rows.empty()) return std::nullopt;
+  const QString cond = QString("stroke %1: load %2 MPa, flow %3 L/min, %4 °C")
+                           .arg(st.id)
+                           .arg(st.condition.load_pa * 1e-6, 0, 'f', 2)
+                           .arg(st.condition.flow_m3s * 6e4, 0, 'f', 2)
+                           .arg(st.condition.temp_c, 0, 'f', 1);
+  StrokeCurves out;
+  out.id = st.id;
+  out.load_pa = st.condition.load_pa;
+  out.flow_m3s = st.condition.flow_m3s;
+  out.temp_c = st.condition.temp_c;
+  out.scenario = QString::fromStdString(st.scenario);
+  Chart& c = out.curve;
+  c.id = QString("curve-%1").arg(st.id);
+  c.title = "Displacement, " + cond;
+  c.x = {"time since stroke start", "s", false, {}, {}};
+  c.y = {"displacement", "mm", false, {}, {}};
+  Series meas{"measured x(t1)", {}, Series::Style::line, {}, 3.0};
+  Series pred{"cascade prediction x1", {}, Series::Style::line, {}};
+  Chart& e = out.error;
+  e.id = QString("error-%1").arg(st.id);
+  e.title = "Prediction error, " + cond;
+  e.x = c.x;
+  e.y = {"predicted − true x1", "µm", false, {}, {}};
+  std::vector<Series> err;
+  for (const std::string n2 : {"cascade", "ensemble", "kinematic", "eq17"})
+    if (p.by_model.count(n2)) err.push_back(Series{model_label(n2), {}, Series::Style::line, {}});
+  const double t0 = st.t.front();
+  const int h = static_cast<int>(std::lround(m.horizon / data.sample_period));
+  for (std::size_t k = 0; k < p.rows.size(); ++k) {
+    const auto& r = p.rows[k];
+    const double t1 = st.t[static_cast<std::size_t>(r.i + h)] - t0;
+    meas.points.emplace_back(t1, r.x1 * 1e3);
+    pred.points.emplace_back(t1, p.by_model.at("cascade")[k] * 1e3);
+    std::size_t j = 0;
+    for (const std::string n2 : {"cascade", "ensemble", "kinematic", "eq17"})
+      if (p.by_model.count(n2))
+        err[j++].points.emplace_back(
+            t1, (p.by_model.at(n2)[k] - (std::isfinite(r.x1_true) ? r.x1_true : r.x1)) * 1e6);
+  }
+  c.series = {meas, pred};
+  e.series = err;
+  return out;
+}
+
+/// The curves section (the lowest, middle and highest load of the test strokes) and, in `all`, every
+/// test stroke's curves.
 Section curves_section(const eval::CampaignData& data, const predict::Model& m, const std::vector<int>& test,
-                       const eval::RowSettings& rs, int n_strokes) {
+                       const eval::RowSettings& rs, int n_strokes, std::vector<StrokeCurves>& all) {
   Section s{QStringLiteral("curves"), QStringLiteral("Predicted against measured displacement"), {}};
   // test strokes spread over the load: lowest, middle, highest
   std::vector<int> by_load = test;
@@ -623,47 +676,16 @@ Section curves_section(const eval::CampaignData& data, const predict::Model& m, 
   eval::RowSettings dense = rs;
   dense.stride = data.sample_period;
   dense.skip_nonfinite = true;
+  all.clear();
+  for (int idx : by_load)
+    if (auto c = stroke_curves(data, m, idx, dense)) all.push_back(std::move(*c));
   for (int idx : pick) {
-    const auto& st = data.strokes[static_cast<std::size_t>(idx)];
-    const Predictions p = predict_rows(data, m, eval::build_rows(data, {idx}, dense), dense);
-    if (p.rows.empty()) continue;
-    const QString cond = QString("stroke %1: load %2 MPa, flow %3 L/min, %4 °C")
-                             .arg(st.id)
-                             .arg(st.condition.load_pa * 1e-6, 0, 'f', 2)
-                             .arg(st.condition.flow_m3s * 6e4, 0, 'f', 2)
-                             .arg(st.condition.temp_c, 0, 'f', 1);
-    Chart c;
-    c.id = QString("curve-%1").arg(st.id);
-    c.title = "Displacement, " + cond;
-    c.x = {"time since stroke start", "s", false, {}, {}};
-    c.y = {"displacement", "mm", false, {}, {}};
-    Series meas{"measured x(t1)", {}, Series::Style::line, {}, 3.0};
-    Series pred{"cascade prediction x1", {}, Series::Style::line, {}};
-    Chart e;
-    e.id = QString("error-%1").arg(st.id);
-    e.title = "Prediction error, " + cond;
-    e.x = c.x;
-    e.y = {"predicted − true x1", "µm", false, {}, {}};
-    std::vector<Series> err;
-    for (const std::string n2 : {"cascade", "ensemble", "kinematic", "eq17"})
-      if (p.by_model.count(n2)) err.push_back(Series{model_label(n2), {}, Series::Style::line, {}});
-    const double t0 = st.t.front();
-    const int h = static_cast<int>(std::lround(m.horizon / data.sample_period));
-    for (std::size_t k = 0; k < p.rows.size(); ++k) {
-      const auto& r = p.rows[k];
-      const double t1 = st.t[static_cast<std::size_t>(r.i + h)] - t0;
-      meas.points.emplace_back(t1, r.x1 * 1e3);
-      pred.points.emplace_back(t1, p.by_model.at("cascade")[k] * 1e3);
-      std::size_t j = 0;
-      for (const std::string n2 : {"cascade", "ensemble", "kinematic", "eq17"})
-        if (p.by_model.count(n2))
-          err[j++].points.emplace_back(
-              t1, (p.by_model.at(n2)[k] - (std::isfinite(r.x1_true) ? r.x1_true : r.x1)) * 1e6);
-    }
-    c.series = {meas, pred};
-    e.series = err;
-    s.blocks.push_back(chart_block(c, 0.34));
-    s.blocks.push_back(chart_block(e, 0.34));
+    const int id = data.strokes[static_cast<std::size_t>(idx)].id;
+    for (const StrokeCurves& c : all)
+      if (c.id == id) {
+        s.blocks.push_back(chart_block(c.curve, 0.34));
+        s.blocks.push_back(chart_block(c.error, 0.34));
+      }
   }
   return s;
 }
@@ -1086,7 +1108,7 @@ Report build_report(const ReportInputs& in) {
   // and the model's training after the results
   r.sections.push_back(verdict_section(ev));
   step(0.4, "curves");
-  r.sections.push_back(curves_section(data, m, test, rs, in.plotted_strokes));
+  r.sections.push_back(curves_section(data, m, test, rs, in.plotted_strokes, r.stroke_curves));
   r.sections.push_back(metrics_section(ev));
   r.sections.push_back(regimes_section(ev, m));
   if ((ev.contains("phases") && !ev["phases"].empty()) ||

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "widgets/results_view.hpp"
 
+#include <QComboBox>
 #include <QFileDialog>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -13,6 +14,7 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QScrollBar>
+#include <QSignalBlocker>
 #include <QSplitter>
 #include <QTableWidget>
 #include <QTimer>
@@ -211,6 +213,8 @@ void ResultsView::clearContent() {
   section_boxes_.clear();
   tables_.clear();
   charts_.clear();
+  stroke_pick_ = stroke_order_ = nullptr;  // deleted with their section
+  picked_curve_ = picked_error_ = nullptr;
   sections_->clear();
 }
 
@@ -222,6 +226,33 @@ void ResultsView::showReport(std::shared_ptr<report::Report> r) {
     auto* box = new QGroupBox(s.title, content_);
     box->setObjectName(s.id);
     auto* bl = new QVBoxLayout(box);
+    if (s.id == QLatin1String("curves") && !report_->stroke_curves.empty()) {
+      // any test stroke's curves, chosen from a list ordered by its condition
+      auto* row = new QHBoxLayout;
+      row->addWidget(new QLabel(tr("Stroke:"), box));
+      stroke_pick_ = new QComboBox(box);
+      stroke_pick_->setObjectName(QStringLiteral("stroke-picker"));
+      stroke_order_ = new QComboBox(box);
+      stroke_order_->setObjectName(QStringLiteral("stroke-order"));
+      stroke_order_->addItems({tr("by load"), tr("by flow"), tr("by temperature"), tr("by scenario")});
+      row->addWidget(stroke_pick_, 1);
+      row->addWidget(new QLabel(tr("Order:"), box));
+      row->addWidget(stroke_order_);
+      bl->addLayout(row);
+      for (ChartView** v : {&picked_curve_, &picked_error_}) {
+        *v = new ChartView(box);
+        (*v)->setAspect(0.34);
+        (*v)->setWheelNeedsFocus(true);
+        (*v)->setUnits(units_);
+        (*v)->setMinimumHeight(280);
+        bl->addWidget(*v);
+      }
+      picked_curve_->setObjectName(QStringLiteral("picked-curve"));
+      picked_error_->setObjectName(QStringLiteral("picked-error"));
+      connect(stroke_order_, &QComboBox::currentIndexChanged, this, &ResultsView::fillStrokePicker);
+      connect(stroke_pick_, &QComboBox::currentIndexChanged, this, &ResultsView::showPickedStroke);
+      fillStrokePicker();
+    }
     for (const report::Block& b : s.blocks) {
       switch (b.kind) {
         case report::Block::Kind::paragraph: {
@@ -302,6 +333,55 @@ void ResultsView::showReport(std::shared_ptr<report::Report> r) {
 void ResultsView::setUnits(const Units& u) {
   units_ = u;
   for (ChartView* c : charts_) c->setUnits(u);
+  for (ChartView* c : {picked_curve_, picked_error_})
+    if (c) c->setUnits(u);
+  if (stroke_pick_) fillStrokePicker();  // the conditions in the user's units
+}
+
+void ResultsView::fillStrokePicker() {
+  if (!report_ || !stroke_pick_) return;
+  const auto& all = report_->stroke_curves;
+  std::vector<std::size_t> order(all.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  const int by = stroke_order_->currentIndex();
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const report::StrokeCurves &x = all[a], &y = all[b];
+    switch (by) {
+      case 1:
+        return std::tie(x.flow_m3s, x.load_pa, x.id) < std::tie(y.flow_m3s, y.load_pa, y.id);
+      case 2:
+        return std::tie(x.temp_c, x.load_pa, x.id) < std::tie(y.temp_c, y.load_pa, y.id);
+      case 3:
+        return std::tie(x.scenario, x.load_pa, x.id) < std::tie(y.scenario, y.load_pa, y.id);
+      default:
+        return std::tie(x.load_pa, x.flow_m3s, x.id) < std::tie(y.load_pa, y.flow_m3s, y.id);
+    }
+  });
+  const int keep = stroke_pick_->currentIndex() >= 0 ? stroke_pick_->currentData().toInt() : -1;
+  const QSignalBlocker b(stroke_pick_);
+  stroke_pick_->clear();
+  for (std::size_t i : order) {
+    const report::StrokeCurves& c = all[i];
+    QString text = tr("stroke %1 \u2013 %2, %3, %4")
+                       .arg(c.id)
+                       .arg(units_.format(Channel::pn, c.load_pa), units_.format(Channel::qs, c.flow_m3s),
+                            units_.format(Channel::temp, c.temp_c));
+    if (!c.scenario.isEmpty()) text += QStringLiteral(", ") + c.scenario;
+    stroke_pick_->addItem(text, c.id);
+  }
+  const int at = stroke_pick_->findData(keep);
+  stroke_pick_->setCurrentIndex(at >= 0 ? at : 0);
+  showPickedStroke();
+}
+
+void ResultsView::showPickedStroke() {
+  if (!report_ || !stroke_pick_ || stroke_pick_->currentIndex() < 0) return;
+  const int id = stroke_pick_->currentData().toInt();
+  for (const report::StrokeCurves& c : report_->stroke_curves)
+    if (c.id == id) {
+      picked_curve_->setChart(c.curve);
+      picked_error_->setChart(c.error);
+    }
 }
 
 std::vector<QString> ResultsView::exportWeights(const QString& dir, const QString& format) {

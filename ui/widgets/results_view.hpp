@@ -15,6 +15,7 @@
 #include "presenters/background_job.hpp"
 #include "report/report.hpp"
 
+class QComboBox;
 class QLabel;
 class QLineEdit;
 class QListWidget;
@@ -47,6 +48,12 @@ class ResultsView : public QWidget {
   const report::Report* shown() const { return report_.get(); }
   const std::vector<QTableWidget*>& tables() const { return tables_; }
   const std::vector<ChartView*>& charts() const { return charts_; }
+  /// The curves section's stroke picker: every test stroke, ordered by load, flow, temperature or
+  /// scenario; the chosen one's curves are drawn in pickedCurve() and pickedError().
+  QComboBox* strokePicker() const { return stroke_pick_; }
+  QComboBox* strokeOrder() const { return stroke_order_; }
+  ChartView* pickedCurve() const { return picked_curve_; }
+  ChartView* pickedError() const { return picked_error_; }
   QPushButton* evaluateButton() const { return evaluate_; }
   QLabel* statusLabel() const { return status_; }
   BackgroundJob& job() { return job_; }
@@ -63,6 +70,8 @@ class ResultsView : public QWidget {
  private:
   void showReport(std::shared_ptr<report::Report> r);
   void clearContent();
+  void fillStrokePicker();
+  void showPickedStroke();
   void runExport(const QString& what, std::function<QString()> work);
   QString campaign_;
   QLineEdit* model_edit_ = nullptr;
@@ -81,6 +90,10 @@ class ResultsView : public QWidget {
   std::vector<QWidget*> section_boxes_;
   std::vector<QTableWidget*> tables_;
   std::vector<ChartView*> charts_;
+  QComboBox* stroke_pick_ = nullptr;
+  QComboBox* stroke_order_ = nullptr;
+  ChartView* picked_curve_ = nullptr;
+  ChartView* picked_error_ = nullptr;
   Units units_;
   std::shared_ptr<report::Report> report_;
   BackgroundJob job_;
