@@ -49,12 +49,15 @@ char one_char(const json& j, const char* key, char def) {
 }
 
 bool number(std::string_view f, char decimal, double& out) {
-  std::string buf(f);
-  if (decimal == ',')
+  std::string buf;  // a copy only for a decimal comma
+  if (decimal == ',') {
+    buf.assign(f);
     for (char& c : buf)
       if (c == ',') c = '.';
-  const char* b = buf.data();
-  const char* e = buf.data() + buf.size();
+    f = buf;
+  }
+  const char* b = f.data();
+  const char* e = f.data() + f.size();
   if (b != e && *b == '+') ++b;
   const auto r = std::from_chars(b, e, out);
   return r.ec == std::errc() && r.ptr == e && std::isfinite(out);

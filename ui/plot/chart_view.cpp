@@ -283,6 +283,11 @@ ChartView::ChartView(QWidget* parent) : QWidget(parent) {
 
 ChartView::~ChartView() = default;
 
+QColor ChartView::colour_of(std::size_t k) const {
+  const auto& pal = report::series_palette();
+  return shown_.series[k].color.isValid() ? shown_.series[k].color : pal[k % pal.size()];
+}
+
 QChart* ChartView::qchart() const { return view_ ? view_->chart() : nullptr; }
 
 void ChartView::setChart(report::Chart chart) {
@@ -307,6 +312,10 @@ void ChartView::rebuild() {
   shown_ = in_units(chart_, units_);
   parts_.clear();
   hidden_.assign(shown_.series.size(), false);
+  sorted_.clear();
+  for (const auto& s : shown_.series)
+    sorted_.push_back(std::is_sorted(s.points.begin(), s.points.end(),
+                                     [](const QPointF& a, const QPointF& b) { return a.x() < b.x(); }));
   readout_.clear();
   cursor_on_ = false;
   if (shown_.kind == report::Chart::Kind::heatmap) {
@@ -363,7 +372,6 @@ void ChartView::rebuild() {
   c->addAxis(ax, Qt::AlignBottom);
   c->addAxis(ay, Qt::AlignLeft);
 
-  const auto& pal = report::series_palette();
   if (shown_.kind == report::Chart::Kind::bars) {
     auto* bars = new QBarSeries;
     for (std::size_t k = 0; k < shown_.series.size(); ++k) {
@@ -375,7 +383,7 @@ void ChartView::rebuild() {
         if (i < v.size() && std::isfinite(p.y())) v[i] = p.y();
       }
       for (double y : v) set->append(y);
-      set->setColor(s.color.isValid() ? s.color : pal[k % pal.size()]);
+      set->setColor(colour_of(k));
       set->setBorderColor(set->color());
       bars->append(set);
     }
@@ -386,7 +394,7 @@ void ChartView::rebuild() {
   } else {
     for (std::size_t k = 0; k < shown_.series.size(); ++k) {
       const auto& s = shown_.series[k];
-      const QColor col = s.color.isValid() ? s.color : pal[k % pal.size()];
+      const QColor col = colour_of(k);
       std::vector<QAbstractSeries*> group;
       QXYSeries* cur = nullptr;
       auto begin_part = [&] {
@@ -507,6 +515,7 @@ void ChartView::pin(QPointF v, QPointF at) {
   };
   for (int i = 0; i < 3; ++i) {
     const QPointF now = valueAt(at);
+    if (now == v) return;  // in place: no further re-layout
     Ranges s = ranges();
     if (shown_.kind != report::Chart::Kind::bars) shift(s.x_lo, s.x_hi, v.x(), now.x(), lx);
     shift(s.y_lo, s.y_hi, v.y(), now.y(), ly);
@@ -582,10 +591,8 @@ QString ChartView::readoutAt(double x) const {
     if (k < hidden_.size() && hidden_[k]) continue;
     const auto& pts = shown_.series[k].points;
     if (pts.empty()) continue;
-    const bool sorted = std::is_sorted(pts.begin(), pts.end(),
-                                       [](const QPointF& a, const QPointF& b) { return a.x() < b.x(); });
     double y = NAN;
-    if (sorted && shown_.series[k].style != report::Series::Style::points) {
+    if (sorted_[k] && shown_.series[k].style != report::Series::Style::points) {
       // on a line: interpolated between the neighbours (none across a gap or outside the data)
       const auto it =
           std::lower_bound(pts.begin(), pts.end(), x, [](const QPointF& p, double v) { return p.x() < v; });
@@ -645,9 +652,7 @@ void ChartView::setSeriesVisible(const QString& name, bool visible) {
       // a bar set cannot be hidden alone: it is drawn clear, and left out of the read-out
       auto* bars = static_cast<QBarSeries*>(parts_[k].front());
       QBarSet* set = bars->barSets().value(static_cast<int>(k));
-      const QColor col = shown_.series[k].color.isValid()
-                             ? shown_.series[k].color
-                             : report::series_palette()[k % report::series_palette().size()];
+      const QColor col = colour_of(k);
       if (set) {
         set->setColor(visible ? col : QColor(Qt::transparent));
         set->setBorderColor(visible ? col : QColor(Qt::transparent));

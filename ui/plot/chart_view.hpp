@@ -92,6 +92,8 @@ class ChartView : public QWidget {
   /// A drag: the value under `from` ends under `to`.
   void panFrom(QPointF from, QPointF to);
   void pin(QPointF value, QPointF at);
+  /// The colour series k is drawn in (its own, or the report's palette).
+  QColor colour_of(std::size_t k) const;
 
   report::Chart chart_;  ///< as given (SI-like report units)
   report::Chart shown_;  ///< in displayed units
@@ -102,6 +104,7 @@ class ChartView : public QWidget {
   /// The Qt series of each chart series (a line with gaps is several).
   std::vector<std::vector<QAbstractSeries*>> parts_;
   std::vector<bool> hidden_;  ///< per chart series: hidden through its legend entry
+  std::vector<bool> sorted_;  ///< per chart series: its points in x order (the read-out interpolates)
   Ranges home_;
   QString readout_;
   double cursor_x_ = 0;
