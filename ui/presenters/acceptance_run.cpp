@@ -8,9 +8,9 @@
 
 #include "accept/twin_runner.hpp"
 #include "data/campaign_store.hpp"
-#include "io/modbus_rtu_source.hpp"
 #include "io/rig_link_port.hpp"
 #include "io/serial_line_transport.hpp"
+#include "sources/io_source.hpp"
 
 namespace hydrocast::ui {
 
@@ -23,18 +23,8 @@ std::filesystem::path part_of(const std::filesystem::path& out) {
 
 /// The device behind `l` as an io::Source, owned by the calling thread.
 std::unique_ptr<io::Source> open_link(const AcceptanceLink& l) {
-  if (l.kind == AcceptanceLink::Kind::serial_line) {
-    io::SerialLineOptions o;
-    o.port = l.port;
-    if (l.baud > 0) o.baud = l.baud;
-    return std::make_unique<io::SerialLineTransport>(o);
-  }
-  io::ModbusOptions o;
-  o.port = l.port;
-  o.map = io::ModbusMap::load("hydrocast-rig");  // the register map the set-point commands are written in
-  o.baud = l.baud;
-  o.slave_id = l.unit;
-  return std::make_unique<io::ModbusRtuSource>(std::move(o));
+  return l.kind == AcceptanceLink::Kind::serial_line ? open_serial_line(l.port, l.baud)
+                                                     : open_modbus_rtu(l.port, l.baud, l.unit);
 }
 }  // namespace
 

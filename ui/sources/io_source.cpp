@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "io/modbus_rtu_source.hpp"
+#include "io/serial_line_transport.hpp"
 #include "rig/campaign_runner.hpp"
 
 namespace hydrocast::ui {
@@ -15,6 +17,22 @@ daq::ValvePosition position_of(int v) {
 }
 int32_t milli_l_per_min(double m3s) { return static_cast<int32_t>(std::lround(m3s * 60000.0 * 1000.0)); }
 }  // namespace
+
+std::unique_ptr<io::Source> open_serial_line(const QString& port, int baud) {
+  io::SerialLineOptions o;
+  o.port = port;
+  if (baud > 0) o.baud = baud;
+  return std::make_unique<io::SerialLineTransport>(o);
+}
+
+std::unique_ptr<io::Source> open_modbus_rtu(const QString& port, int baud, int unit) {
+  io::ModbusOptions o;
+  o.port = port;
+  o.map = io::ModbusMap::load("hydrocast-rig");  // the register map the set-point commands are written in
+  o.baud = baud;
+  o.slave_id = unit;
+  return std::make_unique<io::ModbusRtuSource>(std::move(o));
+}
 
 IoSource::IoSource(std::unique_ptr<io::Source> source, QString name, rig::RigConfig rig, bool commandable,
                    QObject* parent)

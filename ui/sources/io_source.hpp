@@ -14,6 +14,13 @@
 
 namespace hydrocast::ui {
 
+/// A DAQ on a serial port speaking the line protocol (docs/daq-protocol.md); baud 0: 921600. The source
+/// belongs to the calling thread.
+std::unique_ptr<io::Source> open_serial_line(const QString& port, int baud);
+/// A Modbus RTU device with the simulated rig's register map, whose holding registers take the operator's
+/// set points (docs/modbus.md); baud and unit 0: the map's. Throws if the map does not load.
+std::unique_ptr<io::Source> open_modbus_rtu(const QString& port, int baud, int unit);
+
 class IoSource : public SampleSource {
   Q_OBJECT
  public:

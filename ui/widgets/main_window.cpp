@@ -31,9 +31,6 @@
 #include <utility>
 
 #include "data/csv.hpp"
-#include "io/modbus_map.hpp"
-#include "io/modbus_rtu_source.hpp"
-#include "io/serial_line_transport.hpp"
 #include "io/source.hpp"
 #include "io/text_stream_source.hpp"
 #include "plot/chart_view.hpp"
@@ -406,11 +403,8 @@ void MainWindow::applySource(const SourceSettings& s) {
     source_ = std::make_unique<ReplaySource>(s.replay_file);
   } else if (s.kind == QLatin1String("serial") && !s.serial_port.isEmpty()) {
     // the DAQ line protocol (docs/daq-protocol.md); its devices take the operator's commands
-    io::SerialLineOptions o;
-    o.port = s.serial_port;
-    o.baud = s.serial_baud;
     source_ =
-        std::make_unique<IoSource>(std::make_unique<io::SerialLineTransport>(o),
+        std::make_unique<IoSource>(open_serial_line(s.serial_port, s.serial_baud),
                                    tr("Serial %1, %2 Bd").arg(s.serial_port).arg(s.serial_baud), rig, true);
   } else if (s.kind == QLatin1String("text") && !s.text_port.isEmpty()) {
     // a device printing one line per sample, read through its text profile (docs/text-stream.md)
@@ -428,16 +422,11 @@ void MainWindow::applySource(const SourceSettings& s) {
   } else if (s.kind == QLatin1String("modbus-rtu") && !s.modbus_port.isEmpty()) {
     // Modbus RTU polling with the simulated rig's register map (docs/modbus.md)
     try {
-      io::ModbusOptions o;
-      o.port = s.modbus_port;
-      o.map = io::ModbusMap::load("hydrocast-rig");
-      o.baud = s.modbus_baud;
-      o.slave_id = s.modbus_unit;
-      const bool commands = !o.map.commands.empty();
+      // the map's holding registers take the operator's set points
       source_ = std::make_unique<IoSource>(
-          std::make_unique<io::ModbusRtuSource>(std::move(o)),
+          open_modbus_rtu(s.modbus_port, s.modbus_baud, s.modbus_unit),
           tr("Modbus RTU %1, %2 Bd, unit %3").arg(s.modbus_port).arg(s.modbus_baud).arg(s.modbus_unit), rig,
-          commands);
+          true);
     } catch (const std::exception& e) {
       statusBar()->showMessage(tr("Modbus RTU not started: %1").arg(QString::fromUtf8(e.what())), 10000);
     }
