@@ -75,7 +75,8 @@ struct Report {
   QString language = QStringLiteral("en");         ///< BCP 47 code of the text (HTML lang)
   std::vector<std::pair<QString, QString>> facts;  ///< key/value lines under the title
   std::vector<Section> sections;
-  /// Every test stroke's curves, for a viewer to pick from (the pages show the curves section's few).
+  /// The test strokes' curves: every one with ReportInputs::all_stroke_curves (a viewer's picker),
+  /// otherwise those the pages show.
   std::vector<StrokeCurves> stroke_curves;
 };
 
@@ -85,7 +86,9 @@ struct ReportInputs {
   std::optional<std::filesystem::path> positioning;  ///< `hydrocast-cli position --json` output
   int robustness_repetitions = 100;                  ///< as `evaluate --repetitions`
   int plotted_strokes = 3;                           ///< test strokes drawn as curves
-  int max_scatter_points = 2500;                     ///< per series of the error scatter
+  /// Every test stroke's curves into Report::stroke_curves (a viewer's picker); otherwise the plotted ones.
+  bool all_stroke_curves = false;
+  int max_scatter_points = 2500;  ///< per series of the error scatter
   /// progress(fraction 0..1, what); return false to cancel (ReportError "cancelled").
   std::function<bool(double, const std::string&)> progress;
 };

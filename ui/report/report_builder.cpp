@@ -647,10 +647,11 @@ std::optional<StrokeCurves> stroke_curves(const eval::CampaignData& data, const 
   return out;
 }
 
-/// The curves section (the lowest, middle and highest load of the test strokes) and, in `all`, every
-/// test stroke's curves.
+/// The curves section (the lowest, middle and highest load of the test strokes) and, in `all`, their
+/// curves, or every test stroke's (`every`).
 Section curves_section(const eval::CampaignData& data, const predict::Model& m, const std::vector<int>& test,
-                       const eval::RowSettings& rs, int n_strokes, std::vector<StrokeCurves>& all) {
+                       const eval::RowSettings& rs, int n_strokes, bool every,
+                       std::vector<StrokeCurves>& all) {
   Section s{QStringLiteral("curves"), QStringLiteral("Predicted against measured displacement"), {}};
   // test strokes spread over the load: lowest, middle, highest
   std::vector<int> by_load = test;
@@ -677,7 +678,7 @@ Section curves_section(const eval::CampaignData& data, const predict::Model& m, 
   dense.stride = data.sample_period;
   dense.skip_nonfinite = true;
   all.clear();
-  for (int idx : by_load)
+  for (int idx : every ? by_load : pick)
     if (auto c = stroke_curves(data, m, idx, dense)) all.push_back(std::move(*c));
   for (int idx : pick) {
     const int id = data.strokes[static_cast<std::size_t>(idx)].id;
@@ -1108,7 +1109,8 @@ Report build_report(const ReportInputs& in) {
   // and the model's training after the results
   r.sections.push_back(verdict_section(ev));
   step(0.4, "curves");
-  r.sections.push_back(curves_section(data, m, test, rs, in.plotted_strokes, r.stroke_curves));
+  r.sections.push_back(
+      curves_section(data, m, test, rs, in.plotted_strokes, in.all_stroke_curves, r.stroke_curves));
   r.sections.push_back(metrics_section(ev));
   r.sections.push_back(regimes_section(ev, m));
   if ((ev.contains("phases") && !ev["phases"].empty()) ||

@@ -189,7 +189,7 @@ LiveView::LiveView(QWidget* parent) : QWidget(parent), ring_(kRingSamples), pred
   addAction(pause_action_);
   addAction(mark_action_);
   connect(scroll_, &QScrollBar::valueChanged, this, [this](int v) {
-    if (!scroll_updating_) scrollTo(v * kScrollUnit);
+    scrollTo(v * kScrollUnit);  // the user's move (updateScrollBar blocks the bar's signals)
   });
   updateScrollBar();
 
@@ -403,7 +403,7 @@ QString LiveView::crosshairText() const {
 }
 
 void LiveView::updateScrollBar() {
-  scroll_updating_ = true;
+  const QSignalBlocker block(scroll_);
   if (ring_.size() == 0) {
     scroll_->setRange(0, 0);
   } else {
@@ -415,7 +415,6 @@ void LiveView::updateScrollBar() {
     scroll_->setSingleStep(std::max(1, static_cast<int>(std::lround(0.1 * window_s_ / kScrollUnit))));
     scroll_->setValue(static_cast<int>(std::lround(viewEnd() / kScrollUnit)));
   }
-  scroll_updating_ = false;
 }
 
 void LiveView::keyPressEvent(QKeyEvent* e) {
@@ -558,7 +557,6 @@ void LiveView::redraw() {
     ++redraws_;
     round_t1_ = viewEnd();
     updateScrollBar();
-    if (std::isfinite(cursor_t_)) cursor_label_->setText(crosshairText());
   }
   next_panel_ = (k + 1) % panels_.size();
   const double t1 = round_t1_;
@@ -594,6 +592,7 @@ void LiveView::redraw() {
   if (readouts_due) {
     for (const ChannelInfo& ci : kChannels)
       readouts_[static_cast<size_t>(ci.ch)]->setText(units_.format(ci.ch, ring_.back().measured[ci.ch]));
+    if (std::isfinite(cursor_t_)) cursor_label_->setText(crosshairText());
   }
   // with a model the time axis runs one horizon past the last sample: the
   // prediction's lead over the measured curve is what the overlay shows

@@ -173,7 +173,6 @@ class LiveView : public QWidget {
   QList<QPair<double, QString>> marks_;
   int mark_count_ = 0;
   QScrollBar* scroll_ = nullptr;
-  bool scroll_updating_ = false;
   QLabel* cursor_label_ = nullptr;
   QLabel* pause_label_ = nullptr;
   QAction* pause_action_ = nullptr;

@@ -184,6 +184,7 @@ void ResultsView::evaluate() {
   in.campaign = campaign_.toStdString();
   in.model = model().toStdString();
   if (!positioning_edit_->text().isEmpty()) in.positioning = positioning_edit_->text().toStdString();
+  in.all_stroke_curves = true;  // the stroke picker offers every test stroke
   progress_ = 0.0;
   in.progress = [this](double f, const std::string&) {
     progress_ = f;
