@@ -1,4 +1,5 @@
-# app/: entry points. hydrocast-cli and hydrocast-rig build without Qt Widgets.
+# app/: entry points. hydrocast-rig builds without Qt; hydrocast-cli needs Qt Widgets
+# only through ui/report (its charts are drawn on Qt Charts).
 if(HC_FUZZ)
   return()
 endif()
@@ -18,7 +19,7 @@ if(HC_CLI_SOURCES AND TARGET hc_rig AND TARGET hc_data)
     target_link_libraries(hydrocast-cli PRIVATE hc_io)
     target_compile_definitions(hydrocast-cli PRIVATE HC_HAVE_IO=1)
   endif()
-  # the report command (hydrocast-cli report) needs ui/report (Qt Gui, no Widgets)
+  # the report and certificate commands need ui/report (Qt Charts, on an offscreen QApplication)
   if(TARGET hc_report)
     target_link_libraries(hydrocast-cli PRIVATE hc_report)
     target_compile_definitions(hydrocast-cli PRIVATE HC_HAVE_REPORT=1)

@@ -1777,6 +1777,42 @@
         <source>stroke %1 – %2, %3, %4</source>
         <translation>Hub %1 – %2, %3, %4</translation>
     </message>
+    <message>
+        <source>Zoom both curves to a phase of the stroke</source>
+        <translation>Beide Kurven auf eine Phase des Hubs zoomen</translation>
+    </message>
+    <message>
+        <source>Phase:</source>
+        <translation>Phase:</translation>
+    </message>
+    <message>
+        <source>whole stroke</source>
+        <translation>ganzer Hub</translation>
+    </message>
+    <message>
+        <source>%1, %2 – %3 s</source>
+        <translation>%1, %2 bis %3 s</translation>
+    </message>
+    <message>
+        <source>start-up</source>
+        <translation>Anlauf</translation>
+    </message>
+    <message>
+        <source>steady</source>
+        <translation>stationär</translation>
+    </message>
+    <message>
+        <source>disturbed</source>
+        <translation>gestört</translation>
+    </message>
+    <message>
+        <source>stopping</source>
+        <translation>Anhalten</translation>
+    </message>
+    <message>
+        <source>unlabelled</source>
+        <translation>ohne Kennzeichnung</translation>
+    </message>
 </context>
 <context>
     <name>hydrocast::ui::RunPage</name>

@@ -1777,6 +1777,42 @@
         <source>stroke %1 – %2, %3, %4</source>
         <translation>行程 %1 – %2，%3，%4</translation>
     </message>
+    <message>
+        <source>Zoom both curves to a phase of the stroke</source>
+        <translation>将两条曲线缩放到行程的某一阶段</translation>
+    </message>
+    <message>
+        <source>Phase:</source>
+        <translation>阶段：</translation>
+    </message>
+    <message>
+        <source>whole stroke</source>
+        <translation>整个行程</translation>
+    </message>
+    <message>
+        <source>%1, %2 – %3 s</source>
+        <translation>%1，%2 – %3 秒</translation>
+    </message>
+    <message>
+        <source>start-up</source>
+        <translation>启动</translation>
+    </message>
+    <message>
+        <source>steady</source>
+        <translation>稳态</translation>
+    </message>
+    <message>
+        <source>disturbed</source>
+        <translation>扰动</translation>
+    </message>
+    <message>
+        <source>stopping</source>
+        <translation>停止</translation>
+    </message>
+    <message>
+        <source>unlabelled</source>
+        <translation>未标注</translation>
+    </message>
 </context>
 <context>
     <name>hydrocast::ui::RunPage</name>

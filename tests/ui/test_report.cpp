@@ -6,7 +6,9 @@
 // (loaded again), CSV (every weight bit for bit), C99 (compiled with gcc and
 // run against the C++ predictor), campaign data as CSV (parsed back bit for
 // bit), the report's format checks.
-#include <QGuiApplication>
+#include <QApplication>
+#include <QLocale>
+#include <QPainter>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QXmlStreamReader>
@@ -24,6 +26,7 @@
 #include "predict/model_file.hpp"
 #include "predict/realtime.hpp"
 #include "report/chart.hpp"
+#include "report/chart_render.hpp"
 #include "report/exports.hpp"
 #include "report/report.hpp"
 #include "test_support.hpp"
@@ -148,16 +151,38 @@ class TestReport : public QObject {
     d.style = Series::Style::points;
     d.points = {{2, 8}};
     c.series.push_back(d);
-    const QImage img = to_image(c, 600, 400);
-    const QRectF plot = plot_area(QRectF(0, 0, 600, 400), 11.0);
+    // drawn as the report draws it (Qt Charts); paint() says where the axes' rectangle is
+    QImage img(600, 400, QImage::Format_RGB32);
+    img.setDotsPerMeterX(2835);
+    img.setDotsPerMeterY(2835);
+    img.fill(Qt::white);
+    QRectF plot;
+    {
+      QPainter p(&img);
+      plot = paint(p, QRectF(0, 0, 600, 400), c, 11.0);
+    }
+    QVERIFY2(
+        plot.width() > 300 && plot.height() > 200 && QRectF(0, 0, 600, 400).contains(plot),
+        qPrintable(
+            QString("plot %1 %2 %3 %4").arg(plot.x()).arg(plot.y()).arg(plot.width()).arg(plot.height())));
+    QVERIFY(to_image(c, 600, 400) == img);  // the image export is the same drawing
     auto at = [&](double x, double y) {
       return QPoint(static_cast<int>(std::lround(plot.left() + x / 10 * plot.width())),
                     static_cast<int>(std::lround(plot.bottom() - y / 10 * plot.height())));
     };
+    // a pixel of the colour within one pixel of the point (a 1.6 px line is antialiased across two)
+    auto near = [&](QPoint q, const QColor& want) {
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+          if (near_colour(img.pixelColor(q + QPoint(dx, dy)), want, 30)) return true;
+      return false;
+    };
     const auto& pal = series_palette();
-    QVERIFY(near_colour(img.pixelColor(at(5, 5)), pal[0], 30));
-    QVERIFY(near_colour(img.pixelColor(at(2.5, 2.5)), pal[0], 30));
-    QVERIFY(near_colour(img.pixelColor(at(2, 8)), pal[1], 30));
+    QVERIFY(near(at(5, 5), pal[0]));
+    QVERIFY(near(at(2.5, 2.5), pal[0]));
+    QVERIFY(near(at(7.5, 7.5), pal[0]));
+    QVERIFY(near(at(2, 8), pal[1]));
+    QVERIFY(!near(at(2, 2.6), pal[0]));  // 0.6 mm above the line: background
     const QColor off = img.pixelColor(at(5.3, 2.1));
     QVERIFY2(off.lightness() > 200, qPrintable(off.name()));
     // the same chart as SVG holds the title, axis titles with units and both colours
@@ -179,8 +204,40 @@ class TestReport : public QObject {
     QVERIFY(texts.contains("Identity & a point"));
     QVERIFY(texts.contains("x [mm]"));
     QVERIFY(texts.contains("y [mm]"));
+    for (const char* tick : {"0", "2", "4", "6", "8", "10"})
+      QVERIFY2(texts.contains(tick), tick);  // tick labels
     QVERIFY(colours.contains(pal[0].name()));
     QVERIFY(colours.contains(pal[1].name()));
+  }
+
+  void tickLabelsInTheUsersNumberFormat() {
+    // x 0 .. 1.2 and y 0 .. 1, both in steps of 0.2 (about eight intervals along x, five up y): in German
+    // the ticks carry a decimal comma; thousands have no group separator
+    auto ticks_of = [](const QLocale& loc, double scale) {
+      const QLocale before;
+      QLocale::setDefault(loc);
+      Chart c;
+      c.x = {"x", "", false, 0.0, 1.2 * scale};
+      c.y = {"y", "", false, 0.0, 1.0};
+      Series s;
+      s.points = {{0, 0}, {1.2 * scale, 1}};
+      c.series.push_back(s);
+      QXmlStreamReader xr(to_svg(c, 600, 400));
+      QLocale::setDefault(before);
+      QStringList texts;
+      while (!xr.atEnd())
+        if (xr.readNext() == QXmlStreamReader::StartElement && xr.name() == QLatin1String("text"))
+          texts << xr.readElementText(QXmlStreamReader::IncludeChildElements).trimmed();
+      return texts;
+    };
+    const QStringList de = ticks_of(QLocale(QLocale::German, QLocale::Germany), 1.0);
+    QVERIFY2(de.contains("0,2") && de.contains("0,8") && de.contains("1,2") && !de.contains("0.2"),
+             qPrintable(de.join('|')));
+    const QStringList en = ticks_of(QLocale(QLocale::English, QLocale::UnitedStates), 1.0);
+    QVERIFY2(en.contains("0.2") && en.contains("1.2"), qPrintable(en.join('|')));
+    const QStringList big = ticks_of(QLocale(QLocale::English, QLocale::UnitedStates), 10000.0);
+    QVERIFY2(big.contains("10000") && big.contains("12000") && !big.contains("10,000"),
+             qPrintable(big.join('|')));
   }
 
   void heatColoursRiseInLightness() {
@@ -424,7 +481,7 @@ class TestReport : public QObject {
 
 int main(int argc, char** argv) {
   hydrocast::ui::test::init_test_app();
-  QGuiApplication app(argc, argv);
+  QApplication app(argc, argv);
   TestReport t;
   return QTest::qExec(&t, argc, argv);
 }

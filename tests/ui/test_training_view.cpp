@@ -390,6 +390,8 @@ class TestTrainingView : public QObject {
     QVERIFY(v.pickedCurve()->ranges().x_hi - v.pickedCurve()->ranges().x_lo <
             0.6 * (v.pickedCurve()->homeRanges().x_hi - v.pickedCurve()->homeRanges().x_lo));
     v.pickedCurve()->grab().save(test::screenshot_dir() + "/results-stroke-zoom.png");
+    // this campaign's strokes are their steady middle: one phase, the whole stroke's span
+    QCOMPARE(v.strokePhase()->count(), static_cast<int>(curves_of(picked).phases.size()) + 1);
     // the characteristics against the flow balance: a steady stroke moves at about
     // Qs / S0 (leakage a few per cent), and the unaccounted flow is a small part of Qs
     const double s0 = M_PI / 4 * 0.05 * 0.05;
@@ -440,6 +442,62 @@ class TestTrainingView : public QObject {
     QFile pf(out + "/report.pdf");
     QVERIFY(pf.open(QIODevice::ReadOnly));
     QCOMPARE(pf.read(5), QByteArray("%PDF-"));
+  }
+  void resultsPhasePickerZoomsToAPhase() {
+    // whole strokes with a disturbance each: start-up, steady, disturbed and stopping phases
+    QVERIFY(!model_.isEmpty());
+    const QString disturbed = dir_.filePath("disturbed.hcdb");
+    QProcess p;
+    p.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+    p.start(qEnvironmentVariable("HC_BIN_DIR") + "/hydrocast-cli",
+            {"simulate", "--strokes", "10", "--protocol", HC_SOURCE_DIR "/resources/protocols/disturbed.json",
+             "--campaign", disturbed});
+    QVERIFY(p.waitForFinished(240000));
+    QCOMPARE(p.exitCode(), 0);
+    ResultsView v;
+    v.resize(1400, 900);
+    v.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&v));
+    v.setCampaign(disturbed);
+    v.setModel(model_);
+    QSignalSpy shown(&v, &ResultsView::shownChanged);
+    v.evaluate();
+    QVERIFY(QTest::qWaitFor([&] { return shown.count() == 1; }, 300000) && v.shown());
+    // the test stroke with the most phases
+    const report::StrokeCurves* most = nullptr;
+    for (const auto& c : v.shown()->stroke_curves)
+      if (!most || c.phases.size() > most->phases.size()) most = &c;
+    QVERIFY(most);
+    v.strokePicker()->setCurrentIndex(v.strokePicker()->findData(most->id));
+    QCOMPARE(v.pickedCurve()->chart().id, QString("curve-%1").arg(most->id));
+    // the phase picker: the stroke's labelled phases, in time order; one zooms both curves to its span,
+    // y fitted to the points there
+    const auto& spans = most->phases;
+    QVERIFY2(spans.size() >= 3, "start-up, steady and stopping at least");
+    QCOMPARE(v.strokePhase()->count(), static_cast<int>(spans.size()) + 1);
+    for (std::size_t k = 1; k < spans.size(); ++k) QVERIFY(spans[k].t0 > spans[k - 1].t1);
+    std::size_t steady = spans.size();
+    for (std::size_t k = 0; k < spans.size(); ++k)
+      if (spans[k].phase == Phase::steady) steady = k;
+    QVERIFY(steady < spans.size());
+    v.strokePhase()->setCurrentIndex(static_cast<int>(steady) + 1);
+    const auto& sp = spans[steady];
+    for (ChartView* c : {v.pickedCurve(), v.pickedError()}) {
+      const auto r = c->ranges();
+      QVERIFY2(r.x_lo < sp.t0 && r.x_lo > sp.t0 - 0.1 * (sp.t1 - sp.t0) - 0.011 && r.x_hi > sp.t1 &&
+                   r.x_hi < sp.t1 + 0.1 * (sp.t1 - sp.t0) + 0.011,
+               qPrintable(QString("x %1..%2 for %3..%4").arg(r.x_lo).arg(r.x_hi).arg(sp.t0).arg(sp.t1)));
+      // every point inside the span is inside the y range, and the range is no wider than 1.2 x theirs
+      double lo = INFINITY, hi = -INFINITY;
+      for (const auto& s : c->chart().series)
+        for (const QPointF& p : s.points)
+          if (p.x() >= r.x_lo && p.x() <= r.x_hi) lo = std::min(lo, p.y()), hi = std::max(hi, p.y());
+      QVERIFY(lo >= r.y_lo && hi <= r.y_hi && (r.y_hi - r.y_lo) <= 1.2 * (hi - lo) + 1e-9);
+    }
+    v.pickedCurve()->grab().save(test::screenshot_dir() + "/results-stroke-phase-zoom.png");
+    v.strokePhase()->setCurrentIndex(0);  // the whole stroke again
+    QCOMPARE(v.pickedCurve()->ranges().x_lo, v.pickedCurve()->homeRanges().x_lo);
+    QCOMPARE(v.pickedCurve()->ranges().x_hi, v.pickedCurve()->homeRanges().x_hi);
   }
 };
 

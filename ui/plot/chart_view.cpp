@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "plot/chart_view.hpp"
 
+#include "report/chart_render.hpp"
+
 #include <QApplication>
 #include <QBarCategoryAxis>
 #include <QBarSeries>
@@ -13,14 +15,12 @@
 #include <QFileInfo>
 #include <QLegend>
 #include <QLegendMarker>
-#include <QLineSeries>
 #include <QLocale>
 #include <QLogValueAxis>
 #include <QMenu>
 #include <QMessageBox>
 #include <QPainter>
 #include <QRubberBand>
-#include <QScatterSeries>
 #include <QSvgGenerator>
 #include <QVBoxLayout>
 #include <QValueAxis>
@@ -33,10 +33,6 @@ namespace {
 
 constexpr double kWheelIn = 0.8;  // one wheel notch towards the user: 80 % of the range
 constexpr int kMinBand = 4;       // px: a smaller drag is a click, not a zoom
-
-QString axis_title(const report::Axis& a) {
-  return a.unit.isEmpty() ? a.label : a.label + QStringLiteral(" [") + a.unit + ']';
-}
 
 QString number(double v) { return QLocale().toString(v, 'g', 5); }
 
@@ -70,22 +66,6 @@ std::pair<double, double> range_of(const QAbstractAxis* a) {
   if (const auto* l = qobject_cast<const QLogValueAxis*>(a)) return {l->min(), l->max()};
   if (const auto* b = qobject_cast<const QBarCategoryAxis*>(a)) return {-0.5, b->count() - 0.5};
   return {0.0, 1.0};
-}
-
-void set_range(QAbstractAxis* a, double lo, double hi) {
-  if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi)) return;
-  if (auto* v = qobject_cast<QValueAxis*>(a)) {
-    v->setRange(lo, hi);
-    // ticks at 1, 2 or 5 times a power of ten, as the report's
-    const auto t = report::nice_ticks(lo, hi, 5);
-    if (t.size() >= 2) {
-      v->setTickType(QValueAxis::TicksDynamic);
-      v->setTickAnchor(t.front());
-      v->setTickInterval(t[1] - t[0]);
-      v->setLabelFormat(QStringLiteral("%g"));
-    }
-  }
-  if (auto* l = qobject_cast<QLogValueAxis*>(a)) l->setRange(lo, hi);
 }
 
 /// Position t in [0, 1] of v on an axis from lo to hi, and back.
@@ -230,6 +210,10 @@ class PlotView : public QChartView {
     }
     e->accept();
   }
+  void resizeEvent(QResizeEvent* e) override {
+    QChartView::resizeEvent(e);
+    report::fit_axis_titles(chart(), owner_->font());
+  }
   void leaveEvent(QEvent* e) override {
     owner_->updateCursor({}, false);
     QChartView::leaveEvent(e);
@@ -332,114 +316,13 @@ void ChartView::rebuild() {
   if (painted_) painted_->deleteLater();
   painted_ = nullptr;
 
-  auto* c = new QChart;
-  c->setAnimationOptions(QChart::NoAnimation);
-  c->setTheme(QChart::ChartThemeLight);  // a chart is a figure: white paper in either theme
-  c->setBackgroundRoundness(0);
-  c->setMargins(QMargins(4, 4, 4, 4));
-  c->setTitle(shown_.title);
-  QFont tf = font();
-  tf.setBold(true);
-  c->setTitleFont(tf);
-  c->legend()->setAlignment(Qt::AlignBottom);
-  c->legend()->setVisible(shown_.series.size() > 1 || shown_.kind == report::Chart::Kind::bars ||
-                          (!shown_.series.empty() && !shown_.series[0].name.isEmpty()));
+  report::QtChart built = report::build_qchart(shown_, font());
+  QChart* c = built.chart;
+  parts_ = std::move(built.parts);
 
-  QAbstractAxis* ax = nullptr;
-  QAbstractAxis* ay = nullptr;
-  if (shown_.kind == report::Chart::Kind::bars) {
-    auto* cats = new QBarCategoryAxis;
-    for (const QString& s : shown_.categories) cats->append(s);
-    ax = cats;
-  } else if (shown_.x.log) {
-    auto* l = new QLogValueAxis;
-    l->setLabelFormat(QStringLiteral("%g"));
-    l->setMinorTickCount(-1);
-    ax = l;
-  } else {
-    ax = new QValueAxis;
-  }
-  if (shown_.y.log) {
-    auto* l = new QLogValueAxis;
-    l->setLabelFormat(QStringLiteral("%g"));
-    l->setMinorTickCount(-1);
-    ay = l;
-  } else {
-    ay = new QValueAxis;
-  }
-  ax->setTitleText(axis_title(shown_.x));
-  ay->setTitleText(axis_title(shown_.y));
-  c->addAxis(ax, Qt::AlignBottom);
-  c->addAxis(ay, Qt::AlignLeft);
-
-  if (shown_.kind == report::Chart::Kind::bars) {
-    auto* bars = new QBarSeries;
-    for (std::size_t k = 0; k < shown_.series.size(); ++k) {
-      const auto& s = shown_.series[k];
-      auto* set = new QBarSet(s.name);
-      std::vector<double> v(shown_.categories.size(), 0.0);
-      for (const QPointF& p : s.points) {
-        const auto i = static_cast<std::size_t>(std::lround(p.x()));
-        if (i < v.size() && std::isfinite(p.y())) v[i] = p.y();
-      }
-      for (double y : v) set->append(y);
-      set->setColor(colour_of(k));
-      set->setBorderColor(set->color());
-      bars->append(set);
-    }
-    c->addSeries(bars);
-    bars->attachAxis(ax);
-    bars->attachAxis(ay);
-    parts_.assign(shown_.series.size(), {bars});
-  } else {
-    for (std::size_t k = 0; k < shown_.series.size(); ++k) {
-      const auto& s = shown_.series[k];
-      const QColor col = colour_of(k);
-      std::vector<QAbstractSeries*> group;
-      QXYSeries* cur = nullptr;
-      auto begin_part = [&] {
-        if (s.style == report::Series::Style::points) {
-          auto* sc = new QScatterSeries;
-          sc->setMarkerSize(6.0);
-          sc->setBorderColor(col);
-          cur = sc;
-        } else {
-          cur = new QLineSeries;
-          cur->setPen(QPen(col, 1.6 * s.width));
-          cur->setPointsVisible(s.style == report::Series::Style::line_points);
-        }
-        cur->setColor(col);
-        cur->setName(s.name);
-        group.push_back(cur);
-      };
-      for (const QPointF& p : s.points) {
-        const bool ok = std::isfinite(p.x()) && std::isfinite(p.y()) && (!shown_.x.log || p.x() > 0) &&
-                        (!shown_.y.log || p.y() > 0);
-        if (!ok) {
-          cur = nullptr;  // a gap: the line goes on in a new part
-          continue;
-        }
-        if (!cur) begin_part();
-        cur->append(p);
-      }
-      if (group.empty()) begin_part();
-      for (auto* g : group) {
-        c->addSeries(g);
-        g->attachAxis(ax);
-        g->attachAxis(ay);
-      }
-      parts_.push_back(group);
-    }
-  }
-  const auto rx = report::axis_range(shown_, true), ry = report::axis_range(shown_, false);
-  if (shown_.kind != report::Chart::Kind::bars) set_range(ax, rx.lo, rx.hi);
-  set_range(ay, ry.lo, ry.hi);
-
-  // legend: one entry per chart series (the parts after the first have none); a click hides or shows it
+  // a click on a legend entry hides or shows its series
   for (std::size_t k = 0; k < parts_.size(); ++k) {
     const auto markers = c->legend()->markers(parts_[k].front());
-    for (std::size_t j = 1; j < parts_[k].size(); ++j)
-      for (auto* m : c->legend()->markers(parts_[k][j])) m->setVisible(false);
     const QString name = shown_.series[k].name;
     for (auto* m : markers) {
       if (shown_.kind == report::Chart::Kind::bars && m->label() != name) continue;
@@ -470,14 +353,38 @@ ChartView::Ranges ChartView::ranges() const {
 void ChartView::setRanges(const Ranges& r) {
   if (!view_) return;
   QChart* c = view_->chart();
-  if (shown_.kind != report::Chart::Kind::bars) set_range(axis(c, Qt::Horizontal), r.x_lo, r.x_hi);
-  set_range(axis(c, Qt::Vertical), r.y_lo, r.y_hi);
+  if (shown_.kind != report::Chart::Kind::bars)
+    report::set_axis_range(axis(c, Qt::Horizontal), r.x_lo, r.x_hi);
+  report::set_axis_range(axis(c, Qt::Vertical), r.y_lo, r.y_hi);
   if (cursor_on_) readout_ = readoutAt(cursor_x_);
   view_->viewport()->update();
   emit rangesChanged();
 }
 
 void ChartView::resetZoom() { setRanges(home_); }
+
+void ChartView::showX(double lo, double hi) {
+  if (!view_ || shown_.kind != report::Chart::Kind::xy || !(hi > lo)) return;
+  double ylo = INFINITY, yhi = -INFINITY;
+  for (std::size_t k = 0; k < shown_.series.size(); ++k) {
+    if (k < hidden_.size() && hidden_[k]) continue;
+    for (const QPointF& p : shown_.series[k].points)
+      if (p.x() >= lo && p.x() <= hi && std::isfinite(p.y()))
+        ylo = std::min(ylo, p.y()), yhi = std::max(yhi, p.y());
+  }
+  Ranges r = ranges();
+  r.x_lo = lo, r.x_hi = hi;
+  if (ylo <= yhi) {
+    const bool log = is_log(axis(view_->chart(), Qt::Vertical));
+    if (log) {
+      r.y_lo = ylo / 1.1, r.y_hi = yhi * 1.1;
+    } else {
+      const double pad = yhi > ylo ? 0.05 * (yhi - ylo) : std::max(1e-9, 0.05 * std::abs(ylo));
+      r.y_lo = ylo - pad, r.y_hi = yhi + pad;
+    }
+  }
+  setRanges(r);
+}
 
 void ChartView::zoomAbout(QPointF v, double f) {
   if (!view_ || !(f > 0)) return;

@@ -60,6 +60,8 @@ class ChartView : public QWidget {
   /// Zooms by `factor` (< 1 in) about the point at `value` (displayed units), keeping it in place.
   void zoomAbout(QPointF value, double factor);
   void resetZoom();
+  /// Shows x from lo to hi (displayed units) and fits y to the visible series' points there (xy charts).
+  void showX(double lo, double hi);
   /// Value under a viewport position (displayed units).
   QPointF valueAt(QPointF viewport_pos) const;
   /// Viewport position of a value.

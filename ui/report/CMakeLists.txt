@@ -1,9 +1,12 @@
 # ui/report: the report (HTML and PDF) and the exports the desktop app and
-# hydrocast-cli share (library hc_report). Qt Gui and Qt Svg only: no
-# Widgets, no Qt Charts, so the command line can use it without a display.
-add_library(hc_report STATIC chart.cpp report_builder.cpp report_writer.cpp exports.cpp certificate.cpp)
+# hydrocast-cli share (library hc_report). Its charts are drawn on Qt Charts
+# (chart_render.cpp), the same renderer as the app's interactive charts, so
+# it needs Qt Widgets and a QApplication; the command line makes one on the
+# offscreen platform, no display needed.
+add_library(hc_report STATIC chart.cpp chart_render.cpp report_builder.cpp report_writer.cpp exports.cpp
+  certificate.cpp)
 target_include_directories(hc_report PUBLIC ${PROJECT_SOURCE_DIR}/ui ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(hc_report PUBLIC Qt6::Gui Qt6::Svg hc_eval hc_predict hc_data hc_accept)
+target_link_libraries(hc_report PUBLIC Qt6::Widgets Qt6::Charts Qt6::Svg hc_eval hc_predict hc_data hc_accept)
 target_compile_definitions(hc_report PRIVATE HC_VERSION="${PROJECT_VERSION}")
 set_target_properties(hc_report PROPERTIES AUTOMOC OFF)
 hc_target_defaults(hc_report)

@@ -1,19 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Charts of the HydroCast report, drawn with QPainter alone (no Widgets, no
-// Qt Charts): line and scatter plots with axes, ticks, units and a legend,
-// grouped bars, and a heat map for the stage-2 node-pair table. The same
-// paint() call draws into a PDF page (vector), an SVG document or an image.
+// The chart description HydroCast's charts are made from: line and scatter
+// plots with axes, units and a legend, grouped bars, and a heat map for the
+// stage-2 node-pair table, with the axis ranges and tick values they show.
+// Plain data: report/chart_render.hpp draws it (on Qt Charts) for the screen,
+// the report's PDF and SVG pages and images alike.
 #pragma once
 
 #include <QColor>
-#include <QImage>
 #include <QPointF>
-#include <QRectF>
 #include <QString>
 #include <optional>
 #include <vector>
-
-class QPainter;
 
 namespace hydrocast::report {
 
@@ -69,18 +66,6 @@ struct Range {
   double lo = 0, hi = 1;
 };
 Range axis_range(const Chart& c, bool x_axis);
-
-/// Where paint() puts the plot area inside `frame` (same device units).
-QRectF plot_area(const QRectF& frame, double font_px);
-
-/// Draws the chart into `frame` in the painter's current coordinates;
-/// font_px is the size of the tick labels in those units.
-void paint(QPainter& p, const QRectF& frame, const Chart& c, double font_px = 9.0);
-
-/// The chart as an SVG document (text stays text), width x height in px.
-QByteArray to_svg(const Chart& c, int width, int height);
-/// The chart as an image (white background).
-QImage to_image(const Chart& c, int width, int height);
 
 /// Heat-map colour of t in [0, 1] (dark blue .. yellow), monotone in lightness.
 QColor heat_color(double t);

@@ -4,8 +4,8 @@
 // search, metrics against every baseline, per-regime errors, predicted
 // against measured displacement, error scatter, robustness, runtime table,
 // positioning) and written as a self-contained HTML file or an A4 PDF.
-// Needs Qt Gui (and Qt Svg), no Widgets: a QGuiApplication must exist (the
-// offscreen platform will do). The numbers come from eval::evaluate_model,
+// Its charts are drawn on Qt Charts (report/chart_render.hpp): a QApplication
+// must exist (the offscreen platform will do). The numbers come from eval::evaluate_model,
 // the function behind `hydrocast-cli evaluate`. See docs/report.md.
 #pragma once
 
@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "data/sample.hpp"
 #include "report/chart.hpp"
 
 namespace hydrocast::report {
@@ -66,6 +67,12 @@ struct StrokeCurves {
   double load_pa = 0, flow_m3s = 0, temp_c = 0;
   QString scenario;  ///< its disturbance scenario (empty: none)
   Chart curve, error;
+  /// A run of samples in one labelled phase, in the charts' time (since the stroke's start) [s].
+  struct PhaseSpan {
+    Phase phase = Phase::unknown;
+    double t0 = 0, t1 = 0;
+  };
+  std::vector<PhaseSpan> phases;  ///< in time order; empty where the campaign labels none
 };
 
 struct Report {

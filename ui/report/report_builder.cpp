@@ -644,6 +644,14 @@ std::optional<StrokeCurves> stroke_curves(const eval::CampaignData& data, const 
   }
   c.series = {meas, pred};
   e.series = err;
+  for (std::size_t i = 0; i < st.phase.size() && i < st.t.size(); ++i) {
+    const Phase ph = st.phase[i];
+    if (ph == Phase::unknown) continue;
+    if (!out.phases.empty() && out.phases.back().phase == ph && i > 0 && st.phase[i - 1] == ph)
+      out.phases.back().t1 = st.t[i] - t0;
+    else
+      out.phases.push_back({ph, st.t[i] - t0, st.t[i] - t0});
+  }
   return out;
 }
 

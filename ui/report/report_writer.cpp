@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include "report/chart_render.hpp"
 #include "report/report.hpp"
 
 namespace hydrocast::report {

@@ -239,6 +239,11 @@ void ResultsView::showReport(std::shared_ptr<report::Report> r) {
       row->addWidget(stroke_pick_, 1);
       row->addWidget(new QLabel(tr("Order:"), box));
       row->addWidget(stroke_order_);
+      stroke_phase_ = new QComboBox(box);
+      stroke_phase_->setObjectName(QStringLiteral("stroke-phase"));
+      stroke_phase_->setToolTip(tr("Zoom both curves to a phase of the stroke"));
+      row->addWidget(new QLabel(tr("Phase:"), box));
+      row->addWidget(stroke_phase_);
       bl->addLayout(row);
       for (ChartView** v : {&picked_curve_, &picked_error_}) {
         *v = new ChartView(box);
@@ -252,6 +257,7 @@ void ResultsView::showReport(std::shared_ptr<report::Report> r) {
       picked_error_->setObjectName(QStringLiteral("picked-error"));
       connect(stroke_order_, &QComboBox::currentIndexChanged, this, &ResultsView::fillStrokePicker);
       connect(stroke_pick_, &QComboBox::currentIndexChanged, this, &ResultsView::showPickedStroke);
+      connect(stroke_phase_, &QComboBox::currentIndexChanged, this, &ResultsView::showPickedPhase);
       fillStrokePicker();
     }
     for (const report::Block& b : s.blocks) {
@@ -378,11 +384,57 @@ void ResultsView::fillStrokePicker() {
 void ResultsView::showPickedStroke() {
   if (!report_ || !stroke_pick_ || stroke_pick_->currentIndex() < 0) return;
   const int id = stroke_pick_->currentData().toInt();
-  for (const report::StrokeCurves& c : report_->stroke_curves)
-    if (c.id == id) {
-      picked_curve_->setChart(c.curve);
-      picked_error_->setChart(c.error);
+  const QSignalBlocker b(stroke_phase_);
+  stroke_phase_->clear();
+  stroke_phase_->addItem(tr("whole stroke"));
+  for (const report::StrokeCurves& c : report_->stroke_curves) {
+    if (c.id != id) continue;
+    picked_curve_->setChart(c.curve);
+    picked_error_->setChart(c.error);
+    for (std::size_t k = 0; k < c.phases.size(); ++k) {
+      const auto& span = c.phases[k];
+      stroke_phase_->addItem(
+          tr("%1, %2 – %3 s")
+              .arg(phase_name(span.phase))
+              .arg(QLocale().toString(span.t0, 'f', 2), QLocale().toString(span.t1, 'f', 2)),
+          static_cast<int>(k));
     }
+  }
+  stroke_phase_->setEnabled(stroke_phase_->count() > 1);
+}
+
+QString ResultsView::phase_name(Phase p) {
+  switch (p) {
+    case Phase::startup:
+      return tr("start-up");
+    case Phase::steady:
+      return tr("steady");
+    case Phase::disturbed:
+      return tr("disturbed");
+    case Phase::stopping:
+      return tr("stopping");
+    case Phase::unknown:
+      break;
+  }
+  return tr("unlabelled");
+}
+
+void ResultsView::showPickedPhase() {
+  if (!report_ || !stroke_pick_ || !stroke_phase_) return;
+  const int id = stroke_pick_->currentData().toInt();
+  const int k = stroke_phase_->currentIndex() > 0 ? stroke_phase_->currentData().toInt() : -1;
+  for (const report::StrokeCurves& c : report_->stroke_curves) {
+    if (c.id != id) continue;
+    if (k < 0 || k >= static_cast<int>(c.phases.size())) {
+      picked_curve_->resetZoom();
+      picked_error_->resetZoom();
+      return;
+    }
+    const auto& span = c.phases[static_cast<std::size_t>(k)];
+    // a little either side, so that the phase's first and last samples are not on the frame
+    const double pad = std::max(0.02 * (span.t1 - span.t0), 0.01);
+    for (ChartView* v : {picked_curve_, picked_error_}) v->showX(span.t0 - pad, span.t1 + pad);
+  }
 }
 
 std::vector<QString> ResultsView::exportWeights(const QString& dir, const QString& format) {

@@ -52,6 +52,8 @@ class ResultsView : public QWidget {
   /// scenario; the chosen one's curves are drawn in pickedCurve() and pickedError().
   QComboBox* strokePicker() const { return stroke_pick_; }
   QComboBox* strokeOrder() const { return stroke_order_; }
+  /// The chosen stroke's phases (item 0: the whole stroke); a phase zooms both curves to its time span.
+  QComboBox* strokePhase() const { return stroke_phase_; }
   ChartView* pickedCurve() const { return picked_curve_; }
   ChartView* pickedError() const { return picked_error_; }
   QPushButton* evaluateButton() const { return evaluate_; }
@@ -72,6 +74,7 @@ class ResultsView : public QWidget {
   void clearContent();
   void fillStrokePicker();
   void showPickedStroke();
+  void showPickedPhase();
   void runExport(const QString& what, std::function<QString()> work);
   QString campaign_;
   QLineEdit* model_edit_ = nullptr;
@@ -92,6 +95,8 @@ class ResultsView : public QWidget {
   std::vector<ChartView*> charts_;
   QComboBox* stroke_pick_ = nullptr;
   QComboBox* stroke_order_ = nullptr;
+  QComboBox* stroke_phase_ = nullptr;
+  static QString phase_name(Phase p);
   ChartView* picked_curve_ = nullptr;
   ChartView* picked_error_ = nullptr;
   Units units_;
