@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // hydrocast-cli export-csv / import-csv: a campaign's samples to and from
 // the campaign CSV format (docs/file-formats.md, "Campaign CSV").
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -83,7 +84,13 @@ int import_csv_cmd(const std::vector<std::string>& args) {
       .value("rate", "HZ", "no time column: time from the sample index at this rate")
       .value("scale", "COL=GAIN,OFFSET;...",
              "value = raw * GAIN + OFFSET for a file column, in its unit (raw counts)")
+      .value("header-line", "N", "the header is on line N (the lines before it are skipped)")
+      .value("set-load", "MPA", "load set point of strokes when the file has no load column")
+      .value("set-flow", "LMIN", "flow set point of strokes when the file has no flow column")
+      .value("set-temp", "C", "temperature set point of strokes when the file has no temp_set column")
       .flag("decimal-comma", "numbers with a decimal comma (1,5), e.g. with --delimiter ';'")
+      .flag("iso-time", "the time column holds ISO 8601 date-times (t: seconds since the first row)")
+      .flag("detect-strokes", "no stroke_id column: cut the log into strokes with the stroke detector")
       .flag("allow-missing", "accept empty or NaN cells in measured channels as missing values")
       .flag("create", "create the campaign file (it must not exist)");
   if (!o.parse(args)) return 0;
@@ -106,6 +113,16 @@ int import_csv_cmd(const std::vector<std::string>& args) {
     opt.delimiter = delim[0];
   }
   if (o.on("decimal-comma")) opt.decimal_comma = true;
+  if (o.on("iso-time")) opt.iso_time = true;
+  if (o.on("detect-strokes")) opt.detect_strokes = true;
+  if (o.has("header-line")) {
+    const double n = o.num("header-line");
+    if (!(n >= 1) || n != std::floor(n)) throw UsageError("--header-line must be a line number from 1");
+    opt.header_line = static_cast<size_t>(n);
+  }
+  if (o.has("set-load")) opt.set_load_pa = o.num("set-load") * 1e6;
+  if (o.has("set-flow")) opt.set_flow_m3s = o.num("set-flow") / 6e4;
+  if (o.has("set-temp")) opt.set_temp_c = o.num("set-temp");
   if (o.on("allow-missing")) opt.allow_missing = true;
   if (o.has("rate")) {
     opt.rate = o.num("rate");

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "data/csv.hpp"
 
+#include "data/lvm.hpp"
+#include "data/stroke_detector.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -40,7 +43,7 @@ struct UnitDef {
   uint64_t den;
 };
 
-constexpr std::array<UnitDef, 11> kUnits = {{
+constexpr std::array<UnitDef, 12> kUnits = {{
     {"MPa", Kind::pressure, 6, 1},
     {"bar", Kind::pressure, 5, 1},
     {"kPa", Kind::pressure, 3, 1},
@@ -52,6 +55,7 @@ constexpr std::array<UnitDef, 11> kUnits = {{
     {"C", Kind::temperature, 0, 1},
     {"s", Kind::time, 0, 1},
     {"ms", Kind::time, -3, 1},
+    {"us", Kind::time, -6, 1},  // µs, spelt in ASCII as every suffix
 }};
 
 const UnitDef* find_unit(std::string_view name) {
@@ -425,7 +429,9 @@ std::string_view trim(std::string_view s) {
 /// "" for a quote, LF or CRLF line ends; blank lines are skipped.
 class RecordReader {
  public:
-  RecordReader(std::string_view text, char delim) : text_(text), delim_(delim) {}
+  RecordReader(std::string_view text, char delim, size_t first_line = 1)
+      : text_(text), delim_(delim), line_(first_line), start_line_(first_line) {}
+  size_t pos() const { return pos_; }
 
   /// Next non-blank record; false at the end. line() is its first line.
   bool next(std::vector<std::string_view>& cells) {
@@ -498,8 +504,8 @@ class RecordReader {
   std::string_view text_;
   char delim_;
   size_t pos_ = 0;
-  size_t line_ = 1;
-  size_t start_line_ = 1;
+  size_t line_;
+  size_t start_line_;
   bool quoted_ = false;
   std::deque<std::string> scratch_;
 };
@@ -515,11 +521,118 @@ std::optional<int64_t> parse_int(std::string_view s, int64_t lo, int64_t hi) {
 
 bool same_value(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 
+/// Days from 1970-01-01 to the proleptic Gregorian date y-m-d.
+int64_t days_from_civil(int64_t y, int64_t m, int64_t d) {
+  y -= m <= 2;
+  const int64_t era = (y >= 0 ? y : y - 399) / 400;
+  const int64_t yoe = y - era * 400;
+  const int64_t doy = (153 * (m + (m > 2 ? -3 : 9)) + 2) / 5 + d - 1;
+  const int64_t doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
+  return era * 146097 + doe - 719468;
+}
+
+/// The detected strokes of a record read as one (ImportOptions::detect_strokes).
+void cut_into_strokes(ParsedCsv& out, size_t header_row, const std::string& x_column) {
+  if (out.strokes.empty()) return;  // no data rows
+  Stroke all = std::move(out.strokes.front());
+  out.strokes.clear();
+  StrokeDetector det;
+  Stroke* cur = nullptr;
+  int64_t next_id = 1;
+  for (const Sample& s : all.samples) {
+    const StrokeDetector::Step step = det.feed(s);
+    if (step == StrokeDetector::Step::started) {
+      Stroke k;
+      k.id = next_id++;
+      k.condition = all.condition;
+      k.status = all.status;
+      k.scenario = all.scenario;
+      k.t_start = s.t;
+      out.strokes.push_back(std::move(k));
+      cur = &out.strokes.back();
+    }
+    if (cur) {
+      cur->samples.push_back(s);
+    } else {
+      out.unassigned.push_back(s);
+    }
+    if (step == StrokeDetector::Step::finished) cur = nullptr;
+  }
+  if (cur) {
+    cur->status = StrokeStatus::aborted;
+    cur->reason = "the file ends during the stroke";
+  }
+  if (out.strokes.empty())
+    throw CsvError(
+        header_row, x_column,
+        "no stroke found: the displacement never rises by 0.2 mm at more than 0.5 mm/s after 0.2 s "
+        "at rest (strokes are detected as data/stroke_detector.hpp describes)");
+}
+
 }  // namespace
+
+std::optional<std::pair<int64_t, double>> parse_iso_datetime(std::string_view s) {
+  auto digits = [&](size_t at, size_t n, int64_t& v) {
+    if (at + n > s.size()) return false;
+    v = 0;
+    for (size_t i = at; i < at + n; ++i) {
+      if (s[i] < '0' || s[i] > '9') return false;
+      v = v * 10 + (s[i] - '0');
+    }
+    return true;
+  };
+  int64_t y, mo, d, h, mi, se;
+  if (!digits(0, 4, y) || s.size() < 19 || s[4] != '-' || !digits(5, 2, mo) || s[7] != '-' ||
+      !digits(8, 2, d) || (s[10] != 'T' && s[10] != ' ') || !digits(11, 2, h) || s[13] != ':' ||
+      !digits(14, 2, mi) || s[16] != ':' || !digits(17, 2, se))
+    return std::nullopt;
+  if (mo < 1 || mo > 12 || d < 1 || d > 31 || h > 23 || mi > 59 || se > 60) return std::nullopt;
+  size_t at = 19;
+  double frac = 0.0;
+  if (at < s.size() && (s[at] == '.' || s[at] == ',')) {
+    double scale = 0.1;
+    size_t k = at + 1;
+    for (; k < s.size() && s[k] >= '0' && s[k] <= '9'; ++k, scale *= 0.1) frac += (s[k] - '0') * scale;
+    if (k == at + 1) return std::nullopt;
+    at = k;
+  }
+  int64_t zone_s = 0;
+  if (at < s.size() && s[at] == 'Z') {
+    ++at;
+  } else if (at < s.size() && (s[at] == '+' || s[at] == '-')) {
+    int64_t zh = 0, zm = 0;
+    if (!digits(at + 1, 2, zh)) return std::nullopt;
+    size_t k = at + 3;
+    if (k < s.size() && s[k] == ':') ++k;
+    if (k < s.size() && !digits(k, 2, zm)) return std::nullopt;
+    if (k < s.size()) k += 2;
+    zone_s = (s[at] == '+' ? 1 : -1) * (zh * 3600 + zm * 60);
+    at = k;
+  }
+  if (at != s.size()) return std::nullopt;
+  return std::pair{days_from_civil(y, mo, d) * 86400 + h * 3600 + mi * 60 + se - zone_s, frac};
+}
 
 // --- parsing ------------------------------------------------------------------
 
-ParsedCsv parse_campaign_csv(std::string_view text, const ImportOptions& opt) {
+ParsedCsv parse_campaign_csv(std::string_view text, const ImportOptions& given) {
+  ImportOptions opt = given;
+  // a LabVIEW measurement file says itself how it is to be read (data/lvm.hpp)
+  LvmLayout lvm;
+  const bool from_lvm = is_lvm(text);
+  if (from_lvm) {
+    lvm = lvm_layout(text);
+    opt.delimiter = lvm.delimiter;
+    opt.decimal_comma = lvm.decimal_comma;
+    opt.header_line = lvm.header_line;
+    if (!lvm.x_column && !(opt.rate > 0.0)) {
+      if (!(lvm.delta_x > 0.0))
+        throw CsvError(lvm.header_line, "Delta_X",
+                       "no x column and no positive Delta_X: the sample times are unknown");
+      opt.rate = 1.0 / lvm.delta_x;
+    }
+  }
+  std::size_t next_skip = 0;  // the next of lvm.skipped
   if (text.size() >= 3 && static_cast<unsigned char>(text[0]) == 0xEF &&
       static_cast<unsigned char>(text[1]) == 0xBB && static_cast<unsigned char>(text[2]) == 0xBF) {
     text.remove_prefix(3);
@@ -531,9 +644,21 @@ ParsedCsv parse_campaign_csv(std::string_view text, const ImportOptions& opt) {
     throw CsvError(1, "", "a decimal comma needs another delimiter (';' or a tab)");
   if (!(opt.rate >= 0.0) || !std::isfinite(opt.rate))
     throw CsvError(1, "", "the sample rate must be positive");
-  RecordReader reader(text, opt.delimiter);
+  if (opt.header_line < 1) throw CsvError(1, "", "the header line is counted from 1");
+  // the lines before the header (an instrument's preamble) are skipped as they are
+  const size_t total_size = text.size();
+  size_t skipped = 0;
+  for (size_t line = 1; line < opt.header_line; ++line) {
+    const size_t nl = text.find('\n', skipped);
+    if (nl == std::string_view::npos)
+      throw CsvError(line, "",
+                     "the header is to be on line " + std::to_string(opt.header_line) +
+                         ", but the file has " + std::to_string(line) + " lines");
+    skipped = nl + 1;
+  }
+  RecordReader reader(text.substr(skipped), opt.delimiter, opt.header_line);
   std::vector<std::string_view> cells;
-  if (!reader.next(cells)) throw CsvError(1, "", "the file is empty: a header row is required");
+  if (!reader.next(cells)) throw CsvError(opt.header_line, "", "the file is empty: a header row is required");
   const size_t header_row = reader.line();
 
   ParsedCsv out;
@@ -552,6 +677,10 @@ ParsedCsv parse_campaign_csv(std::string_view text, const ImportOptions& opt) {
   col.fill(-1);
   std::array<const UnitDef*, kFieldCount> unit{};
   for (size_t j = 0; j < ncols; ++j) {
+    if (std::find(opt.skip_columns.begin(), opt.skip_columns.end(), names[j]) != opt.skip_columns.end()) {
+      out.ignored_columns.push_back(names[j]);
+      continue;
+    }
     const auto m = opt.column_map.find(names[j]);
     const bool mapped = m != opt.column_map.end();
     const std::string& target = mapped ? m->second : names[j];
@@ -573,6 +702,17 @@ ParsedCsv parse_campaign_csv(std::string_view text, const ImportOptions& opt) {
     unit[f] = b->unit;
   }
   const bool time_from_rate = opt.rate > 0.0;
+  if (time_from_rate && opt.iso_time)
+    throw CsvError(header_row, "", "date-times in a time column and a sample rate: give one of them");
+  if (opt.detect_strokes && col[static_cast<size_t>(Field::stroke_id)] >= 0)
+    throw CsvError(header_row, names[static_cast<size_t>(col[static_cast<size_t>(Field::stroke_id)])],
+                   "strokes from a stroke_id column and detected: give one of them");
+  for (const auto& [v, what] : {std::pair{opt.set_load_pa, "load"}, std::pair{opt.set_flow_m3s, "flow"},
+                                std::pair{opt.set_temp_c, "temperature"}})
+    if (std::isinf(v))
+      throw CsvError(header_row, "", std::string("the ") + what + " set point is not finite");
+  // ISO date-times: seconds and their fraction apart, relative to the first row's (no rounding at 1e9 s)
+  std::optional<std::pair<int64_t, double>> iso_first;
   if (time_from_rate && col[static_cast<size_t>(Field::t)] >= 0)
     throw CsvError(header_row, names[static_cast<size_t>(col[static_cast<size_t>(Field::t)])],
                    "a time column and a sample rate: give one of them");
@@ -605,6 +745,12 @@ ParsedCsv parse_campaign_csv(std::string_view text, const ImportOptions& opt) {
 
   while (reader.next(cells)) {
     const size_t row = reader.line();
+    if (from_lvm) {
+      while (next_skip < lvm.skipped.size() && lvm.skipped[next_skip].second < row) ++next_skip;
+      if (next_skip < lvm.skipped.size() && lvm.skipped[next_skip].first <= row)
+        continue;                                                                 // a segment header
+      if (lvm.comment_column && cells.size() + 1 == ncols) cells.emplace_back();  // no comment on this row
+    }
     if (cells.size() != ncols) {
       if (cells.size() < ncols) {
         throw CsvError(row, names[cells.size()],
@@ -616,6 +762,9 @@ ParsedCsv parse_campaign_csv(std::string_view text, const ImportOptions& opt) {
                          " (extra cells after this last column)");
     }
     ++out.rows;
+    if (opt.progress && out.rows % 4096 == 0 &&
+        !opt.progress(static_cast<double>(skipped + reader.pos()) / static_cast<double>(total_size)))
+      throw CsvCancelled();
     auto cell = [&](Field f) -> std::string_view {
       const int c = col[static_cast<size_t>(f)];
       return c < 0 ? std::string_view() : trim(cells[static_cast<size_t>(c)]);
@@ -678,7 +827,19 @@ ParsedCsv parse_campaign_csv(std::string_view text, const ImportOptions& opt) {
     };
 
     Sample smp;
-    smp.t = time_from_rate ? static_cast<double>(out.rows - 1) / opt.rate : quantity(Field::t, false, true);
+    if (time_from_rate) {
+      smp.t = static_cast<double>(out.rows - 1) / opt.rate;
+    } else if (opt.iso_time) {
+      const std::string_view s = cell(Field::t);
+      const auto when = parse_iso_datetime(s);
+      if (!when)
+        throw CsvError(row, name(Field::t),
+                       "not a date-time (YYYY-MM-DDThh:mm:ss[.fff][Z|+hh:mm]): '" + std::string(s) + "'");
+      if (!iso_first) iso_first = when;
+      smp.t = static_cast<double>(when->first - iso_first->first) + (when->second - iso_first->second);
+    } else {
+      smp.t = quantity(Field::t, false, true);
+    }
     smp.epoch = static_cast<uint32_t>(integer(Field::epoch, 0, 0xFFFFFFFFLL, 0));
     smp.seq = static_cast<uint32_t>(integer(Field::seq, 0, 0xFFFFFFFFLL, 0));
     smp.measured.pn = quantity(Field::pn, true, false);
@@ -720,6 +881,10 @@ ParsedCsv parse_campaign_csv(std::string_view text, const ImportOptions& opt) {
     cond.load_pa = quantity(Field::load, false, false);
     cond.flow_m3s = quantity(Field::flow, false, false);
     cond.temp_c = quantity(Field::temp_set, false, false);
+    // no column for a set point: the one given with the import, if any
+    if (col[static_cast<size_t>(Field::load)] < 0) cond.load_pa = opt.set_load_pa;
+    if (col[static_cast<size_t>(Field::flow)] < 0) cond.flow_m3s = opt.set_flow_m3s;
+    if (col[static_cast<size_t>(Field::temp_set)] < 0) cond.temp_c = opt.set_temp_c;
     const std::string scenario(cell(Field::scenario));
     if (col[static_cast<size_t>(Field::valve8_only)] >= 0) {
       const std::string_view s = cell(Field::valve8_only);
@@ -780,6 +945,8 @@ ParsedCsv parse_campaign_csv(std::string_view text, const ImportOptions& opt) {
     }
     out.strokes[it->second.index].samples.push_back(smp);
   }
+  if (opt.detect_strokes)
+    cut_into_strokes(out, header_row, names[static_cast<size_t>(col[static_cast<size_t>(Field::x)])]);
   return out;
 }
 
@@ -955,14 +1122,41 @@ ImportOptions parse_import_profile(std::string_view text) {
     const std::string& k = it.key();
     const json& v = it.value();
     if (k == "format" || k == "name") continue;
+    if (k == "header" || k == "skip") {  // header: the file columns the profile was made for
+      if (!v.is_array()) throw bad(k, "expected a list of the file's column names");
+      for (const json& c : v)
+        if (!c.is_string()) throw bad(k, "expected a list of the file's column names");
+      if (k == "skip") o.skip_columns = v.get<std::vector<std::string>>();
+      continue;
+    }
     if (k == "delimiter") {
       if (!v.is_string()) throw bad(k, "expected a one-character string (\"\\t\" for a tab)");
       const std::string d = v.get<std::string>();
       if (d.size() != 1) throw bad(k, "expected one character");
       o.delimiter = d[0];
-    } else if (k == "decimal_comma" || k == "allow_missing") {
+    } else if (k == "decimal_comma" || k == "allow_missing" || k == "iso_time" || k == "detect_strokes") {
       if (!v.is_boolean()) throw bad(k, "expected true or false");
-      (k == "decimal_comma" ? o.decimal_comma : o.allow_missing) = v.get<bool>();
+      (k == "decimal_comma"   ? o.decimal_comma
+       : k == "allow_missing" ? o.allow_missing
+       : k == "iso_time"      ? o.iso_time
+                              : o.detect_strokes) = v.get<bool>();
+    } else if (k == "header_line") {
+      if (!v.is_number_integer() || v.get<int64_t>() < 1) throw bad(k, "expected a line number from 1");
+      o.header_line = v.get<size_t>();
+    } else if (k == "set_points") {
+      if (!v.is_object()) throw bad(k, "expected {\"load_MPa\", \"flow_Lmin\", \"temp_C\"}");
+      for (auto c = v.begin(); c != v.end(); ++c) {
+        if (!c.value().is_number()) throw bad(k + "." + c.key(), "expected a number");
+        const double x = c.value().get<double>();
+        if (c.key() == "load_MPa")
+          o.set_load_pa = x * 1e6;
+        else if (c.key() == "flow_Lmin")
+          o.set_flow_m3s = x / 6e4;
+        else if (c.key() == "temp_C")
+          o.set_temp_c = x;
+        else
+          throw bad(k + "." + c.key(), "unknown set point (load_MPa, flow_Lmin, temp_C)");
+      }
     } else if (k == "rate_Hz") {
       if (!v.is_number() || !(v.get<double>() > 0.0)) throw bad(k, "expected a positive number");
       o.rate = v.get<double>();
@@ -981,7 +1175,9 @@ ImportOptions parse_import_profile(std::string_view text) {
         o.scale[c.key()] = {g[0].get<double>(), g[1].get<double>()};
       }
     } else {
-      throw bad(k, "unknown key (delimiter, decimal_comma, rate_Hz, columns, scale, allow_missing)");
+      throw bad(k,
+                "unknown key (name, header, delimiter, decimal_comma, header_line, rate_Hz, iso_time, "
+                "detect_strokes, set_points, columns, skip, scale, allow_missing)");
     }
   }
   return o;
@@ -995,6 +1191,15 @@ std::string import_profile_to_json(const ImportOptions& o) {
             {"allow_missing", o.allow_missing},
             {"columns", o.column_map}};
   if (o.rate > 0.0) j["rate_Hz"] = o.rate;
+  if (o.header_line != 1) j["header_line"] = o.header_line;
+  if (!o.skip_columns.empty()) j["skip"] = o.skip_columns;
+  if (o.iso_time) j["iso_time"] = true;
+  if (o.detect_strokes) j["detect_strokes"] = true;
+  json sp = json::object();
+  if (std::isfinite(o.set_load_pa)) sp["load_MPa"] = o.set_load_pa * 1e-6;
+  if (std::isfinite(o.set_flow_m3s)) sp["flow_Lmin"] = o.set_flow_m3s * 6e4;
+  if (std::isfinite(o.set_temp_c)) sp["temp_C"] = o.set_temp_c;
+  if (!sp.empty()) j["set_points"] = sp;
   json sc = json::object();
   for (const auto& [c, go] : o.scale) sc[c] = {go.first, go.second};
   j["scale"] = sc;

@@ -16,8 +16,10 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -28,6 +30,11 @@
 namespace hydrocast {
 
 class CampaignStore;
+
+/// An import stopped by its progress callback; nothing was stored.
+struct CsvCancelled : std::runtime_error {
+  CsvCancelled() : std::runtime_error("import cancelled") {}
+};
 
 /// An invalid CSV file. row() is the 1-based line number in the file (the
 /// header is the line it is on, normally 1); column() the column's name as
@@ -62,14 +69,37 @@ struct ImportOptions {
   /// Per file column (its name as written): value = raw * gain + offset, in the unit the column is
   /// read in (after the column map), before conversion to SI. For raw ADC counts, for example.
   std::map<std::string, std::pair<double, double>> scale;
+  /// File columns not to import even where their names are HydroCast columns.
+  std::vector<std::string> skip_columns;
+  /// 1-based line of the header row: the lines before it (an instrument's preamble) are skipped.
+  size_t header_line = 1;
+  /// The time column holds ISO 8601 date-times (2026-12-20T18:43:43.125; a space for the T; a decimal
+  /// comma; an optional Z or +hh:mm): t is the seconds since the first row's, the zone applied.
+  bool iso_time = false;
+  /// Without a stroke_id column: the record is cut into strokes by the stroke detector (the rules of
+  /// data/stroke_detector.hpp); the samples between strokes are kept as continuous acquisition, and a
+  /// stroke the file ends in is stored as aborted.
+  bool detect_strokes = false;
+  /// Set points for the strokes of a file without a column for them (NaN: not given), SI units.
+  double set_load_pa = kNaN, set_flow_m3s = kNaN, set_temp_c = kNaN;
+  /// Called every few thousand rows with the share of the file read; returning false cancels
+  /// (CsvCancelled).
+  std::function<bool(double)> progress;
 };
 
 /// An import profile (docs/file-formats.md, "Import profiles"): the options of one kind of file as JSON,
-/// {"format": "hydrocast-import-profile", "delimiter", "decimal_comma", "rate_Hz", "columns": {FROM: TO},
-/// "scale": {COL: [gain, offset]}, "allow_missing"}; every key but "format" optional. Throws CsvError
-/// (row 0, the key as the column) on a bad profile.
+/// {"format": "hydrocast-import-profile", "name", "header": [the file's column names], "delimiter",
+/// "decimal_comma", "header_line", "rate_Hz", "iso_time", "detect_strokes", "set_points": {"load_MPa",
+/// "flow_Lmin", "temp_C"}, "columns": {FROM: TO}, "scale": {COL: [gain, offset]}, "allow_missing"};
+/// every key but "format" optional ("name" and "header" say which files it is for and do not change
+/// the import). Throws CsvError (row 0, the key as the column) on a bad profile.
 ImportOptions parse_import_profile(std::string_view json_text);
 std::string import_profile_to_json(const ImportOptions& o);
+
+/// An ISO 8601 date-time (YYYY-MM-DDThh:mm:ss, a space for the T, an optional fraction after '.' or ',',
+/// an optional Z or +hh:mm / -hhmm zone; none: UTC) as whole seconds since 1970-01-01T00:00:00Z and the
+/// fraction of a second; nullopt when `s` is not one.
+std::optional<std::pair<int64_t, double>> parse_iso_datetime(std::string_view s);
 
 /// The result of parsing: SI units, validated, not yet stored.
 struct ParsedCsv {
@@ -88,7 +118,9 @@ struct ParsedCsv {
 };
 
 /// Parses and validates a whole campaign CSV; touches no store. Throws
-/// CsvError on the first problem found.
+/// CsvError on the first problem found. A LabVIEW measurement file (data/lvm.hpp) is read with the
+/// delimiter, decimal separator and header line its own header gives (the options' are replaced),
+/// its later segment headers skipped, and without an x column at the rate 1 / Delta_X.
 ParsedCsv parse_campaign_csv(std::string_view text, const ImportOptions& options = {});
 
 struct ImportReport {
