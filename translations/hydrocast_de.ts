@@ -934,6 +934,329 @@
     </message>
 </context>
 <context>
+    <name>hydrocast::ui::ImportDialog</name>
+    <message>
+        <source>— not imported</source>
+        <translation>— nicht importiert</translation>
+    </message>
+    <message>
+        <source>time t</source>
+        <translation>Zeit t</translation>
+    </message>
+    <message>
+        <source>cap-side pressure pn</source>
+        <translation>Druck kolbenseitig pn</translation>
+    </message>
+    <message>
+        <source>rod-side pressure pr</source>
+        <translation>Druck stangenseitig pr</translation>
+    </message>
+    <message>
+        <source>inlet flow qs</source>
+        <translation>Zulaufstrom qs</translation>
+    </message>
+    <message>
+        <source>oil temperature T</source>
+        <translation>Öltemperatur T</translation>
+    </message>
+    <message>
+        <source>displacement x</source>
+        <translation>Weg x</translation>
+    </message>
+    <message>
+        <source>stroke id</source>
+        <translation>Hub-Nummer</translation>
+    </message>
+    <message>
+        <source>load set point</source>
+        <translation>Sollwert Last</translation>
+    </message>
+    <message>
+        <source>flow set point</source>
+        <translation>Sollwert Volumenstrom</translation>
+    </message>
+    <message>
+        <source>temperature set point</source>
+        <translation>Sollwert Temperatur</translation>
+    </message>
+    <message>
+        <source>stroke phase</source>
+        <translation>Hubphase</translation>
+    </message>
+    <message>
+        <source>disturbance scenario</source>
+        <translation>Störszenario</translation>
+    </message>
+    <message>
+        <source>DAQ sequence number</source>
+        <translation>DAQ-Folgenummer</translation>
+    </message>
+    <message>
+        <source>from the file / not given</source>
+        <translation>aus der Datei / nicht angegeben</translation>
+    </message>
+    <message>
+        <source>Import data</source>
+        <translation>Daten importieren</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Durchsuchen…</translation>
+    </message>
+    <message>
+        <source>File:</source>
+        <translation>Datei:</translation>
+    </message>
+    <message>
+        <source>Into campaign:</source>
+        <translation>In Kampagne:</translation>
+    </message>
+    <message>
+        <source>A campaign that does not exist yet is created</source>
+        <translation>Eine noch nicht vorhandene Kampagne wird angelegt</translation>
+    </message>
+    <message>
+        <source>comma ,</source>
+        <translation>Komma ,</translation>
+    </message>
+    <message>
+        <source>semicolon ;</source>
+        <translation>Semikolon ;</translation>
+    </message>
+    <message>
+        <source>tab</source>
+        <translation>Tabulator</translation>
+    </message>
+    <message>
+        <source>point 1.5</source>
+        <translation>Punkt 1.5</translation>
+    </message>
+    <message>
+        <source>comma 1,5</source>
+        <translation>Komma 1,5</translation>
+    </message>
+    <message>
+        <source>The line the column names are on; the lines before it are skipped</source>
+        <translation>Die Zeile mit den Spaltennamen; die Zeilen davor werden übersprungen</translation>
+    </message>
+    <message>
+        <source>profile name</source>
+        <translation>Profilname</translation>
+    </message>
+    <message>
+        <source>Save profile</source>
+        <translation>Profil speichern</translation>
+    </message>
+    <message>
+        <source>Delimiter:</source>
+        <translation>Trennzeichen:</translation>
+    </message>
+    <message>
+        <source>Decimal:</source>
+        <translation>Dezimalzeichen:</translation>
+    </message>
+    <message>
+        <source>Header line:</source>
+        <translation>Kopfzeile:</translation>
+    </message>
+    <message>
+        <source>Profile:</source>
+        <translation>Profil:</translation>
+    </message>
+    <message>
+        <source>Profile “%1” saved in %2</source>
+        <translation>Profil „%1“ gespeichert in %2</translation>
+    </message>
+    <message>
+        <source>First rows of the file</source>
+        <translation>Erste Zeilen der Datei</translation>
+    </message>
+    <message>
+        <source>File column</source>
+        <translation>Dateispalte</translation>
+    </message>
+    <message>
+        <source>HydroCast channel</source>
+        <translation>HydroCast-Kanal</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Einheit</translation>
+    </message>
+    <message>
+        <source>Gain</source>
+        <translation>Verstärkung</translation>
+    </message>
+    <message>
+        <source>Offset</source>
+        <translation>Versatz</translation>
+    </message>
+    <message>
+        <source>Columns: value = raw × gain + offset, in the unit chosen</source>
+        <translation>Spalten: Wert = Rohwert × Verstärkung + Versatz, in der gewählten Einheit</translation>
+    </message>
+    <message>
+        <source>from the time column</source>
+        <translation>aus der Zeitspalte</translation>
+    </message>
+    <message>
+        <source>from the sample index</source>
+        <translation>aus dem Messpunktindex</translation>
+    </message>
+    <message>
+        <source>Time:</source>
+        <translation>Zeit:</translation>
+    </message>
+    <message>
+        <source>one stroke, or by the stroke id column</source>
+        <translation>ein Hub, oder nach der Spalte Hub-Nummer</translation>
+    </message>
+    <message>
+        <source>detected from the displacement</source>
+        <translation>aus dem Weg erkannt</translation>
+    </message>
+    <message>
+        <source>Strokes:</source>
+        <translation>Hübe:</translation>
+    </message>
+    <message>
+        <source>load</source>
+        <translation>Last</translation>
+    </message>
+    <message>
+        <source>flow</source>
+        <translation>Volumenstrom</translation>
+    </message>
+    <message>
+        <source>temperature</source>
+        <translation>Temperatur</translation>
+    </message>
+    <message>
+        <source>Set points:</source>
+        <translation>Sollwerte:</translation>
+    </message>
+    <message>
+        <source>Import</source>
+        <translation>Importieren</translation>
+    </message>
+    <message>
+        <source>Into campaign</source>
+        <translation>In Kampagne</translation>
+    </message>
+    <message>
+        <source>HydroCast campaigns (*.hcdb)</source>
+        <translation>HydroCast-Kampagnen (*.hcdb)</translation>
+    </message>
+    <message>
+        <source>Cannot read %1: %2</source>
+        <translation>%1 kann nicht gelesen werden: %2</translation>
+    </message>
+    <message>
+        <source>The file has the header of profile “%1”: its mapping is filled in.</source>
+        <translation>Die Datei hat die Kopfzeile des Profils „%1“: seine Zuordnung ist eingetragen.</translation>
+    </message>
+    <message>
+        <source>Guessed from the first lines: check the delimiter, decimal separator and header line, then map the columns.</source>
+        <translation>Aus den ersten Zeilen geschätzt: Trennzeichen, Dezimalzeichen und Kopfzeile prüfen, dann die Spalten zuordnen.</translation>
+    </message>
+    <message>
+        <source>Two-point…</source>
+        <translation>Zwei Punkte…</translation>
+    </message>
+    <message>
+        <source>Gain and offset from two readings: raw A is value A, raw B is value B</source>
+        <translation>Verstärkung und Versatz aus zwei Ablesungen: Rohwert A ist Wert A, Rohwert B ist Wert B</translation>
+    </message>
+    <message>
+        <source>Two-point calibration of %1</source>
+        <translation>Zweipunktkalibrierung von %1</translation>
+    </message>
+    <message>
+        <source>raw A</source>
+        <translation>Rohwert A</translation>
+    </message>
+    <message>
+        <source>value A</source>
+        <translation>Wert A</translation>
+    </message>
+    <message>
+        <source>raw B</source>
+        <translation>Rohwert B</translation>
+    </message>
+    <message>
+        <source>value B</source>
+        <translation>Wert B</translation>
+    </message>
+    <message>
+        <source>Two-point calibration: give four numbers, with two different raw values.</source>
+        <translation>Zweipunktkalibrierung: vier Zahlen angeben, mit zwei verschiedenen Rohwerten.</translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation>(keins)</translation>
+    </message>
+    <message>
+        <source>Give the profile a name.</source>
+        <translation>Dem Profil einen Namen geben.</translation>
+    </message>
+    <message>
+        <source>Cannot make the folder %1</source>
+        <translation>Der Ordner %1 kann nicht angelegt werden</translation>
+    </message>
+    <message>
+        <source>Cannot write %1: %2</source>
+        <translation>%1 kann nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <source>Choose the file to import and the campaign to import into.</source>
+        <translation>Die zu importierende Datei und die Zielkampagne wählen.</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Importing %1…</source>
+        <translation>%1 wird importiert…</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Schließen</translation>
+    </message>
+    <message>
+        <source>Imported %1 rows: %2 strokes, %3 samples of no stroke, into %4%5.</source>
+        <translation>%1 Zeilen importiert: %2 Hübe, %3 Messpunkte ohne Hub, in %4%5.</translation>
+    </message>
+    <message>
+        <source> (created)</source>
+        <translation> (angelegt)</translation>
+    </message>
+    <message>
+        <source>The file has no flow column: the inlet flow is stored as missing (NaN). The three-stage cascade and the single network are trained on the measured flow; the kinematic and physics baselines do without it.</source>
+        <translation>Die Datei hat keine Volumenstromspalte: der Zulaufstrom wird als fehlend (NaN) gespeichert. Die dreistufige Kaskade und das einzelne Netz werden mit dem gemessenen Volumenstrom trainiert; die kinematische und die physikalische Referenz kommen ohne ihn aus.</translation>
+    </message>
+    <message>
+        <source>Not imported: %1.</source>
+        <translation>Nicht importiert: %1.</translation>
+    </message>
+    <message>
+        <source>Import cancelled: nothing was stored.</source>
+        <translation>Import abgebrochen: nichts wurde gespeichert.</translation>
+    </message>
+    <message>
+        <source>Nothing imported: %1</source>
+        <translation>Nichts importiert: %1</translation>
+    </message>
+    <message>
+        <source>Logs (*.csv *.txt *.tsv *.dat *.lvm);;All files (*)</source>
+        <translation>Messdateien (*.csv *.txt *.tsv *.dat *.lvm);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>A LabVIEW measurement file: its header gives the delimiter, the decimal separator and the column names; later segments are read on. Map the columns.</source>
+        <translation>Eine LabVIEW-Messdatei: ihr Kopf nennt Trennzeichen, Dezimalzeichen und Spaltennamen; spätere Segmente werden mitgelesen. Die Spalten zuordnen.</translation>
+    </message>
+</context>
+<context>
     <name>hydrocast::ui::LiveView</name>
     <message>
         <source>pn cap-side pressure</source>
@@ -1421,6 +1744,10 @@
     <message>
         <source>Link up – %1 lines/s, lost lines not counted (no sequence column), %2 reconnects</source>
         <translation>Verbindung steht – %1 Zeilen/s, verlorene Zeilen nicht zählbar (keine Folgenummer-Spalte), %2 Wiederverbindungen</translation>
+    </message>
+    <message>
+        <source>&amp;Import data…</source>
+        <translation>Daten &amp;importieren…</translation>
     </message>
 </context>
 <context>

@@ -934,6 +934,329 @@
     </message>
 </context>
 <context>
+    <name>hydrocast::ui::ImportDialog</name>
+    <message>
+        <source>— not imported</source>
+        <translation>— 不导入</translation>
+    </message>
+    <message>
+        <source>time t</source>
+        <translation>时间 t</translation>
+    </message>
+    <message>
+        <source>cap-side pressure pn</source>
+        <translation>无杆腔压力 pn</translation>
+    </message>
+    <message>
+        <source>rod-side pressure pr</source>
+        <translation>有杆腔压力 pr</translation>
+    </message>
+    <message>
+        <source>inlet flow qs</source>
+        <translation>进口流量 qs</translation>
+    </message>
+    <message>
+        <source>oil temperature T</source>
+        <translation>油温 T</translation>
+    </message>
+    <message>
+        <source>displacement x</source>
+        <translation>位移 x</translation>
+    </message>
+    <message>
+        <source>stroke id</source>
+        <translation>行程编号</translation>
+    </message>
+    <message>
+        <source>load set point</source>
+        <translation>负载设定值</translation>
+    </message>
+    <message>
+        <source>flow set point</source>
+        <translation>流量设定值</translation>
+    </message>
+    <message>
+        <source>temperature set point</source>
+        <translation>温度设定值</translation>
+    </message>
+    <message>
+        <source>stroke phase</source>
+        <translation>行程阶段</translation>
+    </message>
+    <message>
+        <source>disturbance scenario</source>
+        <translation>扰动场景</translation>
+    </message>
+    <message>
+        <source>DAQ sequence number</source>
+        <translation>DAQ 序号</translation>
+    </message>
+    <message>
+        <source>from the file / not given</source>
+        <translation>来自文件 / 未给出</translation>
+    </message>
+    <message>
+        <source>Import data</source>
+        <translation>导入数据</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>浏览…</translation>
+    </message>
+    <message>
+        <source>File:</source>
+        <translation>文件：</translation>
+    </message>
+    <message>
+        <source>Into campaign:</source>
+        <translation>导入到试验：</translation>
+    </message>
+    <message>
+        <source>A campaign that does not exist yet is created</source>
+        <translation>尚不存在的试验将被创建</translation>
+    </message>
+    <message>
+        <source>comma ,</source>
+        <translation>逗号 ,</translation>
+    </message>
+    <message>
+        <source>semicolon ;</source>
+        <translation>分号 ;</translation>
+    </message>
+    <message>
+        <source>tab</source>
+        <translation>制表符</translation>
+    </message>
+    <message>
+        <source>point 1.5</source>
+        <translation>小数点 1.5</translation>
+    </message>
+    <message>
+        <source>comma 1,5</source>
+        <translation>小数逗号 1,5</translation>
+    </message>
+    <message>
+        <source>The line the column names are on; the lines before it are skipped</source>
+        <translation>列名所在的行；之前的行被跳过</translation>
+    </message>
+    <message>
+        <source>profile name</source>
+        <translation>配置名称</translation>
+    </message>
+    <message>
+        <source>Save profile</source>
+        <translation>保存配置</translation>
+    </message>
+    <message>
+        <source>Delimiter:</source>
+        <translation>分隔符：</translation>
+    </message>
+    <message>
+        <source>Decimal:</source>
+        <translation>小数符号：</translation>
+    </message>
+    <message>
+        <source>Header line:</source>
+        <translation>表头行：</translation>
+    </message>
+    <message>
+        <source>Profile:</source>
+        <translation>配置：</translation>
+    </message>
+    <message>
+        <source>Profile “%1” saved in %2</source>
+        <translation>配置“%1”已保存到 %2</translation>
+    </message>
+    <message>
+        <source>First rows of the file</source>
+        <translation>文件的前几行</translation>
+    </message>
+    <message>
+        <source>File column</source>
+        <translation>文件列</translation>
+    </message>
+    <message>
+        <source>HydroCast channel</source>
+        <translation>HydroCast 通道</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>单位</translation>
+    </message>
+    <message>
+        <source>Gain</source>
+        <translation>增益</translation>
+    </message>
+    <message>
+        <source>Offset</source>
+        <translation>偏移</translation>
+    </message>
+    <message>
+        <source>Columns: value = raw × gain + offset, in the unit chosen</source>
+        <translation>列：值 = 原始值 × 增益 + 偏移，以所选单位计</translation>
+    </message>
+    <message>
+        <source>from the time column</source>
+        <translation>来自时间列</translation>
+    </message>
+    <message>
+        <source>from the sample index</source>
+        <translation>来自采样序号</translation>
+    </message>
+    <message>
+        <source>Time:</source>
+        <translation>时间：</translation>
+    </message>
+    <message>
+        <source>one stroke, or by the stroke id column</source>
+        <translation>一个行程，或按行程编号列</translation>
+    </message>
+    <message>
+        <source>detected from the displacement</source>
+        <translation>由位移检测</translation>
+    </message>
+    <message>
+        <source>Strokes:</source>
+        <translation>行程：</translation>
+    </message>
+    <message>
+        <source>load</source>
+        <translation>负载</translation>
+    </message>
+    <message>
+        <source>flow</source>
+        <translation>流量</translation>
+    </message>
+    <message>
+        <source>temperature</source>
+        <translation>温度</translation>
+    </message>
+    <message>
+        <source>Set points:</source>
+        <translation>设定值：</translation>
+    </message>
+    <message>
+        <source>Import</source>
+        <translation>导入</translation>
+    </message>
+    <message>
+        <source>Into campaign</source>
+        <translation>导入到试验</translation>
+    </message>
+    <message>
+        <source>HydroCast campaigns (*.hcdb)</source>
+        <translation>HydroCast 试验 (*.hcdb)</translation>
+    </message>
+    <message>
+        <source>Cannot read %1: %2</source>
+        <translation>无法读取 %1：%2</translation>
+    </message>
+    <message>
+        <source>The file has the header of profile “%1”: its mapping is filled in.</source>
+        <translation>文件表头与配置“%1”相同：已填入其映射。</translation>
+    </message>
+    <message>
+        <source>Guessed from the first lines: check the delimiter, decimal separator and header line, then map the columns.</source>
+        <translation>根据前几行推测：请检查分隔符、小数符号和表头行，然后映射各列。</translation>
+    </message>
+    <message>
+        <source>Two-point…</source>
+        <translation>两点…</translation>
+    </message>
+    <message>
+        <source>Gain and offset from two readings: raw A is value A, raw B is value B</source>
+        <translation>由两个读数求增益和偏移：原始值 A 对应值 A，原始值 B 对应值 B</translation>
+    </message>
+    <message>
+        <source>Two-point calibration of %1</source>
+        <translation>%1 的两点标定</translation>
+    </message>
+    <message>
+        <source>raw A</source>
+        <translation>原始值 A</translation>
+    </message>
+    <message>
+        <source>value A</source>
+        <translation>值 A</translation>
+    </message>
+    <message>
+        <source>raw B</source>
+        <translation>原始值 B</translation>
+    </message>
+    <message>
+        <source>value B</source>
+        <translation>值 B</translation>
+    </message>
+    <message>
+        <source>Two-point calibration: give four numbers, with two different raw values.</source>
+        <translation>两点标定：请给出四个数，两个原始值须不同。</translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation>（无）</translation>
+    </message>
+    <message>
+        <source>Give the profile a name.</source>
+        <translation>请为配置命名。</translation>
+    </message>
+    <message>
+        <source>Cannot make the folder %1</source>
+        <translation>无法创建文件夹 %1</translation>
+    </message>
+    <message>
+        <source>Cannot write %1: %2</source>
+        <translation>无法写入 %1：%2</translation>
+    </message>
+    <message>
+        <source>Choose the file to import and the campaign to import into.</source>
+        <translation>请选择要导入的文件和目标试验。</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>Importing %1…</source>
+        <translation>正在导入 %1…</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>关闭</translation>
+    </message>
+    <message>
+        <source>Imported %1 rows: %2 strokes, %3 samples of no stroke, into %4%5.</source>
+        <translation>已导入 %1 行：%2 个行程，%3 个不属于行程的采样，导入到 %4%5。</translation>
+    </message>
+    <message>
+        <source> (created)</source>
+        <translation>（已创建）</translation>
+    </message>
+    <message>
+        <source>The file has no flow column: the inlet flow is stored as missing (NaN). The three-stage cascade and the single network are trained on the measured flow; the kinematic and physics baselines do without it.</source>
+        <translation>文件没有流量列：进口流量按缺失值（NaN）保存。三级级联网络和单一网络需用实测流量训练；运动学和物理基线不需要流量。</translation>
+    </message>
+    <message>
+        <source>Not imported: %1.</source>
+        <translation>未导入：%1。</translation>
+    </message>
+    <message>
+        <source>Import cancelled: nothing was stored.</source>
+        <translation>导入已取消：未保存任何内容。</translation>
+    </message>
+    <message>
+        <source>Nothing imported: %1</source>
+        <translation>未导入任何内容：%1</translation>
+    </message>
+    <message>
+        <source>Logs (*.csv *.txt *.tsv *.dat *.lvm);;All files (*)</source>
+        <translation>记录文件 (*.csv *.txt *.tsv *.dat *.lvm);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>A LabVIEW measurement file: its header gives the delimiter, the decimal separator and the column names; later segments are read on. Map the columns.</source>
+        <translation>LabVIEW 测量文件：其文件头给出分隔符、小数符号和列名；后续数据段一并读取。请映射各列。</translation>
+    </message>
+</context>
+<context>
     <name>hydrocast::ui::LiveView</name>
     <message>
         <source>pn cap-side pressure</source>
@@ -1421,6 +1744,10 @@
     <message>
         <source>Link up – %1 lines/s, lost lines not counted (no sequence column), %2 reconnects</source>
         <translation>链路正常 – %1 行/秒，无法统计丢失的行（无序号列），重连 %2 次</translation>
+    </message>
+    <message>
+        <source>&amp;Import data…</source>
+        <translation>导入数据(&amp;I)…</translation>
     </message>
 </context>
 <context>

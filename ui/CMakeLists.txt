@@ -35,6 +35,7 @@ add_library(hc_ui STATIC
   widgets/preferences_dialog.cpp
   widgets/acceptance_dialog.cpp
   widgets/trend_dialog.cpp
+  widgets/import_dialog.cpp
   widgets/help.cpp
   settings/units.cpp
   settings/theme.cpp

@@ -78,3 +78,8 @@ if(TARGET hydrocast-cli)
   hc_qtest(test_ui_training LABELS ui SOURCES test_training_view.cpp TIMEOUT 900)
   add_dependencies(test_ui_training hydrocast-cli)
 endif()
+# Campaign -> Import data...: real-export look-alikes through the dialog, its profile read by import-csv
+if(TARGET hydrocast-cli)
+  hc_qtest(test_ui_import LABELS ui SOURCES test_import_dialog.cpp)
+  add_dependencies(test_ui_import hydrocast-cli)
+endif()

@@ -26,8 +26,9 @@ inline void quiet_handler(QtMsgType type, const QMessageLogContext& ctx, const Q
 inline void init_test_app() {
   // settings of this test program alone: the ui tests run in parallel, and
   // one that sets (say) a serial source must not change what another sees
-  static QTemporaryDir config;
+  static QTemporaryDir config, data;
   qputenv("XDG_CONFIG_HOME", config.path().toLocal8Bit());
+  qputenv("XDG_DATA_HOME", data.path().toLocal8Bit());  // import profiles and the like
   QCoreApplication::setOrganizationName(QStringLiteral("HydroCastTest"));
   QCoreApplication::setApplicationName(QStringLiteral("hydrocast-test"));
   previous_handler() = qInstallMessageHandler(quiet_handler);

@@ -43,6 +43,7 @@
 #include "widgets/acceptance_dialog.hpp"
 #include "widgets/experiment_wizard.hpp"
 #include "widgets/help.hpp"
+#include "widgets/import_dialog.hpp"
 #include "widgets/live_view.hpp"
 #include "widgets/preferences_dialog.hpp"
 #include "widgets/resources.hpp"
@@ -106,6 +107,8 @@ void MainWindow::buildUi() {
     if (!f.isEmpty()) openCampaign(f);
   });
   recent_menu_ = file->addMenu(tr("Open &recent"));
+  file->addAction(tr("&Import data\u2026"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_I), this,
+                  [this] { openImport(); });
   file->addAction(tr("&Export data and event log\u2026"), this, [this] {
     const QString d = QFileDialog::getExistingDirectory(this, tr("Export to folder"));
     if (!d.isEmpty()) exportCampaign(d);
@@ -355,6 +358,20 @@ bool MainWindow::newCampaign(const QString& path) {
   safety_.setLimits(campaign_->rig().max_pressure_alarm, campaign_->rig().max_temperature_alarm);
   refreshStrokes();
   return true;
+}
+
+ImportDialog* MainWindow::openImport() {
+  auto* d = new ImportDialog(campaign_ ? campaign_->path() : QString(), this);
+  d->setAttribute(Qt::WA_DeleteOnClose);
+  connect(d, &ImportDialog::imported, this, [this](const QString& path, const QString& summary) {
+    if (campaign_ && QFileInfo(campaign_->path()) == QFileInfo(path))
+      refreshStrokes();
+    else
+      openCampaign(path);
+    logEvent(io::make_event(kNaN, QStringLiteral("import"), summary));
+  });
+  d->show();
+  return d;
 }
 
 bool MainWindow::openCampaign(const QString& path) {

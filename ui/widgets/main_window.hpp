@@ -30,6 +30,8 @@ class QAction;
 
 namespace hydrocast::ui {
 
+class ImportDialog;
+
 class LiveView;
 class TrainingView;
 class ResultsView;
@@ -47,6 +49,8 @@ class MainWindow : public QMainWindow {
   /// Opens the campaign used last (the first recent one that still exists); false when there is none.
   /// The app does this at start (hydrocast --no-reopen does not).
   bool reopenLastCampaign();
+  /// Campaign -> Import data...: the import dialog, into the open campaign (or one chosen there).
+  ImportDialog* openImport();
   void closeCampaign();
   /// Replaces the data source according to the settings.
   void applySource(const SourceSettings& s);
