@@ -1232,10 +1232,6 @@
         <translation> (angelegt)</translation>
     </message>
     <message>
-        <source>The file has no flow column: the inlet flow is stored as missing (NaN). The three-stage cascade and the single network are trained on the measured flow; the kinematic and physics baselines do without it.</source>
-        <translation>Die Datei hat keine Volumenstromspalte: der Zulaufstrom wird als fehlend (NaN) gespeichert. Die dreistufige Kaskade und das einzelne Netz werden mit dem gemessenen Volumenstrom trainiert; die kinematische und die physikalische Referenz kommen ohne ihn aus.</translation>
-    </message>
-    <message>
         <source>Not imported: %1.</source>
         <translation>Nicht importiert: %1.</translation>
     </message>
@@ -1254,6 +1250,10 @@
     <message>
         <source>A LabVIEW measurement file: its header gives the delimiter, the decimal separator and the column names; later segments are read on. Map the columns.</source>
         <translation>Eine LabVIEW-Messdatei: ihr Kopf nennt Trennzeichen, Dezimalzeichen und Spaltennamen; spätere Segmente werden mitgelesen. Die Spalten zuordnen.</translation>
+    </message>
+    <message>
+        <source>The file has no flow column: the inlet flow is stored as missing (NaN). To train on it, choose the theoretical stage-1 target (the flow from the displacement, eq. 20) and the cascade&apos;s inputs for the single network; the eq. 17 and physics-oracle baselines need the measured flow and are left out.</source>
+        <translation>Die Datei hat keine Volumenstromspalte: der Zulaufstrom wird als fehlend (NaN) gespeichert. Zum Training darauf das theoretische Ziel der Stufe 1 (den Volumenstrom aus dem Weg, Gl. 20) und die Eingänge der Kaskade für das einzelne Netz wählen; die Referenzen nach Gl. 17 und das physikalische Orakel brauchen den gemessenen Volumenstrom und entfallen.</translation>
     </message>
 </context>
 <context>
@@ -2684,6 +2684,22 @@
     <message>
         <source>x1 over the kinematic extrapolation</source>
         <translation>x1 gegenüber der kinematischen Extrapolation</translation>
+    </message>
+    <message>
+        <source>Stage 1 learns:</source>
+        <translation>Stufe 1 lernt:</translation>
+    </message>
+    <message>
+        <source>the measured flow, shifted by the sensor&apos;s lag</source>
+        <translation>den gemessenen Volumenstrom, um die Sensorverzögerung verschoben</translation>
+    </message>
+    <message>
+        <source>the measured flow at t0</source>
+        <translation>den gemessenen Volumenstrom zu t0</translation>
+    </message>
+    <message>
+        <source>the flow from the displacement (eq. 20; no flow meter needed)</source>
+        <translation>den Volumenstrom aus dem Weg (Gl. 20; ohne Durchflussmesser)</translation>
     </message>
 </context>
 <context>

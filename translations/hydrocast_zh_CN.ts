@@ -1232,10 +1232,6 @@
         <translation>（已创建）</translation>
     </message>
     <message>
-        <source>The file has no flow column: the inlet flow is stored as missing (NaN). The three-stage cascade and the single network are trained on the measured flow; the kinematic and physics baselines do without it.</source>
-        <translation>文件没有流量列：进口流量按缺失值（NaN）保存。三级级联网络和单一网络需用实测流量训练；运动学和物理基线不需要流量。</translation>
-    </message>
-    <message>
         <source>Not imported: %1.</source>
         <translation>未导入：%1。</translation>
     </message>
@@ -1254,6 +1250,10 @@
     <message>
         <source>A LabVIEW measurement file: its header gives the delimiter, the decimal separator and the column names; later segments are read on. Map the columns.</source>
         <translation>LabVIEW 测量文件：其文件头给出分隔符、小数符号和列名；后续数据段一并读取。请映射各列。</translation>
+    </message>
+    <message>
+        <source>The file has no flow column: the inlet flow is stored as missing (NaN). To train on it, choose the theoretical stage-1 target (the flow from the displacement, eq. 20) and the cascade&apos;s inputs for the single network; the eq. 17 and physics-oracle baselines need the measured flow and are left out.</source>
+        <translation>文件没有流量列：进口流量按缺失值（NaN）保存。若要在其上训练，请选择第一级的理论目标（由位移求得的流量，式 20），并让单一网络使用级联网络的输入；式 17 基线和物理基线需要实测流量，将被略去。</translation>
     </message>
 </context>
 <context>
@@ -2684,6 +2684,22 @@
     <message>
         <source>x1 over the kinematic extrapolation</source>
         <translation>x1 相对运动学外推的偏差</translation>
+    </message>
+    <message>
+        <source>Stage 1 learns:</source>
+        <translation>第一级学习：</translation>
+    </message>
+    <message>
+        <source>the measured flow, shifted by the sensor&apos;s lag</source>
+        <translation>实测流量，按传感器滞后平移</translation>
+    </message>
+    <message>
+        <source>the measured flow at t0</source>
+        <translation>t0 时刻的实测流量</translation>
+    </message>
+    <message>
+        <source>the flow from the displacement (eq. 20; no flow meter needed)</source>
+        <translation>由位移求得的流量（式 20；无需流量计）</translation>
     </message>
 </context>
 <context>

@@ -177,8 +177,11 @@ int import_csv_cmd(const std::vector<std::string>& args) {
   std::cout << ", " << rep.unassigned_samples << " samples of no stroke, into " << campaign.string() << '\n';
   for (const auto& c : rep.missing_channels)
     if (c == "qs")
-      std::cout
-          << "no flow column: the inlet flow is stored as missing (NaN); training needs the measured flow\n";
+      std::cout << "no flow column: the inlet flow is stored as missing (NaN). Train with --flow-target "
+                   "theoretical "
+                   "--single-inputs cascade (stage 1 learns the flow from the displacement, eq. 20); the eq. "
+                   "17 and "
+                   "physics-oracle baselines need the measured flow and are left out\n";
   if (!rep.ignored_columns.empty()) {
     std::cout << "ignored columns:";
     for (const auto& c : rep.ignored_columns) std::cout << " '" << c << "'";

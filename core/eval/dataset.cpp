@@ -125,6 +125,9 @@ std::vector<Row> build_rows(const CampaignData& data, const std::vector<int>& st
       std::max({w, rs.history - 1, static_cast<int>(predict::dx_samples_back(T, rs.window, rs.slope_span))});
   const int ahead = h + std::max(rs.max_lag, rs.lag);
   const double s0 = data.rig.piston_area();
+  if (!rs.measured_flow && rs.flow_target != FlowTarget::Theoretical)
+    throw EvalError("without flow readings the stage-1 target must be the theoretical flow (eq. 20), not '" +
+                    std::string(to_string(rs.flow_target)) + "'");
   std::vector<Row> rows;
   for (int si : strokes) {
     const StrokeSeries& s = data.strokes.at(static_cast<std::size_t>(si));
@@ -134,7 +137,7 @@ std::vector<Row> build_rows(const CampaignData& data, const std::vector<int>& st
       for (int k = i - back; k <= i + ahead && ok; ++k) {
         const double v[5] = {at(s.pn, k), at(s.pr, k), at(s.qs, k), at(s.temp, k), at(s.x, k)};
         for (int c = 0; c < 5; ++c) {
-          if (std::isfinite(v[c])) continue;
+          if (std::isfinite(v[c]) || (c == 2 && !rs.measured_flow)) continue;
           if (rs.skip_nonfinite) {
             ok = false;
             break;
@@ -322,6 +325,12 @@ double noise_sd(const std::vector<const std::vector<double>*>& series) {
   };
   const double ms = mean_square(INFINITY);
   return std::sqrt(mean_square(5.0 * std::sqrt(ms)) / 6.0);
+}
+
+bool has_flow_readings(const CampaignData& data) {
+  return std::any_of(data.strokes.begin(), data.strokes.end(), [](const StrokeSeries& s) {
+    return std::any_of(s.qs.begin(), s.qs.end(), [](double q) { return std::isfinite(q); });
+  });
 }
 
 Eigen::VectorXd stage2_target_noise(const CampaignData& data, const std::vector<int>& strokes,

@@ -70,7 +70,14 @@ struct RowSettings {
   int max_lag = 10;  ///< samples of lag every row must leave after t1
   FlowTarget flow_target = FlowTarget::LagShifted;
   bool skip_nonfinite = false;  ///< drop rows that touch a NaN instead of throwing
+  /// false: a log without a flow meter; the measured flow is not read (rows carry NaN for it), which
+  /// needs the theoretical stage-1 target (eq. 20 from the displacement) and leaves out what reads
+  /// the flow (the eq. 17 and oracle baselines, the paper's single-network inputs)
+  bool measured_flow = true;
 };
+
+/// Whether any sample of the campaign has a flow reading (a rig with a flow meter).
+bool has_flow_readings(const CampaignData& data);
 
 /// Samples of a duration at a period; throws EvalError if not a whole number.
 int samples_of(double seconds, double period, const char* what);

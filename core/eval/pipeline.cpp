@@ -178,7 +178,11 @@ nlohmann::json evaluate_model(const CampaignData& data, const predict::Model& m,
   if (std::abs(data.sample_period - m.sample_period) > 1e-6 * m.sample_period)
     throw EvalError("the campaign's sample period differs from the model's");
   const ModelSummary sum = summary_of(m);  // refuses choices it cannot reproduce
-  const RowSettings rs = row_settings_of(m);
+  RowSettings rs = row_settings_of(m);
+  if (!has_flow_readings(data)) {
+    if (rs.measured_flow)
+      throw EvalError("the campaign has no flow readings, and the model was trained on the measured flow");
+  }
   const std::vector<int> test = test_strokes_of(data, sum);
   if (test.empty()) throw EvalError("none of the model's test strokes is in this campaign");
   const std::vector<Row> rows = build_rows(data, test, rs);
@@ -191,6 +195,7 @@ nlohmann::json evaluate_model(const CampaignData& data, const predict::Model& m,
   for (const Row& r : rows) {
     pred["kinematic"].push_back(kinematic_predict(data.strokes[static_cast<std::size_t>(r.stroke)], r.i,
                                                   m.baselines.kinematic_n, data.sample_period, rs.horizon));
+    if (!rs.measured_flow) continue;  // eq. 17 and the oracle read the measured flow
     pred["eq17"].push_back(eq17_predict(data, r, m.baselines, rs));
     pred["oracle"].push_back(oracle.predict(r, rs.horizon));
   }
@@ -246,6 +251,11 @@ nlohmann::json evaluate_model(const CampaignData& data, const predict::Model& m,
   out["scenarios"] =
       grouped([&](const Row& r) { return data.strokes[static_cast<std::size_t>(r.stroke)].scenario; });
   out["best"] = m.best;
+  out["left_out"] = nlohmann::json::object();
+  if (!rs.measured_flow)
+    for (const char* n : {"eq17", "oracle"})
+      out["left_out"][n] =
+          "it needs the measured inlet flow; the campaign has none, or the model was trained without it";
   out["picks"] = to_json(sum).value("picks", nlohmann::json::object());
   const auto rob = robustness(m.cascade, rows, rs, ro);
   RobustnessOptions ro2 = ro;

@@ -118,6 +118,7 @@ json to_json(const ModelSummary& s) {
                  {"sample_period", r.sample_period},
                  {"max_lag", rs.max_lag},
                  {"flow_target", to_string(rs.flow_target)},
+                 {"measured_flow", rs.measured_flow},
                  {"train_rows", r.train_rows},
                  {"fit_rows", r.fit_rows},
                  {"fit_max_rows", r.fit_max_rows},
@@ -204,6 +205,7 @@ ModelSummary summary_from_json(const json& j) {
     get(r, "lag", rs.lag, "rows.");
     get(r, "max_lag", rs.max_lag, "rows.");
     rs.flow_target = flow_target_at(r, "rows.");
+    get(r, "measured_flow", rs.measured_flow, "rows.");
     get(r, "search_stride", o.search_stride, "rows.");
     get(r, "search_stride_used", o.search_stride_used, "rows.");
     get(r, "train_rows", o.train_rows, "rows.");

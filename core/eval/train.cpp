@@ -117,15 +117,28 @@ Prepared prepare_training(const CampaignData& data, const TrainOptions& opt) {
   if (opt.residual != "x0" && opt.residual != "kinematic")
     throw EvalError("unknown residual '" + opt.residual + "' (x0, kinematic)");
   p.single_kinematic = opt.residual == "kinematic";
-  const bool any_flow = std::any_of(data.strokes.begin(), data.strokes.end(), [](const StrokeSeries& s) {
-    return std::any_of(s.qs.begin(), s.qs.end(), [](double q) { return std::isfinite(q); });
-  });
-  if (!any_flow)
-    throw EvalError(
-        "the campaign has no flow readings (a rig without a flow meter): HydroCast cannot train on it yet. "
-        "The training reads the measured inlet flow in several places (the flow sensor's lag, the stage-1 "
-        "target, the single network's input, the eq. 17 and oracle baselines); of the baselines only the "
-        "kinematic one does without it");
+  if (!has_flow_readings(data)) {
+    // a rig without a flow meter: what needs the measured flow, said plainly
+    std::vector<std::string> needs;
+    if (opt.rows.flow_target != FlowTarget::Theoretical)
+      needs.push_back(
+          "stage 1 learns the flow from the displacement (QL = S0 dx / window, eq. 20; "
+          "--flow-target theoretical)");
+    if (opt.single_inputs == "paper")
+      needs.push_back(
+          "the single network gets the cascade's inputs, without the measured flow "
+          "(--single-inputs cascade)");
+    if (opt.regime_variable == "qs")
+      needs.push_back("the ensemble is gated by pn or T, not by the flow (--regime pn)");
+    if (!needs.empty()) {
+      std::string m =
+          "the campaign has no flow readings (a rig without a flow meter). The cascade can be trained on it "
+          "when ";
+      for (std::size_t k = 0; k < needs.size(); ++k) m += (k ? "; " : "") + needs[k];
+      throw EvalError(m +
+                      ". The eq. 17 and physics-oracle baselines need the measured flow and are left out");
+    }
+  }
   p.folds = p.quick ? opt.quick_folds : opt.folds;
   p.split = split_strokes(static_cast<int>(data.strokes.size()), opt.seed);
   p.trainval = p.split.train;
@@ -138,6 +151,7 @@ Prepared prepare_training(const CampaignData& data, const TrainOptions& opt) {
                     " for train + validation)");
 
   p.rs = opt.rows;
+  p.rs.measured_flow = has_flow_readings(data);
   if (opt.history_samples < 0 || opt.history_samples == 1)
     throw EvalError("the history must be 0 (two-point dx) or at least 2 samples, not " +
                     std::to_string(opt.history_samples));
@@ -349,7 +363,9 @@ FinalFits fit_finals(Prepared& p, const NodeSearches& s, const TrainOptions& opt
 BaselineFits fit_baselines(const CampaignData& data, const Prepared& p) {
   std::vector<int> cand;
   for (int n = 2; n <= p.rs.history; ++n) cand.push_back(n);
-  return {fit_kinematic_n(data, p.rows_train, cand, p.rs.horizon), fit_eq17(data, p.rows_train, p.rs)};
+  // eq. 17 reads the measured flow: without it the fit is left empty (and the baseline out)
+  return {fit_kinematic_n(data, p.rows_train, cand, p.rs.horizon),
+          p.rs.measured_flow ? fit_eq17(data, p.rows_train, p.rs) : Eq17Fit{}};
 }
 
 predict::Envelope envelope_of(const std::vector<Row>& rows) {
@@ -360,10 +376,18 @@ predict::Envelope envelope_of(const std::vector<Row>& rows) {
   for (const Row& r : rows) {
     const double v[6] = {r.f.pn, r.f.pr, r.f.qs, r.f.temp, r.f.x, r.f.dx};
     for (std::size_t c = 0; c < 6; ++c) {
+      if (!std::isfinite(v[c])) continue;
       e.lo[c] = std::min(e.lo[c], v[c]);
       e.hi[c] = std::max(e.hi[c], v[c]);
     }
   }
+  // an input never read (the flow of a rig without a flow meter) is not in the envelope
+  for (std::size_t c = e.names.size(); c-- > 0;)
+    if (!(e.lo[c] <= e.hi[c])) {
+      e.names.erase(e.names.begin() + static_cast<std::ptrdiff_t>(c));
+      e.lo.erase(e.lo.begin() + static_cast<std::ptrdiff_t>(c));
+      e.hi.erase(e.hi.begin() + static_cast<std::ptrdiff_t>(c));
+    }
   return e;
 }
 
@@ -377,7 +401,7 @@ Choice choose_best(const CampaignData& data, const predict::Model& m, const Prep
   for (const Row& r : p.rows_val) {
     pv["kinematic"].push_back(kinematic_predict(data.strokes[static_cast<std::size_t>(r.stroke)], r.i,
                                                 m.baselines.kinematic_n, data.sample_period, p.rs.horizon));
-    pv["eq17"].push_back(eq17_predict(data, r, m.baselines, p.rs));
+    if (p.rs.measured_flow) pv["eq17"].push_back(eq17_predict(data, r, m.baselines, p.rs));
   }
   Choice c;
   double best_rmse = INFINITY;

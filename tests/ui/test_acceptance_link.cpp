@@ -96,7 +96,10 @@ class TestAcceptanceLink : public QObject {
     const auto run = accept::load_run(store);
     QVERIFY(run.has_value());
     QCOMPARE(QString::fromStdString(run->info.serial), QStringLiteral("HC-UI-") + tag);
-    QVERIFY(run->aborted.empty());
+    QString why;  // an aborted step says why (the link, a timeout)
+    for (const auto& [step, reason] : run->aborted)
+      why += QString::fromStdString(step + ": " + reason + "; ");
+    QVERIFY2(run->aborted.empty(), qPrintable(why));
     const accept::Verdict v = accept::judge(*run, rig::default_rig());
     const double sp = v.find(accept::StepId::starting_pressure_extend)->value,
                  sp_ref = in_process().find(accept::StepId::starting_pressure_extend)->value;

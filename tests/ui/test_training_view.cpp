@@ -120,10 +120,11 @@ class TestTrainingView : public QObject {
     QCOMPARE(v.request().options.stage2_weights, std::string("noise"));
     QCOMPARE(v.request().options.single_inputs, std::string("paper"));
     QCOMPARE(v.request().options.residual, std::string("x0"));
+    QCOMPARE(v.request().options.rows.flow_target, eval::FlowTarget::LagShifted);
     history->setValue(20);
     QCOMPARE(v.request().options.history_samples, 20);
     for (QComboBox* b : v.findChildren<QComboBox*>()) {
-      for (const char* want : {"absolute", "equal", "cascade", "kinematic"}) {
+      for (const char* want : {"absolute", "equal", "cascade", "kinematic", "theoretical"}) {
         const int i = b->findData(QString::fromLatin1(want));
         if (i >= 0) b->setCurrentIndex(i);
       }
@@ -133,6 +134,7 @@ class TestTrainingView : public QObject {
     QCOMPARE(o.stage2_weights, std::string("equal"));
     QCOMPARE(o.single_inputs, std::string("cascade"));
     QCOMPARE(o.residual, std::string("kinematic"));
+    QCOMPARE(o.rows.flow_target, eval::FlowTarget::Theoretical);
     QCOMPARE(o.search, std::string("quick"));  // the other boxes keep their choice
   }
 

@@ -123,6 +123,7 @@ Predictions predict_rows(const eval::CampaignData& data, const predict::Model& m
     p.by_model["kinematic"].push_back(
         eval::kinematic_predict(data.strokes[static_cast<std::size_t>(r.stroke)], r.i,
                                 m.baselines.kinematic_n, data.sample_period, rs.horizon));
+    if (!rs.measured_flow) continue;  // eq. 17 and the oracle read the measured flow
     p.by_model["eq17"].push_back(eval::eq17_predict(data, r, m.baselines, rs));
     p.by_model["oracle"].push_back(oracle.predict(r, rs.horizon));
   }
@@ -478,6 +479,12 @@ Section metrics_section(const json& ev) {
   }
   s.blocks.push_back(para(QString("Best model on the validation strokes (in bold): %1.")
                               .arg(model_label(ev["best"].get<std::string>()))));
+  if (ev.contains("left_out") && !ev["left_out"].empty()) {
+    QStringList out;
+    for (const auto& [n, why] : ev["left_out"].items())
+      out << QString("%1 (%2)").arg(model_label(n), QString::fromStdString(why.get<std::string>()));
+    s.blocks.push_back(para("Left out: " + out.join("; ") + "."));
+  }
   return s;
 }
 

@@ -682,9 +682,10 @@ bool ImportDialog::startImport() {
         for (const auto& c : rep.missing_channels)
           if (c == "qs")
             s += QLatin1Char(' ') +
-                 tr("The file has no flow column: the inlet flow is stored as missing (NaN). The three-stage "
-                    "cascade and the single network are trained on the measured flow; the kinematic and "
-                    "physics baselines do without it.");
+                 tr("The file has no flow column: the inlet flow is stored as missing (NaN). To train on it, "
+                    "choose the theoretical stage-1 target (the flow from the displacement, eq. 20) and the "
+                    "cascade's inputs for the single network; the eq. 17 and physics-oracle baselines need "
+                    "the measured flow and are left out.");
         if (!rep.ignored_columns.empty()) {
           QStringList cols;
           for (const auto& c : rep.ignored_columns) cols << QString::fromStdString(c);

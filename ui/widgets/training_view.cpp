@@ -158,6 +158,12 @@ TrainingView::TrainingView(QWidget* parent) : QWidget(parent) {
     fc->addRow(label, b);
     return b;
   };
+  flow_target_ =
+      combo(tr("Stage 1 learns:"),
+            {{tr("the measured flow, shifted by the sensor's lag"), "lag"},
+             {tr("the measured flow at t0"), "measured"},
+             {tr("the flow from the displacement (eq. 20; no flow meter needed)"), "theoretical"}});
+  flow_target_->setObjectName(QStringLiteral("flow-target"));
   stage2_target_ = combo(tr("Stage 2 learns:"), {{tr("each state's change over the horizon"), "change"},
                                                  {tr("the next state itself (version 1)"), "absolute"}});
   stage2_weights_ = combo(tr("Stage 2 loss:"), {{tr("each output weighed by its noise"), "noise"},
@@ -165,8 +171,8 @@ TrainingView::TrainingView(QWidget* parent) : QWidget(parent) {
   single_inputs_ =
       combo(tr("Single BP inputs:"), {{tr("the paper's (with the measured flow)"), "paper"},
                                       {tr("the cascade's (without the measured flow)"), "cascade"}});
-  residual_ = combo(tr("Single BP learns:"),
-                    {{tr("the change x1 \u2212 x0 (paper)"), "x0"}, {tr("x1 over the kinematic extrapolation"), "kinematic"}});
+  residual_ = combo(tr("Single BP learns:"), {{tr("the change x1 \u2212 x0 (paper)"), "x0"},
+                                              {tr("x1 over the kinematic extrapolation"), "kinematic"}});
   form->addWidget(contest);
 
   auto* buttons = new QHBoxLayout();
@@ -307,6 +313,7 @@ TrainingRequest TrainingView::request() const {
   o.stage2_target = stage2_target_->currentData().toString().toStdString();
   o.stage2_weights = stage2_weights_->currentData().toString().toStdString();
   o.single_inputs = single_inputs_->currentData().toString().toStdString();
+  o.rows.flow_target = eval::flow_target_from_string(flow_target_->currentData().toString().toStdString());
   o.residual = residual_->currentData().toString().toStdString();
   const bool quick = o.search == "quick";
   const char* names[3] = {"stage1", "stage2", "stage3"};

@@ -68,6 +68,7 @@ class TrainingView : public QWidget {
   QComboBox* stage2_target_ = nullptr;
   QComboBox* stage2_weights_ = nullptr;
   QComboBox* single_inputs_ = nullptr;
+  QComboBox* flow_target_ = nullptr;  ///< stage 1's target (eval::FlowTarget)
   QComboBox* residual_ = nullptr;
   QSpinBox* lo_[3] = {nullptr, nullptr, nullptr};
   QSpinBox* hi_[3] = {nullptr, nullptr, nullptr};

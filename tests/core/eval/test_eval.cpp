@@ -200,7 +200,8 @@ TEST(Rows, EmptyCampaignAndConstantChannelAreClearErrors) {
     EXPECT_NE(std::string(e.what()).find("measured channel pn is not a finite number"), std::string::npos)
         << e.what();
   }
-  // a log without a flow meter (imported with the flow missing): refused, saying what needs the flow
+  // a log without a flow meter (imported with the flow missing) with the default, flow-reading options:
+  // refused, saying what needs the flow and what would do without it
   auto no_flow = synthetic_strokes(12, 2);
   for (auto& s : no_flow)
     for (auto& x : s.samples) x.measured.qs = kNaN;
@@ -210,8 +211,49 @@ TEST(Rows, EmptyCampaignAndConstantChannelAreClearErrors) {
   } catch (const EvalError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("no flow readings"), std::string::npos) << m;
+    EXPECT_NE(m.find("--flow-target theoretical"), std::string::npos) << m;
+    EXPECT_NE(m.find("--single-inputs cascade"), std::string::npos) << m;
     EXPECT_NE(m.find("eq. 17"), std::string::npos) << m;
   }
+}
+
+TEST(Model, WithoutAFlowMeterTheTheoreticalTargetTrainsTheSameNetworks) {
+  // with the theoretical stage-1 target (eq. 20) and the cascade's inputs for the single network, nothing
+  // the networks learn reads the measured flow: a campaign whose flow readings are removed trains the same
+  // networks bit for bit; eq. 17 and the oracle, which read it, are left out and said to be
+  auto with = synthetic_strokes(12, 7);
+  auto without = with;
+  for (auto& s : without)
+    for (auto& p : s.samples) p.measured.qs = kNaN;
+  TrainOptions t = tiny_options();
+  t.rows.flow_target = FlowTarget::Theoretical;
+  t.single_inputs = "cascade";
+  const CampaignData dw = make_campaign(with, rig::default_rig()),
+                     dn = make_campaign(without, rig::default_rig());
+  EXPECT_TRUE(has_flow_readings(dw));
+  EXPECT_FALSE(has_flow_readings(dn));
+  const auto a = train_model(dw, t);
+  const auto b = train_model(dn, t);
+  EXPECT_EQ(a.model.cascade.stage1.net, b.model.cascade.stage1.net);
+  EXPECT_EQ(a.model.cascade.stage2.net, b.model.cascade.stage2.net);
+  EXPECT_EQ(a.model.cascade.stage3.net, b.model.cascade.stage3.net);
+  EXPECT_EQ(a.model.single_bp.net, b.model.single_bp.net);
+  for (std::size_t g = 0; g < 3; ++g)
+    EXPECT_EQ(a.model.ensemble.members[g].stage3.net, b.model.ensemble.members[g].stage3.net);
+  // the flow is not in the envelope of a model that never read it
+  EXPECT_EQ(std::count(b.model.envelope.names.begin(), b.model.envelope.names.end(), "qs"), 0);
+  EXPECT_EQ(std::count(a.model.envelope.names.begin(), a.model.envelope.names.end(), "qs"), 1);
+  // evaluated: the same metrics for every network, no eq. 17 or oracle, and why
+  RobustnessOptions ro;
+  ro.repetitions = 2;
+  const nlohmann::json ja = evaluate_model(dw, a.model, ro), jb = evaluate_model(dn, b.model, ro);
+  for (const char* n : {"cascade", "ensemble", "single_bp", "kinematic"})
+    EXPECT_EQ(ja["models"][n]["measured"]["rmse_um"], jb["models"][n]["measured"]["rmse_um"]) << n;
+  EXPECT_TRUE(ja["models"].contains("eq17") && ja["models"].contains("oracle"));
+  EXPECT_FALSE(jb["models"].contains("eq17") || jb["models"].contains("oracle"));
+  EXPECT_TRUE(jb["left_out"].contains("eq17") && jb["left_out"].contains("oracle"));
+  // a model trained on the measured flow cannot be evaluated on a campaign without it
+  EXPECT_THROW(evaluate_model(dn, train_model(dw, tiny_options()).model, ro), EvalError);
 }
 
 TEST(Lag, CrossCorrelationFindsTheShift) {
