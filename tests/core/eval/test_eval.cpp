@@ -63,6 +63,16 @@ std::vector<Stroke> synthetic_strokes(int n, std::uint64_t seed, int samples = 1
   return out;
 }
 
+/// Every network of two models equal bit for bit (cascade, single BP, the ensemble's stage 3).
+void expect_same_networks(const predict::Model& a, const predict::Model& b) {
+  EXPECT_EQ(a.cascade.stage1.net, b.cascade.stage1.net);
+  EXPECT_EQ(a.cascade.stage2.net, b.cascade.stage2.net);
+  EXPECT_EQ(a.cascade.stage3.net, b.cascade.stage3.net);
+  EXPECT_EQ(a.single_bp.net, b.single_bp.net);
+  for (std::size_t g = 0; g < 3; ++g)
+    EXPECT_EQ(a.ensemble.members[g].stage3.net, b.ensemble.members[g].stage3.net);
+}
+
 TrainOptions tiny_options() {
   TrainOptions t;
   t.search = "quick";
@@ -234,12 +244,7 @@ TEST(Model, WithoutAFlowMeterTheTheoreticalTargetTrainsTheSameNetworks) {
   EXPECT_FALSE(has_flow_readings(dn));
   const auto a = train_model(dw, t);
   const auto b = train_model(dn, t);
-  EXPECT_EQ(a.model.cascade.stage1.net, b.model.cascade.stage1.net);
-  EXPECT_EQ(a.model.cascade.stage2.net, b.model.cascade.stage2.net);
-  EXPECT_EQ(a.model.cascade.stage3.net, b.model.cascade.stage3.net);
-  EXPECT_EQ(a.model.single_bp.net, b.model.single_bp.net);
-  for (std::size_t g = 0; g < 3; ++g)
-    EXPECT_EQ(a.model.ensemble.members[g].stage3.net, b.model.ensemble.members[g].stage3.net);
+  expect_same_networks(a.model, b.model);
   // the flow is not in the envelope of a model that never read it
   EXPECT_EQ(std::count(b.model.envelope.names.begin(), b.model.envelope.names.end(), "qs"), 0);
   EXPECT_EQ(std::count(a.model.envelope.names.begin(), a.model.envelope.names.end(), "qs"), 1);
@@ -559,12 +564,7 @@ TEST(Model, TrueChannelsDoNotChangeTheModel) {
   const TrainOptions t = tiny_options();
   const auto a = train_model(make_campaign(with, rig::default_rig()), t);
   const auto b = train_model(make_campaign(without, rig::default_rig()), t);
-  EXPECT_EQ(a.model.cascade.stage1.net, b.model.cascade.stage1.net);
-  EXPECT_EQ(a.model.cascade.stage2.net, b.model.cascade.stage2.net);
-  EXPECT_EQ(a.model.cascade.stage3.net, b.model.cascade.stage3.net);
-  EXPECT_EQ(a.model.single_bp.net, b.model.single_bp.net);
-  for (std::size_t g = 0; g < 3; ++g)
-    EXPECT_EQ(a.model.ensemble.members[g].stage3.net, b.model.ensemble.members[g].stage3.net);
+  expect_same_networks(a.model, b.model);
   EXPECT_EQ(a.model.baselines.kinematic_n, b.model.baselines.kinematic_n);
   EXPECT_EQ(a.model.baselines.eq17_eb, b.model.baselines.eq17_eb);
   EXPECT_EQ(a.model.ensemble.rule.thresholds, b.model.ensemble.rule.thresholds);
