@@ -29,7 +29,7 @@ endif()
 # hydrocast-rig: the digital twin as a DAQ device on a pseudo-terminal (POSIX).
 if(UNIX AND TARGET hc_rig AND TARGET hc_daq AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/rig/main.cpp)
   add_executable(hydrocast-rig rig/main.cpp rig/link.cpp rig/rig_device.cpp rig/baud_mismatch.cpp
-    rig/modbus_slave.cpp)
+    rig/modbus_slave.cpp rig/modbus_tcp.cpp)
   target_link_libraries(hydrocast-rig PRIVATE hc_rig hc_daq hc_data Threads::Threads)
   hc_target_defaults(hydrocast-rig)
 endif()

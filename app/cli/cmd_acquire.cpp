@@ -105,9 +105,14 @@ int run_plan_over_link(const Options& o, io::Source& link, const accept::Plan& p
 }
 
 int cmd_acquire(const std::vector<std::string>& args) {
-  Options o("acquire", "Records from a DAQ device on a serial port into a campaign file.");
-  o.value("port", "PATH", "serial port (COM3, /dev/ttyUSB0, or a hydrocast-rig link)", std::nullopt, true)
-      .value("wire", "line|modbus|text", "wire protocol (text: one line of numbers per sample)", "line")
+  Options o("acquire", "Records from a DAQ device on a serial port (or Modbus TCP) into a campaign file.");
+  o.value("port", "PATH",
+          "serial port (COM3, /dev/ttyUSB0, or a hydrocast-rig link); modbus-tcp: the TCP port (502)",
+          std::nullopt, true)
+      .value("wire", "line|modbus|text|modbus-tcp",
+             "wire protocol (text: one line of numbers per sample; modbus-tcp: an Ethernet I/O module)",
+             "line")
+      .value("host", "ADDRESS", "modbus-tcp: the device's address (name or IP)")
       .value("baud", "N",
              "baud rate (0: 921600 for line, the register map's for modbus, the profile's for text)", "0")
       .value("profile", "FILE", "text: the device's text profile (JSON, docs/text-stream.md)")
@@ -131,8 +136,23 @@ int cmd_acquire(const std::vector<std::string>& args) {
       .value("operator", "NAME", "with --protocol: who runs the test", "hydrocast-cli")
       .flag("json", "print one JSON object with the figures");
   if (!o.parse(args)) return 0;
-  const bool modbus = o.str("wire") == "modbus", text = o.str("wire") == "text";
-  if (!modbus && !text && o.str("wire") != "line") throw UsageError("--wire must be line, modbus or text");
+  const bool tcp = o.str("wire") == "modbus-tcp";
+  const bool modbus = o.str("wire") == "modbus" || tcp, text = o.str("wire") == "text";
+  if (!modbus && !text && o.str("wire") != "line")
+    throw UsageError("--wire must be line, modbus, text or modbus-tcp");
+  if (tcp != o.has("host")) throw UsageError("--host goes with --wire modbus-tcp, and modbus-tcp needs it");
+  long tcp_port = 0;
+  if (tcp) {
+    try {
+      std::size_t used = 0;
+      tcp_port = std::stol(o.str("port"), &used);
+      if (used != o.str("port").size()) tcp_port = -1;
+    } catch (const std::exception&) {
+      tcp_port = -1;
+    }
+    if (tcp_port < 1 || tcp_port > 65535)
+      throw UsageError("--wire modbus-tcp: --port must be a TCP port, 1..65535");
+  }
   std::optional<io::TextProfile> profile;
   if (text) {
     if (!o.has("profile")) throw UsageError("--wire text needs --profile FILE");
@@ -191,7 +211,7 @@ int cmd_acquire(const std::vector<std::string>& args) {
     store_p->set_sensors(so.calibration.annotate(rig::sensor_infos(rig::default_rig())));
   }
   if (store_p) {
-    store_p->set_meta("port", o.str("port"));
+    store_p->set_meta("port", tcp ? o.str("host") + ":" + o.str("port") : o.str("port"));
     if (modbus) store_p->set_meta("modbus_map", map->name);
     if (text) store_p->set_meta("text_profile", profile->name);
     store_p->set_meta("calibration", so.calibration.to_json());
@@ -202,6 +222,10 @@ int cmd_acquire(const std::vector<std::string>& args) {
   if (modbus) {
     io::ModbusOptions mo;
     mo.port = so.port;
+    if (tcp) {
+      mo.host = QString::fromStdString(o.str("host"));
+      mo.tcp_port = static_cast<quint16>(tcp_port);
+    }
     mo.map = *map;
     mo.baud = static_cast<qint32>(o.integer("baud"));
     mo.slave_id = static_cast<int>(o.integer("slave-id"));
@@ -290,9 +314,7 @@ int cmd_acquire(const std::vector<std::string>& args) {
         {"complete", c.complete},
         {"aborted", c.aborted},
         {"latency_ms", stats.latency_ms},
-        {"wire", modbus ? "modbus"
-                 : text ? "text"
-                        : "line"},
+        {"wire", o.str("wire")},
         {"counts_losses", stats.counts_losses},
         {"polls", stats.polls},
         {"polls_per_s", modbus && wall_s > 0 ? static_cast<double>(stats.polls) / wall_s : 0.0},

@@ -21,6 +21,7 @@
 
 #include "link.hpp"
 #include "modbus_slave.hpp"
+#include "modbus_tcp.hpp"
 #include "rig_device.hpp"
 
 namespace {
@@ -29,12 +30,15 @@ volatile sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
 
 const char* kUsage =
-    "usage: hydrocast-rig (--link PATH | --device PATH) [options]\n"
+    "usage: hydrocast-rig (--link PATH | --device PATH | --wire modbus-tcp --port P) [options]\n"
     "  --link PATH            create a pseudo-terminal, symlink to it at PATH\n"
     "  --device PATH          open an existing serial device or pty end instead\n"
     "  --rate HZ              sample rate (default 1000)\n"
-    "  --wire line|modbus|text  line protocol v1 (default), a Modbus RTU slave (docs/modbus.md), or a\n"
-    "                         text stream: one line per sample, no commands (docs/text-stream.md)\n"
+    "  --wire line|modbus|text|modbus-tcp  line protocol v1 (default), a Modbus RTU slave (docs/modbus.md),\n"
+    "                         a text stream: one line per sample, no commands (docs/text-stream.md), or\n"
+    "                         the Modbus map served as Modbus TCP\n"
+    "  --port P               modbus-tcp: the TCP port (0: a free one, printed), on the loopback address\n"
+    "                         127.0.0.1 only: no other interface is served\n"
     "  --baud N               Modbus: the line's baud rate for frame timing (default 115200)\n"
     "  --slave-id N           Modbus: the slave address, 1..247 (default 1)\n"
     "  --log FILE             one line per frame written and per fault\n"
@@ -87,6 +91,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   static const std::vector<std::string> known = {"--link",
+                                                 "--port",
                                                  "--device",
                                                  "--rate",
                                                  "--wire",
@@ -125,16 +130,28 @@ int main(int argc, char** argv) {
     }
     return v;
   };
-  if (opt.count("--link") == opt.count("--device")) {
+  const std::string wire = opt.count("--wire") ? opt["--wire"] : "line";
+  if (wire != "line" && wire != "modbus" && wire != "text" && wire != "modbus-tcp") {
+    std::fprintf(stderr, "hydrocast-rig: --wire must be line, modbus, text or modbus-tcp, not '%s'\n",
+                 wire.c_str());
+    return 2;
+  }
+  const bool modbus = wire == "modbus", text = wire == "text", tcp = wire == "modbus-tcp";
+  if (tcp) {
+    if (!opt.count("--port") || opt.count("--link") || opt.count("--device")) {
+      std::fprintf(stderr, "hydrocast-rig: --wire modbus-tcp needs --port P (and no --link or --device)\n");
+      return 2;
+    }
+    for (const char* f : {"--drop", "--corrupt", "--garbage-every", "--disconnect-after", "--reconnect-after",
+                          "--stall", "--wrong-baud"})
+      if (opt.count(f)) {
+        std::fprintf(stderr, "hydrocast-rig: %s is not served with --wire modbus-tcp\n", f);
+        return 2;
+      }
+  } else if (opt.count("--link") == opt.count("--device") || opt.count("--port")) {
     std::fprintf(stderr, "hydrocast-rig: give exactly one of --link PATH and --device PATH\n%s", kUsage);
     return 2;
   }
-  const std::string wire = opt.count("--wire") ? opt["--wire"] : "line";
-  if (wire != "line" && wire != "modbus" && wire != "text") {
-    std::fprintf(stderr, "hydrocast-rig: --wire must be line, modbus or text, not '%s'\n", wire.c_str());
-    return 2;
-  }
-  const bool modbus = wire == "modbus", text = wire == "text";
   if (text && (opt.count("--corrupt") || opt.count("--wrong-baud"))) {
     std::fprintf(stderr,
                  "hydrocast-rig: --corrupt and --wrong-baud are not served with --wire text (no checksum)\n");
@@ -184,6 +201,45 @@ int main(int argc, char** argv) {
 
   try {
     const rig::RigConfig cfg = opt.count("--rig") ? rig::load_rig_file(opt["--rig"]) : rig::default_rig();
+    if (tcp) {
+      const double port = num("--port", 0);
+      if (port > 65535 || port != std::floor(port)) {
+        std::fprintf(stderr, "hydrocast-rig: --port must be 0..65535\n");
+        return 2;
+      }
+      const uint64_t seed = static_cast<uint64_t>(num("--seed", 1));
+      rigdev::RigDevice dev(cfg, seed, static_cast<uint32_t>(num("--epoch", 1)), rate, faults, log,
+                            rigdev::Wire::modbus, num("--oil-temp", 24.0));
+      rigdev::ModbusSlave slave(dev, static_cast<uint8_t>(slave_id), static_cast<uint32_t>(baud), faults, log,
+                                seed);
+      rigdev::TcpServer server(static_cast<uint16_t>(port));
+      std::fprintf(stderr, "hydrocast-rig: Modbus TCP unit %d on 127.0.0.1:%u, %u Hz\n",
+                   static_cast<int>(slave_id), static_cast<unsigned>(server.port()), rate);
+      const double t0 = now_s();
+      bool reset_done = false;
+      double next_flush = 0;
+      while (!g_stop) {
+        const double t = now_s() - t0;
+        if (seconds > 0 && t >= seconds) break;
+        if (reset_at > 0 && !reset_done && t >= reset_at) {
+          reset_done = true;
+          dev.reset("reset button");
+        }
+        server.io(500, [&](uint8_t unit, std::string_view pdu) {
+          return slave.serve_tcp(unit, pdu, now_s() - t0);
+        });
+        dev.advance(now_s() - t0, server.connected());
+        if (log && t >= next_flush) {
+          std::fflush(log);
+          next_flush = t + 0.1;
+        }
+      }
+      std::fprintf(stderr, "hydrocast-rig: %llu requests answered, %llu samples taken\n",
+                   static_cast<unsigned long long>(slave.answered()),
+                   static_cast<unsigned long long>(dev.samples_taken()));
+      if (log) std::fclose(log);
+      return 0;
+    }
     const bool is_pty = opt.count("--link") > 0;
     const std::string path = is_pty ? opt["--link"] : opt["--device"];
     const auto open_link = [&] {

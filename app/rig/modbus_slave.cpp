@@ -129,6 +129,24 @@ void ModbusSlave::serve_frame(double now_s) {
   ++answered_;
 }
 
+std::string ModbusSlave::serve_tcp(uint8_t unit, std::string_view pdu, double now_s) {
+  // the PDU as an RTU frame of this slave, served by the one register bank, and back
+  std::string frame(1, static_cast<char>(unit == 0 || unit == 0xFF ? unit_ : unit));
+  frame.append(pdu);
+  daq::modbus::append_crc(frame);
+  now_s_ = now_s;
+  poll_log_.clear();
+  daq::modbus::Served what;
+  const std::string answer = daq::modbus::serve(unit_, frame, *this, &what);
+  if (what.kind == daq::modbus::Served::Kind::exception && log_)
+    std::fprintf(log_, "exception %u %u %u %.6f\n", what.function, static_cast<unsigned>(what.exception),
+                 what.address, dev_.device_time_s());
+  if (answer.size() < 3) return {};
+  if (log_ && !poll_log_.empty()) std::fprintf(log_, "%s\n", poll_log_.c_str());
+  ++answered_;
+  return answer.substr(1, answer.size() - 3);  // without the address and the CRC
+}
+
 void ModbusSlave::consumed(std::size_t n) {
   sent_ += n;
   while (!marks_.empty() && marks_.front().end <= sent_) {

@@ -43,6 +43,9 @@ class ModbusSlave : public daq::modbus::RegisterBank {
   ModbusSlave(RigDevice& dev, uint8_t unit, uint32_t baud, const Faults& faults, std::FILE* log,
               uint64_t seed);
 
+  /// Modbus TCP (modbus_tcp.hpp): one request's PDU for `unit` (0 and 255 count as this slave) at
+  /// monotonic time now_s; the answer's PDU at once (no line timing), empty for another unit.
+  std::string serve_tcp(uint8_t unit, std::string_view pdu, double now_s);
   /// Bytes from the host at monotonic time now_s.
   void receive(const char* data, std::size_t size, double now_s);
   /// Serves frames ended by silence and releases answers that are due.

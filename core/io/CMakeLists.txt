@@ -5,7 +5,7 @@
 # nothing POSIX-only.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core SerialPort SerialBus)
 # the shipped Modbus register maps (resources/modbus/*.json), embedded
-foreach(map hydrocast-rig generic-daq)
+foreach(map hydrocast-rig generic-daq ethernet-io)
   string(REPLACE "-" "_" var ${map})
   file(READ ${PROJECT_SOURCE_DIR}/resources/modbus/${map}.json HC_MAP_${var})
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/modbus/${map}.json)

@@ -309,7 +309,7 @@ ModbusMap ModbusMap::load(const std::string& path_or_name) {
   std::ifstream f(path_or_name);
   if (!f)
     throw std::runtime_error(path_or_name +
-                             ": cannot read the register map (a file, or hydrocast-rig / generic-daq)");
+                             ": cannot read the register map (a file, or hydrocast-rig / generic-daq / ethernet-io)");
   std::stringstream ss;
   ss << f.rdbuf();
   return parse(ss.str(), path_or_name);

@@ -7,6 +7,7 @@
 #include <QModbusDataUnit>
 #include <QModbusReply>
 #include <QModbusRtuSerialClient>
+#include <QModbusTcpClient>
 #include <QSerialPort>
 #include <QTimer>
 #include <algorithm>
@@ -139,10 +140,39 @@ class ModbusRtuWorker : public SourceWorker {
  private:
   double now() const { return clock_.nsecsElapsed() * 1e-9; }
 
-  QString where() const { return QString("%1 (Modbus slave %2)").arg(opt_.port).arg(opt_.slave_id); }
+  bool tcp() const { return opt_.tcp_port > 0; }
+  QString where() const {
+    return tcp() ? QString("%1:%2 (Modbus TCP unit %3)").arg(opt_.host).arg(opt_.tcp_port).arg(opt_.slave_id)
+                 : QString("%1 (Modbus slave %2)").arg(opt_.port).arg(opt_.slave_id);
+  }
 
   void open_client() {
     if (state_ == LinkState::failed) return;
+    if (tcp()) {
+      client_ = new QModbusTcpClient(this);
+      client_->setConnectionParameter(QModbusDevice::NetworkAddressParameter, opt_.host);
+      client_->setConnectionParameter(QModbusDevice::NetworkPortParameter, opt_.tcp_port);
+      client_->setTimeout(opt_.timeout_ms);
+      client_->setNumberOfRetries(0);
+      connect(client_, &QModbusDevice::errorOccurred, this, &ModbusRtuWorker::on_device_error);
+      // a TCP connection is made asynchronously: the link is open (or not) when the state says so
+      connect(client_, &QModbusDevice::stateChanged, this, [this](QModbusDevice::State s) {
+        if (!connecting_) return;
+        if (s == QModbusDevice::ConnectedState) {
+          connecting_ = false;
+          connected();
+        } else if (s == QModbusDevice::UnconnectedState) {
+          connecting_ = false;
+          not_opened(client_ ? client_->errorString() : QString("connection refused"));
+        }
+      });
+      connecting_ = true;
+      if (!client_->connectDevice()) {
+        connecting_ = false;
+        not_opened(client_->errorString());
+      }
+      return;
+    }
     client_ = new QModbusRtuSerialClient(this);
     client_->setConnectionParameter(QModbusDevice::SerialPortNameParameter, opt_.port);
     client_->setConnectionParameter(QModbusDevice::SerialBaudRateParameter, opt_.baud);
@@ -161,19 +191,28 @@ class ModbusRtuWorker : public SourceWorker {
     const bool ok = client_->connectDevice();
     opening_ = false;
     if (!ok || client_->state() != QModbusDevice::ConnectedState) {
-      const QString err = client_->errorString();
-      client_->disconnect(this);
-      client_->deleteLater();
-      client_ = nullptr;
-      if (!ever_open_ && !lost_) {
-        set_state(LinkState::failed, err);
-        emit errorOccurred(QString("cannot open %1: %2").arg(opt_.port, err));
-        return;
-      }
-      set_state(LinkState::lost, err);
-      reconnect_->start(opt_.reconnect_ms);
+      not_opened(client_->errorString());
       return;
     }
+    connected();
+  }
+
+  /// The client could not open the port or connect: given up at the first opening, retried after a loss.
+  void not_opened(const QString& err) {
+    if (!client_) return;
+    client_->disconnect(this);
+    client_->deleteLater();
+    client_ = nullptr;
+    if (!ever_open_ && !lost_) {
+      set_state(LinkState::failed, err);
+      emit errorOccurred(QString("cannot open %1: %2").arg(tcp() ? where() : opt_.port, err));
+      return;
+    }
+    set_state(LinkState::lost, err);
+    reconnect_->start(opt_.reconnect_ms);
+  }
+
+  void connected() {
     ever_open_ = true;
     answered_since_open_ = false;
     consecutive_timeouts_ = 0;
@@ -196,7 +235,7 @@ class ModbusRtuWorker : public SourceWorker {
   }
 
   void on_device_error(QModbusDevice::Error e) {
-    if (opening_ || !client_) return;
+    if (opening_ || connecting_ || !client_) return;
     if (e == QModbusDevice::ConnectionError || e == QModbusDevice::ReadError ||
         e == QModbusDevice::WriteError)
       lose_link(client_->errorString());
@@ -227,6 +266,14 @@ class ModbusRtuWorker : public SourceWorker {
     if (answered_since_open_ || !client_) return;
     if (ever_answered_) {  // the device came back but does not answer (yet): keep trying
       lose_link(QString("no answer in %1 ms after reconnecting").arg(opt_.identify_timeout_ms));
+      return;
+    }
+    if (tcp()) {
+      fail(QString("%1 does not answer: no valid Modbus TCP reply in %2 ms (%3 timeouts). Check the unit id "
+                   "of the register map and that the device serves Modbus on that port")
+               .arg(where())
+               .arg(opt_.identify_timeout_ms)
+               .arg(stats_.timeouts));
       return;
     }
     fail(QString("%1 does not answer: no valid Modbus RTU reply in %2 ms (%3 timeouts at %4 baud). Check the "
@@ -433,7 +480,8 @@ class ModbusRtuWorker : public SourceWorker {
   ModbusOptions opt_;
   std::vector<ReadBlock> blocks_;
   std::vector<std::vector<uint16_t>> values_;
-  QModbusRtuSerialClient* client_ = nullptr;
+  QModbusClient* client_ = nullptr;
+  bool connecting_ = false;  ///< a TCP connection under way
   QTimer *reconnect_ = nullptr, *tick_ = nullptr, *hb_ = nullptr, *identify_ = nullptr,
          *poll_timer_ = nullptr;
   QElapsedTimer clock_;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Modbus RTU acquisition (docs/modbus.md, docs/acquisition.md): polls a
-// device through Qt SerialBus' QModbusRtuSerialClient, created and used in a
+// Modbus acquisition (docs/modbus.md, docs/acquisition.md): polls a device
+// through Qt SerialBus' QModbusRtuSerialClient (RTU on a serial line) or
+// QModbusTcpClient (Modbus TCP, an Ethernet I/O module), created and used in a
 // worker thread, reading the registers a ModbusMap names and scaling them to
 // engineering units and SI. A sample counter in the map gives gaps, repeats
 // and device resets (a new epoch); without one every poll is a sample. A
@@ -22,7 +23,9 @@
 namespace hydrocast::io {
 
 struct ModbusOptions {
-  QString port;                 ///< device name or path (COM3, /dev/ttyUSB0, a pty)
+  QString port;                 ///< RTU: device name or path (COM3, /dev/ttyUSB0, a pty)
+  QString host;                 ///< TCP: the device's address (name or IP)
+  quint16 tcp_port = 0;         ///< > 0: Modbus TCP to host:tcp_port (the serial settings are not used)
   ModbusMap map;                ///< register map; its line settings unless overridden below
   qint32 baud = 0;              ///< 0: the map's
   int slave_id = 0;             ///< 0: the map's

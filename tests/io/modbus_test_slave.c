@@ -3,6 +3,7 @@
  * libmodbus on one end of a pseudo-terminal pair, serving known values.
  *
  *   modbus_test_slave DEVICE SLAVE_ID BAUD
+ *   modbus_test_slave tcp PORT SLAVE_ID     (Modbus TCP on 127.0.0.1:PORT, one client at a time)
  *
  * Holding registers 0..9: five float32, low word first (the layout of
  * resources/modbus/generic-daq.json): 150.5, 12.25, 6.5, 40.125, 87.5.
@@ -40,16 +41,27 @@ static void set_f32(uint16_t* r, float f, int high_first) {
 
 int main(int argc, char** argv) {
   if (argc != 4) {
-    fprintf(stderr, "usage: modbus_test_slave DEVICE SLAVE_ID BAUD\n");
+    fprintf(stderr, "usage: modbus_test_slave DEVICE SLAVE_ID BAUD | tcp PORT SLAVE_ID\n");
     return 2;
   }
-  modbus_t* ctx = modbus_new_rtu(argv[1], atoi(argv[3]), 'N', 8, 1);
+  const int tcp = strcmp(argv[1], "tcp") == 0;
+  modbus_t* ctx =
+      tcp ? modbus_new_tcp("127.0.0.1", atoi(argv[2])) : modbus_new_rtu(argv[1], atoi(argv[3]), 'N', 8, 1);
   if (!ctx) {
-    fprintf(stderr, "modbus_new_rtu: %s\n", modbus_strerror(errno));
+    fprintf(stderr, "modbus_new: %s\n", modbus_strerror(errno));
     return 1;
   }
-  modbus_set_slave(ctx, atoi(argv[2]));
-  if (modbus_connect(ctx) != 0) {
+  modbus_set_slave(ctx, atoi(tcp ? argv[3] : argv[2]));
+  int server = -1;
+  if (tcp) {
+    server = modbus_tcp_listen(ctx, 1);
+    if (server < 0) {
+      fprintf(stderr, "modbus_tcp_listen %s: %s\n", argv[2], modbus_strerror(errno));
+      return 1;
+    }
+    fprintf(stderr, "modbus_test_slave: unit %s on 127.0.0.1:%s\n", argv[3], argv[2]);
+    modbus_tcp_accept(ctx, &server);
+  } else if (modbus_connect(ctx) != 0) {
     fprintf(stderr, "modbus_connect %s: %s\n", argv[1], modbus_strerror(errno));
     return 1;
   }
@@ -64,8 +76,8 @@ int main(int argc, char** argv) {
   in[107] = 54321;
   in[108] = (uint16_t)(int16_t)-1234;
   set_f32(in + 109, 123.456f, 1);
-  uint8_t query[MODBUS_RTU_MAX_ADU_LENGTH];
-  fprintf(stderr, "modbus_test_slave: slave %s on %s\n", argv[2], argv[1]);
+  uint8_t query[MODBUS_TCP_MAX_ADU_LENGTH];
+  if (!tcp) fprintf(stderr, "modbus_test_slave: slave %s on %s\n", argv[2], argv[1]);
   for (;;) {
     const int rc = modbus_receive(ctx, query);
     if (rc > 0) {
@@ -73,6 +85,9 @@ int main(int argc, char** argv) {
       set_u32(in + 111, counter * 10u, 1);
       ++counter;
       modbus_reply(ctx, query, rc, m);
+    } else if (tcp && rc < 0) {
+      modbus_close(ctx);  // the client went away: wait for the next one
+      modbus_tcp_accept(ctx, &server);
     } else if (rc < 0 && errno != EMBBADCRC && errno != EMBBADSLAVE) {
       modbus_flush(ctx);
     }

@@ -5,11 +5,16 @@
 // that is not HydroCast's own; hydrocast-cli acquire --wire modbus stores
 // every sample the rig's log shows as served. Counts of record: the rig's
 // --log. Encodings are checked against libmodbus' own helpers.
+#include <arpa/inet.h>
 #include <modbus/modbus.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QProcess>
 #include <QThread>
 #include <cmath>
 #include <cstdio>
@@ -188,7 +193,7 @@ TEST(ModbusMap, DecodesEveryTypeAndWordOrderLikeLibmodbus) {
 }
 
 TEST(ModbusMap, ShippedTemplatesParseAndMatchTheirFiles) {
-  for (const char* name : {"hydrocast-rig", "generic-daq"}) {
+  for (const char* name : {"hydrocast-rig", "generic-daq", "ethernet-io"}) {
     std::ifstream f(source_dir() + "/resources/modbus/" + name + ".json");
     ASSERT_TRUE(f) << name;
     const std::string text((std::istreambuf_iterator<char>(f)), {});
@@ -585,4 +590,148 @@ TEST(ModbusAcquire, ADeviceResetIsDetectedFromTheEpoch) {
   EXPECT_EQ(missing, 0u);
   EXPECT_EQ(a.figures.value("resets", 0), 1);
   EXPECT_TRUE(keys.count({2, 0}) || keys.count({2, 1})) << "the new epoch's counter starts again from 0";
+}
+
+// ---- Modbus TCP: the rig's server and HydroCast's client against independent peers ----------
+
+namespace {
+
+/// A TCP port nobody listens on now (the kernel's choice of a free one).
+quint16 free_tcp_port() {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ::bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a);
+  socklen_t len = sizeof a;
+  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
+  ::close(fd);
+  return ntohs(a.sin_port);
+}
+
+/// The local addresses (hex, as /proc/net/tcp writes them) that listen on `port`.
+std::set<std::string> listening_addresses(quint16 port) {
+  std::set<std::string> out;
+  std::ifstream f("/proc/net/tcp");
+  std::string line;
+  std::getline(f, line);
+  while (std::getline(f, line)) {
+    char local[64] = {0}, remote[64] = {0}, state[8] = {0};
+    if (std::sscanf(line.c_str(), "%*d: %63s %63s %7s", local, remote, state) != 3) continue;
+    const std::string l = local;
+    const auto colon = l.find(':');
+    if (std::string(state) == "0A" && colon != std::string::npos &&
+        std::stoul(l.substr(colon + 1), nullptr, 16) == port)
+      out.insert(l.substr(0, colon));
+  }
+  return out;
+}
+
+std::unique_ptr<Background> tcp_rig(quint16 port, const QStringList& extra = {}) {
+  auto rig = std::make_unique<Background>(
+      bin("hydrocast-rig"),
+      QStringList{"--wire", "modbus-tcp", "--port", QString::number(port), "--rate", "100"} + extra);
+  wait_for([&] { return !listening_addresses(port).empty(); }, 5000);
+  return rig;
+}
+
+io::ModbusOptions tcp_options(quint16 port, const std::string& map) {
+  io::ModbusOptions o;
+  o.host = QStringLiteral("127.0.0.1");
+  o.tcp_port = port;
+  o.map = io::ModbusMap::load(map);
+  return o;
+}
+
+}  // namespace
+
+TEST(ModbusTcp, MbpollReadsTheRigOnTheLoopbackAddressOnly) {
+  app();
+  const quint16 port = free_tcp_port();
+  const auto rig = tcp_rig(port);
+  // listening on 127.0.0.1 alone (0100007F in /proc/net/tcp), not on 0.0.0.0 or another interface
+  EXPECT_EQ(listening_addresses(port), std::set<std::string>{"0100007F"});
+  QProcess p;
+  p.start("mbpoll", {"-m", "tcp", "-p", QString::number(port), "-a", "1", "-t", "3", "-0", "-r", "16", "-c",
+                     "2", "-1", "127.0.0.1"});
+  ASSERT_TRUE(p.waitForFinished(10000));
+  const std::string out = p.readAllStandardOutput().toStdString();
+  ASSERT_EQ(p.exitCode(), 0) << out;
+  // the identity and map version registers of docs/modbus.md: 0x4843 ("HC") and 1
+  EXPECT_NE(out.find("[16]: \t18499"), std::string::npos) << out;
+  EXPECT_NE(out.find("[17]: \t1"), std::string::npos) << out;
+}
+
+TEST(ModbusTcp, TheClientReadsEverySampleOfTheRig) {
+  app();
+  const quint16 port = free_tcp_port();
+  const auto rig = tcp_rig(port);
+  io::ModbusRtuSource src(tcp_options(port, "hydrocast-rig"));
+  Collector c(src);
+  src.start();
+  wait_for([&] { return c.samples.size() >= 200 || c.failed(); }, 15000);
+  src.stop();
+  QCoreApplication::processEvents();
+  ASSERT_GE(c.samples.size(), 200u) << (c.errors.empty() ? "" : c.errors[0].toStdString());
+  // the rig's sample counter: every sample once, in order, none missed, at the rig's 100 Hz (a poll
+  // before the rig's first sample reads its registers' zeros: epoch 0)
+  std::size_t first = 0;
+  while (first < c.samples.size() && c.samples[first].epoch == 0) ++first;
+  EXPECT_LE(first, 1u);
+  c.samples.erase(c.samples.begin(), c.samples.begin() + static_cast<std::ptrdiff_t>(first));
+  for (std::size_t i = 1; i < c.samples.size(); ++i) {
+    EXPECT_EQ(c.samples[i].epoch, c.samples[0].epoch);
+    EXPECT_EQ(c.samples[i].seq, c.samples[i - 1].seq + 1) << i;
+    EXPECT_NEAR(c.samples[i].t - c.samples[i - 1].t, 0.010, 1e-6) << i;
+  }
+  EXPECT_TRUE(c.errors.empty());
+}
+
+TEST(ModbusTcp, TheClientReadsALibmodbusTcpServerExactly) {
+  app();
+  const quint16 port = free_tcp_port();
+  Background slave(bin("modbus_test_slave"), {"tcp", QString::number(port), "17"});
+  wait_for([&] { return !listening_addresses(port).empty(); }, 5000);
+  io::ModbusRtuSource src(tcp_options(port, source_dir() + "/tests/io/data/mixed-types.json"));
+  Collector c(src);
+  src.start();
+  wait_for([&] { return c.samples.size() >= 50 || c.failed(); }, 10000);
+  src.stop();
+  QCoreApplication::processEvents();
+  ASSERT_GE(c.samples.size(), 50u) << (c.errors.empty() ? "" : c.errors[0].toStdString());
+  for (std::size_t i = 0; i < c.samples.size(); ++i) {
+    const Sample& s = c.samples[i];
+    EXPECT_EQ(s.epoch, 3u);
+    if (i > 0) {
+      EXPECT_EQ(s.seq, c.samples[i - 1].seq + 1);
+    }
+    EXPECT_NEAR(s.measured.pn, 123456 * 0.001 * 1e5, 1e-6);
+    EXPECT_NEAR(s.measured.pr, -98765 * 0.1 * 1e3, 1e-6);
+    EXPECT_NEAR(s.measured.qs, 54321 * 0.0002 / 60000.0, 1e-15);
+    EXPECT_NEAR(s.measured.temp, -1234 * 0.01 + 50, 1e-12);
+    EXPECT_EQ(s.measured.x, static_cast<double>(123.456f) * 1e-3);
+  }
+  EXPECT_TRUE(c.errors.empty());
+}
+
+TEST(ModbusTcp, TheClientReconnectsWhenTheServerComesBack) {
+  app();
+  const quint16 port = free_tcp_port();
+  auto rig = tcp_rig(port);
+  io::ModbusOptions o = tcp_options(port, "hydrocast-rig");
+  io::ModbusRtuSource src(o);
+  Collector c(src);
+  src.start();
+  ASSERT_TRUE(wait_for([&] { return c.samples.size() >= 50; }, 10000));
+  rig->stop();  // the server goes away
+  rig.reset();
+  ASSERT_TRUE(wait_for([&] { return !c.states.empty() && c.states.back() == io::LinkState::lost; }, 5000));
+  const std::size_t before = c.samples.size();
+  rig = tcp_rig(port);  // and comes back at the same address
+  EXPECT_TRUE(wait_for([&] { return c.samples.size() >= before + 50; }, 15000));
+  src.stop();
+  QCoreApplication::processEvents();
+  EXPECT_EQ(c.errors.size(), 1u) << "one error per disconnect";
+  EXPECT_FALSE(c.failed());
+  EXPECT_GE(c.stats.reconnects, 1u);
 }
