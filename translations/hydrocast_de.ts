@@ -1749,6 +1749,14 @@
         <source>&amp;Import data…</source>
         <translation>Daten &amp;importieren…</translation>
     </message>
+    <message>
+        <source>Modbus TCP %1:%2</source>
+        <translation>Modbus-TCP %1:%2</translation>
+    </message>
+    <message>
+        <source>Modbus TCP not started: %1</source>
+        <translation>Modbus TCP nicht gestartet: %1</translation>
+    </message>
 </context>
 <context>
     <name>hydrocast::ui::MatrixPage</name>
@@ -2339,6 +2347,42 @@
     <message>
         <source>Profile:</source>
         <translation>Profil:</translation>
+    </message>
+    <message>
+        <source>Modbus TCP (Ethernet I/O module)</source>
+        <translation>Modbus TCP (Ethernet-E/A-Modul)</translation>
+    </message>
+    <message>
+        <source>the map&apos;s</source>
+        <translation>die der Registerkarte</translation>
+    </message>
+    <message>
+        <source>Ethernet I/O module, 0–10 V inputs</source>
+        <translation>Ethernet-E/A-Modul, Eingänge 0–10 V</translation>
+    </message>
+    <message>
+        <source>HydroCast simulated rig (takes set points)</source>
+        <translation>Simulierter HydroCast-Prüfstand (nimmt Sollwerte)</translation>
+    </message>
+    <message>
+        <source>Generic float32 module</source>
+        <translation>Allgemeines float32-Modul</translation>
+    </message>
+    <message>
+        <source>Address:</source>
+        <translation>Adresse:</translation>
+    </message>
+    <message>
+        <source>TCP port:</source>
+        <translation>TCP-Port:</translation>
+    </message>
+    <message>
+        <source>Unit id:</source>
+        <translation>Geräteadresse:</translation>
+    </message>
+    <message>
+        <source>Register map:</source>
+        <translation>Registerkarte:</translation>
     </message>
 </context>
 <context>

@@ -1749,6 +1749,14 @@
         <source>&amp;Import data…</source>
         <translation>导入数据(&amp;I)…</translation>
     </message>
+    <message>
+        <source>Modbus TCP %1:%2</source>
+        <translation>Modbus TCP 设备 %1:%2</translation>
+    </message>
+    <message>
+        <source>Modbus TCP not started: %1</source>
+        <translation>Modbus TCP 未启动：%1</translation>
+    </message>
 </context>
 <context>
     <name>hydrocast::ui::MatrixPage</name>
@@ -2339,6 +2347,42 @@
     <message>
         <source>Profile:</source>
         <translation>配置文件：</translation>
+    </message>
+    <message>
+        <source>Modbus TCP (Ethernet I/O module)</source>
+        <translation>Modbus TCP（以太网 I/O 模块）</translation>
+    </message>
+    <message>
+        <source>the map&apos;s</source>
+        <translation>按寄存器映射</translation>
+    </message>
+    <message>
+        <source>Ethernet I/O module, 0–10 V inputs</source>
+        <translation>以太网 I/O 模块，0–10 V 输入</translation>
+    </message>
+    <message>
+        <source>HydroCast simulated rig (takes set points)</source>
+        <translation>HydroCast 仿真试验台（接受设定值）</translation>
+    </message>
+    <message>
+        <source>Generic float32 module</source>
+        <translation>通用 float32 模块</translation>
+    </message>
+    <message>
+        <source>Address:</source>
+        <translation>地址：</translation>
+    </message>
+    <message>
+        <source>TCP port:</source>
+        <translation>TCP 端口：</translation>
+    </message>
+    <message>
+        <source>Unit id:</source>
+        <translation>单元号：</translation>
+    </message>
+    <message>
+        <source>Register map:</source>
+        <translation>寄存器映射：</translation>
     </message>
 </context>
 <context>

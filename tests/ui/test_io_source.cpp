@@ -7,10 +7,13 @@
 // throttle conversion inverts rig::throttle_area_for.
 #include <QApplication>
 #include <QFile>
+#include <QHostAddress>
 #include <QLabel>
 #include <QProcess>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QTcpServer>
+#include <QTcpSocket>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <cmath>
@@ -27,6 +30,7 @@
 #include "test_support.hpp"
 #include "widgets/live_view.hpp"
 #include "widgets/main_window.hpp"
+#include "widgets/source_dialog.hpp"
 
 using namespace hydrocast;
 using namespace hydrocast::ui;
@@ -192,6 +196,50 @@ class TestIoSource : public QObject {
     const Sample& last = w.liveView()->ring().back();
     QVERIFY2(std::abs(last.measured.temp - 24.0) < 1.0, qPrintable(QString::number(last.measured.temp)));
     QVERIFY(std::isnan(last.measured.qs) || last.measured.qs >= 0.0);
+  }
+
+  void modbusTcpThroughTheApp() {
+    // the rig serving its register map as Modbus TCP on the loopback address; the app polls it
+    int port = 0;
+    {
+      QTcpServer probe;  // a free port, given back at once
+      QVERIFY(probe.listen(QHostAddress::LocalHost, 0));
+      port = probe.serverPort();
+    }
+    QProcess rig;
+    rig.setProcessChannelMode(QProcess::ForwardedChannels);
+    rig.start(qEnvironmentVariable("HC_BIN_DIR") + "/hydrocast-rig",
+              {"--wire", "modbus-tcp", "--port", QString::number(port), "--rate", "100"});
+    QVERIFY(rig.waitForStarted(5000));
+    QTRY_VERIFY_WITH_TIMEOUT(
+        [&] {
+          QTcpSocket s;
+          s.connectToHost(QHostAddress::LocalHost, static_cast<quint16>(port));
+          return s.waitForConnected(200);
+        }(),
+        5000);
+    QSettings().clear();
+    SourceSettings s;
+    s.kind = QStringLiteral("modbus-tcp");
+    s.modbus_tcp_host = QStringLiteral("127.0.0.1");
+    s.modbus_tcp_port = port;
+    s.modbus_tcp_map = QStringLiteral("hydrocast-rig");
+    AppSettings().setSource(s);
+    {
+      MainWindow w;
+      w.show();
+      QVERIFY2(w.source()->name().startsWith(QLatin1String("Modbus TCP")), qPrintable(w.source()->name()));
+      QTRY_VERIFY_WITH_TIMEOUT(w.liveView()->ring().size() > 150, 10000);
+      const Sample& last = w.liveView()->ring().back();
+      QVERIFY2(std::abs(last.measured.temp - 24.0) < 1.0, qPrintable(QString::number(last.measured.temp)));
+    }
+    // the settings round trip through the source dialog
+    SourceDialog d(AppSettings().source());
+    QCOMPARE(d.settings().kind, QStringLiteral("modbus-tcp"));
+    QCOMPARE(d.settings().modbus_tcp_port, port);
+    QCOMPARE(d.settings().modbus_tcp_map, QStringLiteral("hydrocast-rig"));
+    rig.terminate();
+    QVERIFY(rig.waitForFinished(5000));
   }
 
   void cablePullIsReportedAndRecovered() {

@@ -58,6 +58,10 @@ SourceSettings AppSettings::source() const {
   r.text_port = s_->value("source/text/port", d.text_port).toString();
   r.text_baud = s_->value("source/text/baud", d.text_baud).toInt();
   r.text_profile = s_->value("source/text/profile", d.text_profile).toString();
+  r.modbus_tcp_host = s_->value("source/modbus-tcp/host", d.modbus_tcp_host).toString();
+  r.modbus_tcp_port = s_->value("source/modbus-tcp/port", d.modbus_tcp_port).toInt();
+  r.modbus_tcp_unit = s_->value("source/modbus-tcp/unit", d.modbus_tcp_unit).toInt();
+  r.modbus_tcp_map = s_->value("source/modbus-tcp/map", d.modbus_tcp_map).toString();
   return r;
 }
 
@@ -73,6 +77,10 @@ void AppSettings::setSource(const SourceSettings& r) {
   s_->setValue("source/text/port", r.text_port);
   s_->setValue("source/text/baud", r.text_baud);
   s_->setValue("source/text/profile", r.text_profile);
+  s_->setValue("source/modbus-tcp/host", r.modbus_tcp_host);
+  s_->setValue("source/modbus-tcp/port", r.modbus_tcp_port);
+  s_->setValue("source/modbus-tcp/unit", r.modbus_tcp_unit);
+  s_->setValue("source/modbus-tcp/map", r.modbus_tcp_map);
 }
 
 DisplaySettings AppSettings::display() const {

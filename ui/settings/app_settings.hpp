@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The one typed facade over QSettings for the desktop app. Stable strings in
-// the file (source kinds "simulated", "serial", "modbus-rtu", "replay";
+// the file (source kinds "simulated", "serial", "modbus-rtu", "replay", "text", "modbus-tcp";
 // units "MPa", "bar", "L/min", "mm"; themes "light", "dark"; languages
 // "system", "en", "de", "zh_CN"), never Qt enum integers; a schema version
 // and the migrations from older files (docs/gui.md, "Settings").
@@ -28,7 +28,11 @@ struct SourceSettings {
   QString replay_file;
   QString text_port;  ///< a device printing one line per sample
   int text_baud = 115200;
-  QString text_profile;  ///< its text profile (JSON, docs/text-stream.md)
+  QString text_profile;                                   ///< its text profile (JSON, docs/text-stream.md)
+  QString modbus_tcp_host = QStringLiteral("127.0.0.1");  ///< a Modbus TCP device (Ethernet I/O module)
+  int modbus_tcp_port = 502;
+  int modbus_tcp_unit = 0;                                 ///< 0: the map's
+  QString modbus_tcp_map = QStringLiteral("ethernet-io");  ///< a shipped map's name or a map file
 };
 
 /// What the user sees: units, language, theme.

@@ -34,6 +34,15 @@ std::unique_ptr<io::Source> open_modbus_rtu(const QString& port, int baud, int u
   return std::make_unique<io::ModbusRtuSource>(std::move(o));
 }
 
+std::unique_ptr<io::Source> open_modbus_tcp(const QString& host, int port, int unit, const QString& map) {
+  io::ModbusOptions o;
+  o.host = host;
+  o.tcp_port = static_cast<quint16>(port);
+  o.map = io::ModbusMap::load(map.toStdString());
+  o.slave_id = unit;
+  return std::make_unique<io::ModbusRtuSource>(std::move(o));
+}
+
 IoSource::IoSource(std::unique_ptr<io::Source> source, QString name, rig::RigConfig rig, bool commandable,
                    QObject* parent)
     : SampleSource(parent),

@@ -20,6 +20,9 @@ std::unique_ptr<io::Source> open_serial_line(const QString& port, int baud);
 /// A Modbus RTU device with the simulated rig's register map, whose holding registers take the operator's
 /// set points (docs/modbus.md); baud and unit 0: the map's. Throws if the map does not load.
 std::unique_ptr<io::Source> open_modbus_rtu(const QString& port, int baud, int unit);
+/// Modbus TCP to host:port with a register map (a shipped name such as ethernet-io, or a file); unit 0:
+/// the map's. Throws if the map does not load.
+std::unique_ptr<io::Source> open_modbus_tcp(const QString& host, int port, int unit, const QString& map);
 
 class IoSource : public SampleSource {
   Q_OBJECT

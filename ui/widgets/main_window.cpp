@@ -447,6 +447,16 @@ void MainWindow::applySource(const SourceSettings& s) {
     } catch (const std::exception& e) {
       statusBar()->showMessage(tr("Modbus RTU not started: %1").arg(QString::fromUtf8(e.what())), 10000);
     }
+  } else if (s.kind == QLatin1String("modbus-tcp") && !s.modbus_tcp_host.isEmpty()) {
+    // Modbus TCP (an Ethernet I/O module, docs/modbus.md); the simulated rig's map takes set points
+    try {
+      const bool commands = s.modbus_tcp_map == QLatin1String("hydrocast-rig");
+      source_ = std::make_unique<IoSource>(
+          open_modbus_tcp(s.modbus_tcp_host, s.modbus_tcp_port, s.modbus_tcp_unit, s.modbus_tcp_map),
+          tr("Modbus TCP %1:%2").arg(s.modbus_tcp_host).arg(s.modbus_tcp_port), rig, commands);
+    } catch (const std::exception& e) {
+      statusBar()->showMessage(tr("Modbus TCP not started: %1").arg(QString::fromUtf8(e.what())), 10000);
+    }
   }
   if (!source_) {
     if (s.kind != QLatin1String("simulated") && s.kind != QLatin1String("replay"))

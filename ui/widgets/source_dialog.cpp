@@ -20,8 +20,9 @@
 namespace hydrocast::ui {
 
 namespace {
-const char* const kKinds[] = {"simulated", "serial", "modbus-rtu", "replay", "text"};
-constexpr int kKindCount = 5;
+const char* const kKinds[] = {"simulated", "serial", "modbus-rtu", "replay", "text", "modbus-tcp"};
+constexpr int kKindCount = 6;
+constexpr int kTextKind = 4;
 
 QComboBox* port_box(QWidget* parent, const QString& current) {
   auto* b = new QComboBox(parent);
@@ -49,6 +50,7 @@ SourceDialog::SourceDialog(const SourceSettings& cur, QWidget* parent) : QDialog
   kind_->addItem(tr("Modbus RTU"));
   kind_->addItem(tr("File replay"));
   kind_->addItem(tr("Serial port (one line of numbers per sample)"));
+  kind_->addItem(tr("Modbus TCP (Ethernet I/O module)"));
   pages_ = new QStackedWidget(this);
 
   auto* sim = new QWidget(pages_);
@@ -116,13 +118,40 @@ SourceDialog::SourceDialog(const SourceSettings& cur, QWidget* parent) : QDialog
   ft->addRow(tr("Profile:"), prow);
   pages_->addWidget(tx);
 
+  auto* mt = new QWidget(pages_);
+  auto* fmt = new QFormLayout(mt);
+  tcp_host_ = new QLineEdit(cur.modbus_tcp_host, mt);
+  tcp_host_->setObjectName(QStringLiteral("modbus-tcp-host"));
+  tcp_port_ = new QSpinBox(mt);
+  tcp_port_->setRange(1, 65535);
+  tcp_port_->setValue(cur.modbus_tcp_port);
+  tcp_unit_ = new QSpinBox(mt);
+  tcp_unit_->setRange(0, 255);
+  tcp_unit_->setSpecialValueText(tr("the map's"));
+  tcp_unit_->setValue(cur.modbus_tcp_unit);
+  tcp_map_ = new QComboBox(mt);
+  tcp_map_->setEditable(true);  // a map file's path may be typed
+  tcp_map_->addItem(tr("Ethernet I/O module, 0–10 V inputs"), QStringLiteral("ethernet-io"));
+  tcp_map_->addItem(tr("HydroCast simulated rig (takes set points)"), QStringLiteral("hydrocast-rig"));
+  tcp_map_->addItem(tr("Generic float32 module"), QStringLiteral("generic-daq"));
+  const int at = tcp_map_->findData(cur.modbus_tcp_map);
+  if (at >= 0)
+    tcp_map_->setCurrentIndex(at);
+  else
+    tcp_map_->setCurrentText(cur.modbus_tcp_map);
+  fmt->addRow(tr("Address:"), tcp_host_);
+  fmt->addRow(tr("TCP port:"), tcp_port_);
+  fmt->addRow(tr("Unit id:"), tcp_unit_);
+  fmt->addRow(tr("Register map:"), tcp_map_);
+  pages_->addWidget(mt);
+
   connect(kind_, &QComboBox::currentIndexChanged, pages_, &QStackedWidget::setCurrentIndex);
   for (int i = 0; i < kKindCount; ++i)
     if (cur.kind == QLatin1String(kKinds[i])) kind_->setCurrentIndex(i);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
   connect(buttons, &QDialogButtonBox::accepted, this, [this] {
     // a text profile that does not make sense is refused here, with its field named
-    if (kind_->currentIndex() == kKindCount - 1) {
+    if (kind_->currentIndex() == kTextKind) {
       try {
         io::load_text_profile(text_profile_->text().toStdString());
       } catch (const io::TextProfileError& e) {
@@ -159,6 +188,10 @@ SourceSettings SourceDialog::settings() const {
   s.text_port = port(text_port_);
   s.text_baud = text_baud_->currentText().toInt();
   s.text_profile = text_profile_->text();
+  s.modbus_tcp_host = tcp_host_->text().trimmed();
+  s.modbus_tcp_port = tcp_port_->value();
+  s.modbus_tcp_unit = tcp_unit_->value();
+  s.modbus_tcp_map = port(tcp_map_);
   return s;
 }
 

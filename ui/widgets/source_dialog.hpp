@@ -35,6 +35,10 @@ class SourceDialog : public QDialog {
   QComboBox* text_port_;
   QComboBox* text_baud_;
   QLineEdit* text_profile_;
+  QLineEdit* tcp_host_;
+  QSpinBox* tcp_port_;
+  QSpinBox* tcp_unit_;
+  QComboBox* tcp_map_;
 };
 
 }  // namespace hydrocast::ui
