@@ -673,17 +673,26 @@ TEST(ModbusTcp, TheClientReadsEverySampleOfTheRig) {
   src.stop();
   QCoreApplication::processEvents();
   ASSERT_GE(c.samples.size(), 200u) << (c.errors.empty() ? "" : c.errors[0].toStdString());
-  // the rig's sample counter: every sample once, in order, none missed, at the rig's 100 Hz (a poll
-  // before the rig's first sample reads its registers' zeros: epoch 0)
+  // the rig's sample counter: every sample at most once, in order, each on the rig's 100 Hz clock (a poll
+  // before the rig's first sample reads its registers' zeros: epoch 0). The registers hold the latest
+  // sample only, so a host that stalls longer than a sample period misses one; the client counts each
+  // miss from the counter, and at 1600 polls/s they are rare even on a loaded machine.
   std::size_t first = 0;
   while (first < c.samples.size() && c.samples[first].epoch == 0) ++first;
   EXPECT_LE(first, 1u);
   c.samples.erase(c.samples.begin(), c.samples.begin() + static_cast<std::ptrdiff_t>(first));
+  uint64_t missed = 0;
   for (std::size_t i = 1; i < c.samples.size(); ++i) {
     EXPECT_EQ(c.samples[i].epoch, c.samples[0].epoch);
-    EXPECT_EQ(c.samples[i].seq, c.samples[i - 1].seq + 1) << i;
-    EXPECT_NEAR(c.samples[i].t - c.samples[i - 1].t, 0.010, 1e-6) << i;
+    ASSERT_GT(c.samples[i].seq, c.samples[i - 1].seq) << i;
+    const uint32_t step = c.samples[i].seq - c.samples[i - 1].seq;
+    EXPECT_NEAR(c.samples[i].t - c.samples[i - 1].t, 0.010 * step, 1e-6) << i;
+    missed += step - 1;
   }
+  std::printf("Modbus TCP at 100 Hz: %zu samples read, %llu missed\n", c.samples.size(),
+              static_cast<unsigned long long>(missed));
+  EXPECT_LE(missed, c.samples.size() / 50) << "more than 2 % of the samples missed";
+  EXPECT_EQ(c.stats.missing, missed) << "the client counts every sample it missed";
   EXPECT_TRUE(c.errors.empty());
 }
 

@@ -10,11 +10,11 @@
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QPushButton>
-#include <QSerialPortInfo>
 #include <QSpinBox>
 #include <QStackedWidget>
 #include <QVBoxLayout>
 
+#include "io/ports.hpp"
 #include "io/text_profile.hpp"
 
 namespace hydrocast::ui {
@@ -27,10 +27,9 @@ constexpr int kTextKind = 4;
 QComboBox* port_box(QWidget* parent, const QString& current) {
   auto* b = new QComboBox(parent);
   b->setEditable(true);  // pseudo-terminals are not listed: type their name
-  for (const QSerialPortInfo& p : QSerialPortInfo::availablePorts())
-    b->addItem(
-        p.portName() + (p.description().isEmpty() ? QString() : QStringLiteral(" \u2013 ") + p.description()),
-        p.systemLocation());
+  for (const io::PortInfo& p : io::available_ports())
+    b->addItem(p.name + (p.description.isEmpty() ? QString() : QStringLiteral(" \u2013 ") + p.description),
+               p.path);
   b->setCurrentText(current);
   return b;
 }
