@@ -1257,6 +1257,25 @@
     </message>
 </context>
 <context>
+    <name>hydrocast::ui::IoSource</name>
+    <message>
+        <source>Serial %1, %2 Bd</source>
+        <translation>Seriell %1, %2 Bd</translation>
+    </message>
+    <message>
+        <source>Modbus RTU %1, %2 Bd, unit %3</source>
+        <translation>Modbus RTU %1, %2 Bd, Gerät %3</translation>
+    </message>
+    <message>
+        <source>Modbus TCP %1:%2</source>
+        <translation>Modbus-TCP %1:%2</translation>
+    </message>
+    <message>
+        <source>Text stream %1, %2 Bd</source>
+        <translation>Textstrom %1, %2 Bd</translation>
+    </message>
+</context>
+<context>
     <name>hydrocast::ui::LiveView</name>
     <message>
         <source>pn cap-side pressure</source>
@@ -1634,10 +1653,6 @@
         <translation>Info</translation>
     </message>
     <message>
-        <source>Serial %1, %2 Bd</source>
-        <translation>Seriell %1, %2 Bd</translation>
-    </message>
-    <message>
         <source>Rig</source>
         <translation>Prüfstand</translation>
     </message>
@@ -1656,14 +1671,6 @@
     <message>
         <source>Model %1 not loaded: %2</source>
         <translation>Modell %1 nicht geladen: %2</translation>
-    </message>
-    <message>
-        <source>Modbus RTU %1, %2 Bd, unit %3</source>
-        <translation>Modbus RTU %1, %2 Bd, Gerät %3</translation>
-    </message>
-    <message>
-        <source>Modbus RTU not started: %1</source>
-        <translation>Modbus RTU nicht gestartet: %1</translation>
     </message>
     <message>
         <source>No port chosen for the %1 source; using the simulated rig.</source>
@@ -1734,14 +1741,6 @@
         <translation>%1 bei %2 s</translation>
     </message>
     <message>
-        <source>Text stream %1, %2 Bd</source>
-        <translation>Textstrom %1, %2 Bd</translation>
-    </message>
-    <message>
-        <source>Text stream not started: %1</source>
-        <translation>Textstrom nicht gestartet: %1</translation>
-    </message>
-    <message>
         <source>Link up – %1 lines/s, lost lines not counted (no sequence column), %2 reconnects</source>
         <translation>Verbindung steht – %1 Zeilen/s, verlorene Zeilen nicht zählbar (keine Folgenummer-Spalte), %2 Wiederverbindungen</translation>
     </message>
@@ -1750,12 +1749,8 @@
         <translation>Daten &amp;importieren…</translation>
     </message>
     <message>
-        <source>Modbus TCP %1:%2</source>
-        <translation>Modbus-TCP %1:%2</translation>
-    </message>
-    <message>
-        <source>Modbus TCP not started: %1</source>
-        <translation>Modbus TCP nicht gestartet: %1</translation>
+        <source>%1 not started: %2</source>
+        <translation>%1 nicht gestartet: %2</translation>
     </message>
 </context>
 <context>

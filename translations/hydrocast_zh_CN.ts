@@ -1257,6 +1257,25 @@
     </message>
 </context>
 <context>
+    <name>hydrocast::ui::IoSource</name>
+    <message>
+        <source>Serial %1, %2 Bd</source>
+        <translation>串口 %1，%2 Bd</translation>
+    </message>
+    <message>
+        <source>Modbus RTU %1, %2 Bd, unit %3</source>
+        <translation>Modbus RTU %1，%2 Bd，从站 %3</translation>
+    </message>
+    <message>
+        <source>Modbus TCP %1:%2</source>
+        <translation>Modbus TCP 设备 %1:%2</translation>
+    </message>
+    <message>
+        <source>Text stream %1, %2 Bd</source>
+        <translation>文本流 %1，%2 Bd</translation>
+    </message>
+</context>
+<context>
     <name>hydrocast::ui::LiveView</name>
     <message>
         <source>pn cap-side pressure</source>
@@ -1634,10 +1653,6 @@
         <translation>信息</translation>
     </message>
     <message>
-        <source>Serial %1, %2 Bd</source>
-        <translation>串口 %1，%2 Bd</translation>
-    </message>
-    <message>
         <source>Rig</source>
         <translation>试验台</translation>
     </message>
@@ -1656,14 +1671,6 @@
     <message>
         <source>Model %1 not loaded: %2</source>
         <translation>模型 %1 未加载：%2</translation>
-    </message>
-    <message>
-        <source>Modbus RTU %1, %2 Bd, unit %3</source>
-        <translation>Modbus RTU %1，%2 Bd，从站 %3</translation>
-    </message>
-    <message>
-        <source>Modbus RTU not started: %1</source>
-        <translation>Modbus RTU 未启动：%1</translation>
     </message>
     <message>
         <source>No port chosen for the %1 source; using the simulated rig.</source>
@@ -1734,14 +1741,6 @@
         <translation>%1，位于 %2 s</translation>
     </message>
     <message>
-        <source>Text stream %1, %2 Bd</source>
-        <translation>文本流 %1，%2 Bd</translation>
-    </message>
-    <message>
-        <source>Text stream not started: %1</source>
-        <translation>文本流未启动：%1</translation>
-    </message>
-    <message>
         <source>Link up – %1 lines/s, lost lines not counted (no sequence column), %2 reconnects</source>
         <translation>链路正常 – %1 行/秒，无法统计丢失的行（无序号列），重连 %2 次</translation>
     </message>
@@ -1750,12 +1749,8 @@
         <translation>导入数据(&amp;I)…</translation>
     </message>
     <message>
-        <source>Modbus TCP %1:%2</source>
-        <translation>Modbus TCP 设备 %1:%2</translation>
-    </message>
-    <message>
-        <source>Modbus TCP not started: %1</source>
-        <translation>Modbus TCP 未启动：%1</translation>
+        <source>%1 not started: %2</source>
+        <translation>%1 未启动：%2</translation>
     </message>
 </context>
 <context>

@@ -20,10 +20,11 @@
 #include "cli.hpp"
 #include "data/campaign_store.hpp"
 #include "io/acquisition_session.hpp"
-#include "io/modbus_rtu_source.hpp"
+#include "io/link.hpp"
 #include "io/rig_link_port.hpp"
+#include "io/modbus_map.hpp"
 #include "io/serial_line_transport.hpp"
-#include "io/text_stream_source.hpp"
+#include "io/text_profile.hpp"
 #include "rig/rig_config.hpp"
 
 namespace hydrocast::cli {
@@ -218,30 +219,22 @@ int cmd_acquire(const std::vector<std::string>& args) {
   }
   const int64_t before = store_p ? store_p->sample_count() : 0;
 
-  std::unique_ptr<io::Source> source;
-  if (modbus) {
-    io::ModbusOptions mo;
-    mo.port = so.port;
-    if (tcp) {
-      mo.host = QString::fromStdString(o.str("host"));
-      mo.tcp_port = static_cast<quint16>(tcp_port);
-    }
-    mo.map = *map;
-    mo.baud = static_cast<qint32>(o.integer("baud"));
-    mo.slave_id = static_cast<int>(o.integer("slave-id"));
-    mo.poll_hz = o.num("poll-hz");
-    mo.calibration = so.calibration;
-    source = std::make_unique<io::ModbusRtuSource>(mo);
-  } else if (text) {
-    io::TextStreamOptions to;
-    to.port = so.port;
-    to.profile = *profile;
-    to.baud = static_cast<qint32>(o.integer("baud"));
-    to.calibration = so.calibration;
-    source = std::make_unique<io::TextStreamSource>(to);
-  } else {
-    source = std::make_unique<io::SerialLineTransport>(so);
+  // one settings record, one builder (io::open_link), as the desktop app's data source
+  io::LinkSettings ls;
+  ls.wire = io::wire_from_string(o.str("wire"));
+  ls.port = so.port;
+  ls.baud = static_cast<qint32>(o.integer("baud"));
+  if (tcp) {
+    ls.host = QString::fromStdString(o.str("host"));
+    ls.tcp_port = static_cast<quint16>(tcp_port);
   }
+  ls.unit = static_cast<int>(o.integer("slave-id"));
+  ls.map = QString::fromStdString(o.str("map"));
+  ls.profile = QString::fromStdString(o.has("profile") ? o.str("profile") : std::string());
+  ls.poll_hz = o.num("poll-hz");
+  ls.rate_hz = so.rate_hz;
+  ls.calibration = so.calibration;
+  const std::unique_ptr<io::Source> source = io::open_link(ls);
   io::Source& link = *source;
   if (plan) return run_plan_over_link(o, link, *plan, path);
   CampaignStore& store = *store_p;

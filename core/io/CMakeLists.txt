@@ -24,6 +24,7 @@ hc_core_library(hc_io
     ports.cpp
     modbus_map.hpp modbus_map.cpp ${CMAKE_CURRENT_BINARY_DIR}/modbus_maps_embedded.cpp
     modbus_rtu_source.hpp modbus_rtu_source.cpp
+    link.hpp link.cpp
     rig_link_port.hpp rig_link_port.cpp
     text_profile.hpp text_profile.cpp
     text_stream_source.hpp text_stream_source.cpp

@@ -24,8 +24,11 @@
 #include <set>
 
 #include "daq/modbus_rtu.hpp"
+#include "io/link.hpp"
 #include "io/modbus_map.hpp"
 #include "io/modbus_rtu_source.hpp"
+#include "io/serial_line_transport.hpp"
+#include "io/text_stream_source.hpp"
 #include "link_harness.hpp"
 #include "modbus_peers.hpp"
 
@@ -743,4 +746,48 @@ TEST(ModbusTcp, TheClientReconnectsWhenTheServerComesBack) {
   EXPECT_EQ(c.errors.size(), 1u) << "one error per disconnect";
   EXPECT_FALSE(c.failed());
   EXPECT_GE(c.stats.reconnects, 1u);
+}
+
+// ---- one settings record, one builder (io::open_link) ------------------------------------------
+
+TEST(Link, OneRecordBuildsEveryWire) {
+  app();
+  for (const char* n : {"line", "modbus", "modbus-tcp", "text"})
+    EXPECT_EQ(io::to_string(io::wire_from_string(n)), std::string_view(n));
+  EXPECT_THROW(io::wire_from_string("usb"), std::invalid_argument);
+  io::LinkSettings s;
+  try {  // no port: refused, saying so
+    io::open_link(s);
+    FAIL();
+  } catch (const io::LinkError& e) {
+    EXPECT_NE(std::string(e.what()).find("port"), std::string::npos) << e.what();
+  }
+  s.port = QStringLiteral("/dev/null");
+  EXPECT_NE(dynamic_cast<io::SerialLineTransport*>(io::open_link(s).get()), nullptr);
+  EXPECT_TRUE(io::takes_commands(s));
+  s.wire = io::Wire::modbus_rtu;
+  EXPECT_NE(dynamic_cast<io::ModbusRtuSource*>(io::open_link(s).get()), nullptr);
+  EXPECT_TRUE(io::takes_commands(s));     // the simulated rig's map: its holding registers are commands
+  s.map = QStringLiteral("generic-daq");  // any map: a third-party module reads but takes no set points
+  EXPECT_NE(io::open_link(s), nullptr);
+  EXPECT_FALSE(io::takes_commands(s));
+  s.map = QStringLiteral("no-such-map");
+  try {
+    io::open_link(s);
+    FAIL();
+  } catch (const io::LinkError& e) {
+    EXPECT_NE(std::string(e.what()).find("no-such-map"), std::string::npos) << e.what();
+  }
+  s.wire = io::Wire::modbus_tcp;
+  s.map = QStringLiteral("ethernet-io");
+  EXPECT_THROW(io::open_link(s), io::LinkError);  // no address
+  s.host = QStringLiteral("127.0.0.1");
+  s.tcp_port = 502;
+  EXPECT_NE(io::open_link(s), nullptr);
+  s.wire = io::Wire::text;
+  s.profile = QString::fromStdString(source_dir() + "/resources/text-profiles/arduino-csv.json");
+  EXPECT_NE(dynamic_cast<io::TextStreamSource*>(io::open_link(s).get()), nullptr);
+  EXPECT_FALSE(io::takes_commands(s));
+  s.profile = QStringLiteral("/no/such/profile.json");
+  EXPECT_THROW(io::open_link(s), io::LinkError);
 }

@@ -233,6 +233,15 @@ class TestIoSource : public QObject {
       const Sample& last = w.liveView()->ring().back();
       QVERIFY2(std::abs(last.measured.temp - 24.0) < 1.0, qPrintable(QString::number(last.measured.temp)));
     }
+    // any register map reaches the link: a third-party module's is read, and takes no set points
+    SourceSettings rtu;
+    rtu.kind = QStringLiteral("modbus-rtu");
+    rtu.modbus_port = QStringLiteral("/dev/ttyUSB0");
+    rtu.modbus_map = QStringLiteral("generic-daq");
+    const auto l = link_of(rtu);
+    QVERIFY(l && l->wire == io::Wire::modbus_rtu && l->map == QStringLiteral("generic-daq"));
+    QVERIFY(!io::takes_commands(*l));
+    QVERIFY(!link_of(SourceSettings{}));  // the simulated rig is no link
     // the settings round trip through the source dialog
     SourceDialog d(AppSettings().source());
     QCOMPARE(d.settings().kind, QStringLiteral("modbus-tcp"));

@@ -23,8 +23,12 @@ std::filesystem::path part_of(const std::filesystem::path& out) {
 
 /// The device behind `l` as an io::Source, owned by the calling thread.
 std::unique_ptr<io::Source> open_link(const AcceptanceLink& l) {
-  return l.kind == AcceptanceLink::Kind::serial_line ? open_serial_line(l.port, l.baud)
-                                                     : open_modbus_rtu(l.port, l.baud, l.unit);
+  io::LinkSettings s;  // the simulated rig's register map: its holding registers take the plan's set points
+  s.wire = l.kind == AcceptanceLink::Kind::serial_line ? io::Wire::line : io::Wire::modbus_rtu;
+  s.port = l.port;
+  s.baud = l.baud;
+  s.unit = l.unit;
+  return io::open_link(s);
 }
 }  // namespace
 

@@ -54,6 +54,7 @@ SourceSettings AppSettings::source() const {
   r.modbus_port = s_->value("source/modbus-rtu/port", d.modbus_port).toString();
   r.modbus_baud = s_->value("source/modbus-rtu/baud", d.modbus_baud).toInt();
   r.modbus_unit = s_->value("source/modbus-rtu/unit", d.modbus_unit).toInt();
+  r.modbus_map = s_->value("source/modbus-rtu/map", d.modbus_map).toString();
   r.replay_file = s_->value("source/replay/file", d.replay_file).toString();
   r.text_port = s_->value("source/text/port", d.text_port).toString();
   r.text_baud = s_->value("source/text/baud", d.text_baud).toInt();
@@ -73,6 +74,7 @@ void AppSettings::setSource(const SourceSettings& r) {
   s_->setValue("source/modbus-rtu/port", r.modbus_port);
   s_->setValue("source/modbus-rtu/baud", r.modbus_baud);
   s_->setValue("source/modbus-rtu/unit", r.modbus_unit);
+  s_->setValue("source/modbus-rtu/map", r.modbus_map);
   s_->setValue("source/replay/file", r.replay_file);
   s_->setValue("source/text/port", r.text_port);
   s_->setValue("source/text/baud", r.text_baud);

@@ -25,6 +25,7 @@ struct SourceSettings {
   QString modbus_port;
   int modbus_baud = 19200;
   int modbus_unit = 1;
+  QString modbus_map = QStringLiteral("hydrocast-rig");  ///< a shipped map's name or a map file
   QString replay_file;
   QString text_port;  ///< a device printing one line per sample
   int text_baud = 115200;

@@ -18,29 +18,48 @@ daq::ValvePosition position_of(int v) {
 int32_t milli_l_per_min(double m3s) { return static_cast<int32_t>(std::lround(m3s * 60000.0 * 1000.0)); }
 }  // namespace
 
-std::unique_ptr<io::Source> open_serial_line(const QString& port, int baud) {
-  io::SerialLineOptions o;
-  o.port = port;
-  if (baud > 0) o.baud = baud;
-  return std::make_unique<io::SerialLineTransport>(o);
+std::optional<io::LinkSettings> link_of(const SourceSettings& s) {
+  io::LinkSettings l;
+  if (s.kind == QLatin1String("serial") && !s.serial_port.isEmpty()) {
+    l.wire = io::Wire::line;
+    l.port = s.serial_port;
+    l.baud = s.serial_baud;
+  } else if (s.kind == QLatin1String("modbus-rtu") && !s.modbus_port.isEmpty()) {
+    l.wire = io::Wire::modbus_rtu;
+    l.port = s.modbus_port;
+    l.baud = s.modbus_baud;
+    l.unit = s.modbus_unit;
+    l.map = s.modbus_map;
+  } else if (s.kind == QLatin1String("modbus-tcp") && !s.modbus_tcp_host.isEmpty()) {
+    l.wire = io::Wire::modbus_tcp;
+    l.host = s.modbus_tcp_host;
+    l.tcp_port = static_cast<quint16>(s.modbus_tcp_port);
+    l.unit = s.modbus_tcp_unit;
+    l.map = s.modbus_tcp_map;
+  } else if (s.kind == QLatin1String("text") && !s.text_port.isEmpty()) {
+    l.wire = io::Wire::text;
+    l.port = s.text_port;
+    l.baud = s.text_baud;
+    l.profile = s.text_profile;
+  } else {
+    return std::nullopt;
+  }
+  return l;
 }
 
-std::unique_ptr<io::Source> open_modbus_rtu(const QString& port, int baud, int unit) {
-  io::ModbusOptions o;
-  o.port = port;
-  o.map = io::ModbusMap::load("hydrocast-rig");  // the register map the set-point commands are written in
-  o.baud = baud;
-  o.slave_id = unit;
-  return std::make_unique<io::ModbusRtuSource>(std::move(o));
-}
-
-std::unique_ptr<io::Source> open_modbus_tcp(const QString& host, int port, int unit, const QString& map) {
-  io::ModbusOptions o;
-  o.host = host;
-  o.tcp_port = static_cast<quint16>(port);
-  o.map = io::ModbusMap::load(map.toStdString());
-  o.slave_id = unit;
-  return std::make_unique<io::ModbusRtuSource>(std::move(o));
+QString source_name(const SourceSettings& s) {
+  if (s.kind == QLatin1String("serial"))
+    return IoSource::tr("Serial %1, %2 Bd").arg(s.serial_port).arg(s.serial_baud);
+  if (s.kind == QLatin1String("modbus-rtu"))
+    return IoSource::tr("Modbus RTU %1, %2 Bd, unit %3")
+        .arg(s.modbus_port)
+        .arg(s.modbus_baud)
+        .arg(s.modbus_unit);
+  if (s.kind == QLatin1String("modbus-tcp"))
+    return IoSource::tr("Modbus TCP %1:%2").arg(s.modbus_tcp_host).arg(s.modbus_tcp_port);
+  if (s.kind == QLatin1String("text"))
+    return IoSource::tr("Text stream %1, %2 Bd").arg(s.text_port).arg(s.text_baud);
+  return s.kind;
 }
 
 IoSource::IoSource(std::unique_ptr<io::Source> source, QString name, rig::RigConfig rig, bool commandable,

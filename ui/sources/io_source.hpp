@@ -7,22 +7,21 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
+#include "io/link.hpp"
 #include "io/source.hpp"
 #include "rig/rig_config.hpp"
+#include "settings/app_settings.hpp"
 #include "sources/sample_source.hpp"
 
 namespace hydrocast::ui {
 
-/// A DAQ on a serial port speaking the line protocol (docs/daq-protocol.md); baud 0: 921600. The source
-/// belongs to the calling thread.
-std::unique_ptr<io::Source> open_serial_line(const QString& port, int baud);
-/// A Modbus RTU device with the simulated rig's register map, whose holding registers take the operator's
-/// set points (docs/modbus.md); baud and unit 0: the map's. Throws if the map does not load.
-std::unique_ptr<io::Source> open_modbus_rtu(const QString& port, int baud, int unit);
-/// Modbus TCP to host:port with a register map (a shipped name such as ethernet-io, or a file); unit 0:
-/// the map's. Throws if the map does not load.
-std::unique_ptr<io::Source> open_modbus_tcp(const QString& host, int port, int unit, const QString& map);
+/// The link record (io::open_link) of the app's data-source settings: the line protocol, Modbus RTU or TCP
+/// with the chosen register map, a text stream; nullopt for the simulated rig, a replay, or no port chosen.
+std::optional<io::LinkSettings> link_of(const SourceSettings& s);
+/// The source's name for the link line ("Modbus RTU /dev/ttyUSB0, 19200 Bd, unit 1").
+QString source_name(const SourceSettings& s);
 
 class IoSource : public SampleSource {
   Q_OBJECT

@@ -418,44 +418,14 @@ void MainWindow::applySource(const SourceSettings& s) {
   const rig::RigConfig rig = campaign_ ? campaign_->rig() : rig::default_rig();
   if (s.kind == QLatin1String("replay") && !s.replay_file.isEmpty()) {
     source_ = std::make_unique<ReplaySource>(s.replay_file);
-  } else if (s.kind == QLatin1String("serial") && !s.serial_port.isEmpty()) {
-    // the DAQ line protocol (docs/daq-protocol.md); its devices take the operator's commands
-    source_ =
-        std::make_unique<IoSource>(open_serial_line(s.serial_port, s.serial_baud),
-                                   tr("Serial %1, %2 Bd").arg(s.serial_port).arg(s.serial_baud), rig, true);
-  } else if (s.kind == QLatin1String("text") && !s.text_port.isEmpty()) {
-    // a device printing one line per sample, read through its text profile (docs/text-stream.md)
+  } else if (const auto link = link_of(s)) {
+    // a device on a serial port or on the network, built by io::open_link from one settings record; the line
+    // protocol and the simulated rig's Modbus map take the operator's set points (docs/acquisition.md)
+    const QString name = source_name(s);
     try {
-      io::TextStreamOptions o;
-      o.port = s.text_port;
-      o.profile = io::load_text_profile(s.text_profile.toStdString());
-      o.baud = s.text_baud;
-      source_ = std::make_unique<IoSource>(std::make_unique<io::TextStreamSource>(std::move(o)),
-                                           tr("Text stream %1, %2 Bd").arg(s.text_port).arg(s.text_baud), rig,
-                                           false);
+      source_ = std::make_unique<IoSource>(io::open_link(*link), name, rig, io::takes_commands(*link));
     } catch (const std::exception& e) {
-      statusBar()->showMessage(tr("Text stream not started: %1").arg(QString::fromUtf8(e.what())), 10000);
-    }
-  } else if (s.kind == QLatin1String("modbus-rtu") && !s.modbus_port.isEmpty()) {
-    // Modbus RTU polling with the simulated rig's register map (docs/modbus.md)
-    try {
-      // the map's holding registers take the operator's set points
-      source_ = std::make_unique<IoSource>(
-          open_modbus_rtu(s.modbus_port, s.modbus_baud, s.modbus_unit),
-          tr("Modbus RTU %1, %2 Bd, unit %3").arg(s.modbus_port).arg(s.modbus_baud).arg(s.modbus_unit), rig,
-          true);
-    } catch (const std::exception& e) {
-      statusBar()->showMessage(tr("Modbus RTU not started: %1").arg(QString::fromUtf8(e.what())), 10000);
-    }
-  } else if (s.kind == QLatin1String("modbus-tcp") && !s.modbus_tcp_host.isEmpty()) {
-    // Modbus TCP (an Ethernet I/O module, docs/modbus.md); the simulated rig's map takes set points
-    try {
-      const bool commands = s.modbus_tcp_map == QLatin1String("hydrocast-rig");
-      source_ = std::make_unique<IoSource>(
-          open_modbus_tcp(s.modbus_tcp_host, s.modbus_tcp_port, s.modbus_tcp_unit, s.modbus_tcp_map),
-          tr("Modbus TCP %1:%2").arg(s.modbus_tcp_host).arg(s.modbus_tcp_port), rig, commands);
-    } catch (const std::exception& e) {
-      statusBar()->showMessage(tr("Modbus TCP not started: %1").arg(QString::fromUtf8(e.what())), 10000);
+      statusBar()->showMessage(tr("%1 not started: %2").arg(name, QString::fromUtf8(e.what())), 10000);
     }
   }
   if (!source_) {

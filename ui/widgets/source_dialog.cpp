@@ -33,6 +33,20 @@ QComboBox* port_box(QWidget* parent, const QString& current) {
   b->setCurrentText(current);
   return b;
 }
+/// The Modbus register maps shipped, or a map file's path typed in.
+QComboBox* map_box(QWidget* parent, const QString& current) {
+  auto* b = new QComboBox(parent);
+  b->setEditable(true);
+  b->addItem(SourceDialog::tr("HydroCast simulated rig (takes set points)"), QStringLiteral("hydrocast-rig"));
+  b->addItem(SourceDialog::tr("Ethernet I/O module, 0–10 V inputs"), QStringLiteral("ethernet-io"));
+  b->addItem(SourceDialog::tr("Generic float32 module"), QStringLiteral("generic-daq"));
+  const int at = b->findData(current);
+  if (at >= 0)
+    b->setCurrentIndex(at);
+  else
+    b->setCurrentText(current);
+  return b;
+}
 QComboBox* baud_box(QWidget* parent, int current) {
   auto* b = new QComboBox(parent);
   for (int r : {9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600}) b->addItem(QString::number(r), r);
@@ -79,6 +93,9 @@ SourceDialog::SourceDialog(const SourceSettings& cur, QWidget* parent) : QDialog
   fm->addRow(tr("Port:"), modbus_port_);
   fm->addRow(tr("Baud rate:"), modbus_baud_);
   fm->addRow(tr("Unit address:"), modbus_unit_);
+  modbus_map_ = map_box(mb, cur.modbus_map);
+  modbus_map_->setObjectName(QStringLiteral("modbus-map"));
+  fm->addRow(tr("Register map:"), modbus_map_);
   pages_->addWidget(mb);
 
   auto* rp = new QWidget(pages_);
@@ -128,16 +145,7 @@ SourceDialog::SourceDialog(const SourceSettings& cur, QWidget* parent) : QDialog
   tcp_unit_->setRange(0, 255);
   tcp_unit_->setSpecialValueText(tr("the map's"));
   tcp_unit_->setValue(cur.modbus_tcp_unit);
-  tcp_map_ = new QComboBox(mt);
-  tcp_map_->setEditable(true);  // a map file's path may be typed
-  tcp_map_->addItem(tr("Ethernet I/O module, 0–10 V inputs"), QStringLiteral("ethernet-io"));
-  tcp_map_->addItem(tr("HydroCast simulated rig (takes set points)"), QStringLiteral("hydrocast-rig"));
-  tcp_map_->addItem(tr("Generic float32 module"), QStringLiteral("generic-daq"));
-  const int at = tcp_map_->findData(cur.modbus_tcp_map);
-  if (at >= 0)
-    tcp_map_->setCurrentIndex(at);
-  else
-    tcp_map_->setCurrentText(cur.modbus_tcp_map);
+  tcp_map_ = map_box(mt, cur.modbus_tcp_map);
   fmt->addRow(tr("Address:"), tcp_host_);
   fmt->addRow(tr("TCP port:"), tcp_port_);
   fmt->addRow(tr("Unit id:"), tcp_unit_);
@@ -183,6 +191,7 @@ SourceSettings SourceDialog::settings() const {
   s.modbus_port = port(modbus_port_);
   s.modbus_baud = modbus_baud_->currentText().toInt();
   s.modbus_unit = modbus_unit_->value();
+  s.modbus_map = port(modbus_map_);
   s.replay_file = replay_file_->text();
   s.text_port = port(text_port_);
   s.text_baud = text_baud_->currentText().toInt();

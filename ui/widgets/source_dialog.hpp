@@ -31,6 +31,7 @@ class SourceDialog : public QDialog {
   QComboBox* modbus_port_;
   QComboBox* modbus_baud_;
   QSpinBox* modbus_unit_;
+  QComboBox* modbus_map_;
   QLineEdit* replay_file_;
   QComboBox* text_port_;
   QComboBox* text_baud_;
