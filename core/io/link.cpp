@@ -92,7 +92,7 @@ bool takes_commands(const LinkSettings& s) {
   if (s.wire == Wire::line) return true;
   if (s.wire == Wire::text) return false;
   try {
-    return load_map(s.map).name == ModbusMap::load("hydrocast-rig").name;
+    return !load_map(s.map).commands.empty();  // a map that names command registers
   } catch (const LinkError&) {
     return false;
   }

@@ -47,8 +47,8 @@ struct LinkError : std::runtime_error {
 /// The source for `s`, owned by the calling thread (not started). Throws LinkError.
 std::unique_ptr<Source> open_link(const LinkSettings& s);
 
-/// Whether the device behind `s` takes the operator's set points: the line protocol, and Modbus with the
-/// simulated rig's register map (whose holding registers are the commands; docs/modbus.md).
+/// Whether the device behind `s` takes the operator's set points: the line protocol, and Modbus with a
+/// register map that names command registers (of the shipped ones, the simulated rig's; docs/modbus.md).
 bool takes_commands(const LinkSettings& s);
 
 }  // namespace hydrocast::io

@@ -61,6 +61,15 @@ int32_t s32(uint32_t hi, uint32_t lo) { return static_cast<int32_t>((hi << 16) |
 
 double num(const std::string& s) { return std::stod(s); }
 
+/// The channels of tests/io/data/mixed-types.json as modbus_test_slave serves them, in SI.
+void expect_mixed_type_values(const Sample& s) {
+  EXPECT_NEAR(s.measured.pn, 123456 * 0.001 * 1e5, 1e-6);         // int32 high word first, bar
+  EXPECT_NEAR(s.measured.pr, -98765 * 0.1 * 1e3, 1e-6);           // int32 low word first, kPa
+  EXPECT_NEAR(s.measured.qs, 54321 * 0.0002 / 60000.0, 1e-15);    // uint16, L/min
+  EXPECT_NEAR(s.measured.temp, -1234 * 0.01 + 50, 1e-12);         // int16 with offset, degC
+  EXPECT_EQ(s.measured.x, static_cast<double>(123.456f) * 1e-3);  // float32, mm
+}
+
 /// Collects what a source delivers.
 struct Collector {
   std::vector<Sample> samples;
@@ -384,11 +393,7 @@ TEST(ModbusClient, ReadsALibmodbusSlaveExactly) {
       EXPECT_EQ(s.seq, c.samples[i - 1].seq + 1) << "one request per poll: the counter steps by 1";
     }
     EXPECT_NEAR(s.t, s.seq * 0.010, 1e-9);
-    EXPECT_NEAR(s.measured.pn, 123456 * 0.001 * 1e5, 1e-6);         // int32 high word first, bar
-    EXPECT_NEAR(s.measured.pr, -98765 * 0.1 * 1e3, 1e-6);           // int32 low word first, kPa
-    EXPECT_NEAR(s.measured.qs, 54321 * 0.0002 / 60000.0, 1e-15);    // uint16, L/min
-    EXPECT_NEAR(s.measured.temp, -1234 * 0.01 + 50, 1e-12);         // int16 with offset, degC
-    EXPECT_EQ(s.measured.x, static_cast<double>(123.456f) * 1e-3);  // float32, mm
+    expect_mixed_type_values(s);
   }
   EXPECT_EQ(c.stats.gaps, 0u);
   EXPECT_TRUE(c.errors.empty());
@@ -717,11 +722,7 @@ TEST(ModbusTcp, TheClientReadsALibmodbusTcpServerExactly) {
     if (i > 0) {
       EXPECT_EQ(s.seq, c.samples[i - 1].seq + 1);
     }
-    EXPECT_NEAR(s.measured.pn, 123456 * 0.001 * 1e5, 1e-6);
-    EXPECT_NEAR(s.measured.pr, -98765 * 0.1 * 1e3, 1e-6);
-    EXPECT_NEAR(s.measured.qs, 54321 * 0.0002 / 60000.0, 1e-15);
-    EXPECT_NEAR(s.measured.temp, -1234 * 0.01 + 50, 1e-12);
-    EXPECT_EQ(s.measured.x, static_cast<double>(123.456f) * 1e-3);
+    expect_mixed_type_values(s);
   }
   EXPECT_TRUE(c.errors.empty());
 }
