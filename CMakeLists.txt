@@ -30,6 +30,7 @@ find_package(Threads REQUIRED)
 
 enable_testing()
 add_subdirectory(core)
+add_subdirectory(firmware)
 if(HC_WITH_QT AND NOT HC_FUZZ)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts SerialPort SerialBus Test Concurrent PrintSupport Svg)
   set(CMAKE_AUTOMOC ON)

@@ -9,6 +9,8 @@ PACKAGES=(
   # toolchain
   build-essential cmake ninja-build pkg-config git ccache
   clang-14 libclang-rt-14-dev clang-format
+  # firmware cross-build (ATmega328P)
+  gcc-avr avr-libc binutils-avr
   # libraries
   libeigen3-dev libboost-dev nlohmann-json3-dev libsqlite3-dev sqlite3
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -1,6 +1,6 @@
 # tests/: core (GoogleTest), io and ui (QtTest), e2e, bench, fuzz.
 find_package(GTest REQUIRED)
-foreach(d core e2e fuzz bench)
+foreach(d core e2e fuzz bench firmware)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
     add_subdirectory(${d})
   endif()
