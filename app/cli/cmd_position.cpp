@@ -6,6 +6,7 @@
 // model) are run on the conditions of the test strokes.
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -16,6 +17,7 @@
 #include "eval/dataset.hpp"
 #include "eval/positioning.hpp"
 #include "eval/split.hpp"
+#include "eval/stop_model.hpp"
 #include "eval/summary.hpp"
 #include "predict/model_file.hpp"
 #include "rig/protocol.hpp"
@@ -117,6 +119,18 @@ int cmd_position(const std::vector<std::string>& args) {
       .value("calibrate-at", "MM", "position at which the calibration commands centre [mm]", "125")
       .value("seed", "S", "random seed of the split (without a model) and the sensors' noise", "1")
       .value("threads", "N", "worker threads", "2")
+      .value("stop-model", "MODE",
+             "the model strategy's stop: learned (a network trained on approaches of the training "
+             "conditions, with their disturbances, corrects the travel it expects after the close) or none",
+             "none")
+      .value("stop-base", "NAME",
+             "what the learned stop corrects: model (the model's scaled prediction) or kinematic (x0 + v x "
+             "delay: the stop network alone, without the prediction network)",
+             "model")
+      .value("stop-approaches", "N", "training approaches per calibration condition for --stop-model learned",
+             "8")
+      .value("runs-csv", "FILE",
+             "also write every run (condition, target, strategy, scenario, close, rest, error) as CSV")
       .flag("calibrate", "measure the stopping delay only")
       .flag("steady", "on a disturbed campaign: approach without the disturbances")
       .flag("no-interpolate", "close only at samples (no crossing between samples)")
@@ -199,6 +213,20 @@ int cmd_position(const std::vector<std::string>& args) {
     use_map = false;
   }
   const std::string mode_used = use_map ? "map" : "constant";
+  // a disturbed campaign: each approach meets its stroke's scenario in the last 200 ms before the target
+  std::optional<rig::Protocol> proto;
+  if (!data.protocol_json.empty()) proto = rig::parse_protocol_json(data.protocol_json);
+  const bool disturbed = proto && proto->scenarios && !o.on("steady");
+  auto scenarios_of = [&](const std::vector<int>& idx) {
+    std::vector<std::pair<Condition, std::string>> sc;
+    for (int i : idx) {
+      const auto& s = data.strokes[static_cast<std::size_t>(i)];
+      sc.emplace_back(s.condition, s.scenario == "steady" ? std::string() : s.scenario);
+    }
+    return sc;
+  };
+  std::string stop_mode = "none";
+  nlohmann::json stop_json;
   std::vector<eval::StrategySpec> strategies = {eval::naive_strategy(),
                                                 use_map ? eval::kinematic_strategy(map, ls.speed_samples)
                                                         : eval::kinematic_strategy(delay, ls.speed_samples)};
@@ -207,6 +235,37 @@ int cmd_position(const std::vector<std::string>& args) {
     const std::string which = eval::learned_predictor_of(*model, o.str("predictor"));
     strategies.push_back(use_map ? eval::model_strategy(*model, which, -1.0, &map, ls.speed_samples)
                                  : eval::model_strategy(*model, which));
+    stop_mode = o.str("stop-model");
+    if (stop_mode != "none" && stop_mode != "learned")
+      throw UsageError("--stop-model: '" + stop_mode + "' is neither learned nor none");
+    const std::string stop_base = o.str("stop-base");
+    if (stop_base != "model" && stop_base != "kinematic")
+      throw UsageError("--stop-base: '" + stop_base + "' is neither model nor kinematic");
+    if (stop_mode == "learned") {
+      if (!use_map) throw UsageError("--stop-model learned needs the delay map (--delay map)");
+      eval::StrategySpec& ms = strategies.back();
+      const eval::PositionPredictor base = stop_base == "model" ? ms.predict : strategies[1].predict;
+      eval::StopCollectSettings cs;
+      cs.loop = ls;
+      cs.seed = seed;
+      cs.threads = static_cast<int>(o.integer("threads"));
+      cs.approaches_per_condition = static_cast<int>(o.integer("stop-approaches"));
+      if (cs.approaches_per_condition < 1) throw UsageError("--stop-approaches: at least 1");
+      if (disturbed)
+        cs.disturbance =
+            eval::approach_disturbances(*proto->scenarios, scenarios_of(train), data.rig.piston_area());
+      const std::vector<Condition> sc =
+          conditions_at(data, train, static_cast<int>(o.integer("calibrate-conditions")));
+      const auto pts = eval::collect_stop_points(make_plant, sc, base, map, ls.speed_samples, cs);
+      const eval::StopFit fit = eval::fit_stop_model(pts, {3, 6, 10}, seed);
+      stop_json = eval::stop_fit_json(fit);
+      stop_json["base"] = stop_base;
+      stop_json["conditions"] = sc.size();
+      stop_json["approaches_per_condition"] = cs.approaches_per_condition;
+      stop_json["disturbed"] = disturbed;
+      ms.predict = eval::with_stop_model(base, std::make_shared<const eval::StopModel>(fit.model), map,
+                                         ls.speed_samples);
+    }
     out["model"] = {{"file", o.str("model")}, {"predictor", which}, {"horizon_ms", model->horizon * 1e3}};
     const double diff = model->horizon - delay;
     out["model"]["horizon_minus_delay_ms"] = diff * 1e3;
@@ -240,18 +299,9 @@ int cmd_position(const std::vector<std::string>& args) {
   es.seed = seed;
   es.threads = static_cast<int>(o.integer("threads"));
   const std::vector<Condition> conds = conditions_at(data, test, static_cast<int>(o.integer("conditions")));
-  // a disturbed campaign: each approach meets its test stroke's scenario in the last 200 ms before the target
-  std::optional<rig::Protocol> proto;
-  if (!data.protocol_json.empty()) proto = rig::parse_protocol_json(data.protocol_json);
-  const bool disturbed = proto && proto->scenarios && !o.on("steady");
-  if (disturbed) {
-    std::vector<std::pair<Condition, std::string>> sc;
-    for (int i : test) {
-      const auto& s = data.strokes[static_cast<std::size_t>(i)];
-      sc.emplace_back(s.condition, s.scenario == "steady" ? std::string() : s.scenario);
-    }
-    es.disturbance = eval::approach_disturbances(*proto->scenarios, sc, data.rig.piston_area());
-  }
+  if (disturbed)
+    es.disturbance =
+        eval::approach_disturbances(*proto->scenarios, scenarios_of(test), data.rig.piston_area());
   Progress bar("position");
   es.progress = [&](int done, int total) {
     bar.update(static_cast<double>(done) / std::max(total, 1),
@@ -260,6 +310,12 @@ int cmd_position(const std::vector<std::string>& args) {
   };
   const auto runs = eval::run_experiment(make_plant, conds, strategies, es);
   bar.done();
+  if (o.has("runs-csv")) {
+    std::ofstream csv(o.str("runs-csv"), std::ios::binary | std::ios::trunc);
+    eval::write_runs_csv(csv, runs);
+    csv.close();
+    if (!csv) throw std::runtime_error("--runs-csv: cannot write '" + o.str("runs-csv") + "'");
+  }
   std::vector<double> loads;
   for (const auto& s : data.strokes) loads.push_back(s.condition.load_pa);
   const eval::LoadTerciles terciles = eval::LoadTerciles::of(loads);
@@ -278,6 +334,7 @@ int cmd_position(const std::vector<std::string>& args) {
   sum["delay_mode"] = mode_used;
   if (!mode_note.empty()) sum["delay_mode_note"] = mode_note;
   if (out.contains("model")) sum["model"] = out["model"];
+  if (!stop_json.is_null()) sum["stop_model"] = stop_json;
   out.erase("model");
   sum["calibration"] = out;
   sum["loop"] = {{"period_ms", ls.period * 1e3},
@@ -305,6 +362,27 @@ int cmd_position(const std::vector<std::string>& args) {
         ("approaches with a disturbance in the last 200 ms (" +
          std::to_string(sum["disturbed"]["runs_per_strategy"].get<std::size_t>()) + " per strategy):")
             .c_str());
+  if (sum.contains("disturbed"))
+    for (const char* g : {"onset_before_close", "onset_during_stop"})
+      if (sum["disturbed"].contains(g) && sum["disturbed"][g]["runs_per_strategy"].get<std::size_t>() > 0)
+        print_stats_table(sum["disturbed"][g]["strategies"],
+                          (std::string(std::string(g) == "onset_before_close"
+                                           ? "  of them, the disturbance began before the kinematic close ("
+                                           : "  of them, the disturbance began during the stop (") +
+                           std::to_string(sum["disturbed"][g]["runs_per_strategy"].get<std::size_t>()) + "):")
+                              .c_str());
+  if (sum.contains("stop_model"))
+    std::printf(
+        "learned stop (%s base, %zu + %zu decisions): %s, validation rms %.4f mm against %.4f mm without "
+        "it\n",
+        sum["stop_model"]["base"].get<std::string>().c_str(),
+        sum["stop_model"]["train_points"].get<std::size_t>(),
+        sum["stop_model"]["validation_points"].get<std::size_t>(),
+        sum["stop_model"]["fitted"].get<bool>()
+            ? ("one hidden layer of " + std::to_string(sum["stop_model"]["hidden"].get<int>())).c_str()
+            : "not used (it did not beat no correction)",
+        sum["stop_model"]["validation_rms_mm"].get<double>(),
+        sum["stop_model"]["base_validation_rms_mm"].get<double>());
   for (const char* g : {"low", "mid", "high"})
     if (sum["regimes"].contains(g))
       print_stats_table(sum["regimes"][g], (std::string("load regime ") + g + " (measured):").c_str());

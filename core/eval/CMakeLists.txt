@@ -2,7 +2,7 @@
 hc_core_library(hc_eval
   SOURCES dataset.cpp split.cpp metrics.cpp baselines.cpp search.cpp summary.cpp train.cpp pipeline.cpp
   DEPS hc_predict hc_nn hc_data hc_rig hc_physics hc_numeric Threads::Threads)
-target_sources(hc_eval PRIVATE positioning.cpp)
+target_sources(hc_eval PRIVATE positioning.cpp stop_model.cpp)
 # Distributed node search under MPI (OpenMPI from Debian), optional.
 if(HC_WITH_MPI)
   find_package(MPI COMPONENTS CXX)

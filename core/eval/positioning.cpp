@@ -6,11 +6,13 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <ostream>
 #include <stdexcept>
 #include <thread>
 #include <tuple>
@@ -478,6 +480,9 @@ PositioningRun run_positioning(PositioningPlant& plant, const Condition& c, std:
   plant.prepare(c, seed);
   if (disturbance && !disturbance->disturbances.empty()) {
     run.scenario = std::string(rig::to_string(disturbance->kind));
+    run.onset_position = INFINITY;
+    for (const auto& d : disturbance->disturbances)
+      run.onset_position = std::min(run.onset_position, d.at_position);
     for (const auto& d : disturbance->disturbances) plant.arm_disturbance(d);
   }
   run.linearity_at_target = plant.linearity_error(target);
@@ -664,6 +669,22 @@ LoadTerciles LoadTerciles::of(const std::vector<double>& loads) {
   t.t1 = i2 < n ? u[i2] : INFINITY;
   if (n < 3) t.t0 = t.t1 = INFINITY;
   return t;
+}
+
+void write_runs_csv(std::ostream& out, const std::vector<PositioningRun>& runs) {
+  out << "load_mpa,flow_lmin,temp_c,target_mm,strategy,scenario,onset_mm,reached,t_close_s,"
+         "speed_at_close_mm_s,x_true_at_close_mm,x_rest_mm,x_rest_true_mm,error_mm,error_true_mm,stopped\n";
+  char b[512];
+  for (const auto& r : runs) {
+    char onset[32] = "";
+    if (std::isfinite(r.onset_position)) std::snprintf(onset, sizeof onset, "%.6f", r.onset_position * 1e3);
+    std::snprintf(b, sizeof b, "%.6g,%.6g,%.6g,%.6g,%s,%s,%s,%d,%.6f,%.6g,%.6f,%.6f,%.6f,%.6f,%.6f,%d\n",
+                  r.condition.load_pa * 1e-6, r.condition.flow_m3s * 6e4, r.condition.temp_c, r.target * 1e3,
+                  to_string(r.strategy), r.scenario.c_str(), onset, r.reached ? 1 : 0, r.t_close,
+                  r.speed_at_close * 1e3, r.x_true_at_close * 1e3, r.x_rest * 1e3, r.x_rest_true * 1e3,
+                  r.error * 1e3, r.error_true * 1e3, r.stopped ? 1 : 0);
+    out << b;
+  }
 }
 
 std::vector<Condition> conditions_of(const std::vector<Condition>& all, int max_count) {
@@ -855,6 +876,25 @@ nlohmann::json summarize_disturbed(const std::vector<PositioningRun>& runs, cons
   for (const auto& r : dr)
     if (r.strategy == Strategy::naive) ++per[r.scenario];
   block["scenarios"] = per;
+  // when the disturbance started, per approach (condition and target), from its kinematic run's command
+  std::map<std::pair<CondKey, double>, bool> during;
+  for (const auto& r : dr)
+    if (r.strategy == Strategy::kinematic)
+      during[{key_of(r.condition), r.target}] = r.reached && r.onset_position > r.x_true_at_close;
+  for (const bool after : {false, true}) {
+    std::map<Strategy, std::vector<double>> errs;
+    for (const auto& r : dr) {
+      const auto it = during.find({key_of(r.condition), r.target});
+      if (it != during.end() && it->second == after) errs[r.strategy].push_back(r.error);
+    }
+    nlohmann::json g = {{"strategies", nlohmann::json::object()},
+                        {"runs_per_strategy", errs.empty() ? 0 : errs.begin()->second.size()}};
+    for (const auto& [st, e] : errs) g["strategies"][to_string(st)] = stats_json(e);
+    if (errs.count(Strategy::model) && errs.count(Strategy::kinematic))
+      g["model_over_kinematic"] =
+          abs_stats(errs[Strategy::model]).mean / abs_stats(errs[Strategy::kinematic]).mean;
+    block[after ? "onset_during_stop" : "onset_before_close"] = g;
+  }
   if (d.contains("strategies") && d["strategies"].contains("model") && d["strategies"].contains("kinematic"))
     block["model_over_kinematic"] = d["strategies"]["model"]["mean_mm"].get<double>() /
                                     d["strategies"]["kinematic"]["mean_mm"].get<double>();

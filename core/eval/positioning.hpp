@@ -27,6 +27,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <iosfwd>
 #include <limits>
 #include <memory>
 #include <string>
@@ -241,6 +242,8 @@ struct PositioningRun {
   double linearity_at_target = 0.0;  ///< sensor linearity error at the target [m]
   bool stopped = false;              ///< the stop criterion was met before stop_timeout
   std::string scenario;              ///< the approach's disturbance scenario (empty: none)
+  /// Measured position at which the approach's first disturbance starts [m] (NaN: none).
+  double onset_position = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Runs one stroke: prepare, extend, close by the strategy, stop, average.
@@ -349,9 +352,21 @@ nlohmann::json summarize(const std::vector<PositioningRun>& runs, const LoadTerc
 /// disturbances"): the runs that met a disturbance (PositioningRun::scenario
 /// set) summarised as the whole ("strategies", "true", "checks", "regimes"),
 /// their count per strategy and per scenario, "model_over_kinematic" (ratio
-/// of mean |stop error|) and the conditions where the model is worse than naive.
+/// of mean |stop error|) and the conditions where the model is worse than naive;
+/// the same split by when the disturbance started: "onset_before_close" (the
+/// kinematic run's command came after the onset, so the signals at the
+/// command carry it) and "onset_during_stop" (it started after that command:
+/// no strategy can see it), each with "strategies", "runs_per_strategy" and
+/// "model_over_kinematic".
 nlohmann::json summarize_disturbed(const std::vector<PositioningRun>& runs, const LoadTerciles& terciles,
                                    std::size_t strategies);
+
+/// One row per run, in run order, with a header naming each column and its
+/// unit: condition (load_mpa, flow_lmin, temp_c), target_mm, strategy,
+/// scenario (empty: steady), reached, t_close_s, speed_at_close_mm_s,
+/// x_true_at_close_mm, x_rest_mm, x_rest_true_mm, error_mm, error_true_mm,
+/// stopped. `position --runs-csv`.
+void write_runs_csv(std::ostream& out, const std::vector<PositioningRun>& runs);
 
 /// Every condition of the campaign strokes whose indices are given, distinct,
 /// in matrix order, thinned evenly to at most max_count (0: all).

@@ -2,6 +2,7 @@ hc_gtest(test_eval LABELS core
   SOURCES test_eval.cpp
   DEPS hc_eval)
 hc_gtest(test_positioning LABELS core SOURCES test_positioning.cpp DEPS hc_eval)
+hc_gtest(test_stop_model LABELS core SOURCES test_stop_model.cpp DEPS hc_eval)
 # The distributed node search under mpirun (HC_WITH_MPI with OpenMPI).
 if(HC_WITH_MPI AND NOT HC_FUZZ)
   find_package(MPI COMPONENTS CXX QUIET)
