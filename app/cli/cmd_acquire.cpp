@@ -6,6 +6,7 @@
 #include <QCoreApplication>
 #include <QDate>
 #include <QElapsedTimer>
+#include <QSettings>
 #include <QTimer>
 #include <cstdio>
 #include <ctime>
@@ -21,19 +22,76 @@
 #include "data/campaign_store.hpp"
 #include "io/acquisition_session.hpp"
 #include "io/link.hpp"
-#include "io/rig_link_port.hpp"
 #include "io/modbus_map.hpp"
-#include "io/serial_line_transport.hpp"
+#include "io/rig_link_port.hpp"
 #include "io/text_profile.hpp"
 #include "rig/rig_config.hpp"
 
 namespace hydrocast::cli {
 namespace {
 
+/// The options that make the link; --last takes them from the last working link instead.
+constexpr const char* kLinkOptions[] = {"port", "wire",     "host",    "baud", "profile",
+                                        "map",  "slave-id", "poll-hz", "rate", "calibration"};
+
+/// Whether `name` was given on the command line (not only defaulted).
+bool given(const std::vector<std::string>& args, const std::string& name) {
+  for (const std::string& a : args)
+    if (a == "--" + name || a.rfind("--" + name + "=", 0) == 0) return true;
+  return false;
+}
+
+/// The desktop app's settings (app/gui/main.cpp names them), where the last working link is remembered.
+QSettings app_settings() { return QSettings(QStringLiteral("HydroCast"), QStringLiteral("hydrocast")); }
+
+/// The link as the options give it (--port, --wire, ...). Throws UsageError.
+io::LinkSettings link_from_options(const Options& o) {
+  if (!o.has("port")) throw UsageError("missing required option --port PATH (or --last)");
+  io::LinkSettings ls;
+  try {
+    ls.wire = io::wire_from_string(o.str("wire"));
+  } catch (const std::invalid_argument&) {
+    throw UsageError("--wire must be line, modbus, text or modbus-tcp");
+  }
+  const bool tcp = ls.wire == io::Wire::modbus_tcp;
+  if (tcp != o.has("host")) throw UsageError("--host goes with --wire modbus-tcp, and modbus-tcp needs it");
+  ls.port = QString::fromStdString(o.str("port"));
+  if (tcp) {
+    long tcp_port = 0;
+    try {
+      std::size_t used = 0;
+      tcp_port = std::stol(o.str("port"), &used);
+      if (used != o.str("port").size()) tcp_port = -1;
+    } catch (const std::exception&) {
+      tcp_port = -1;
+    }
+    if (tcp_port < 1 || tcp_port > 65535)
+      throw UsageError("--wire modbus-tcp: --port must be a TCP port, 1..65535");
+    ls.host = QString::fromStdString(o.str("host"));
+    ls.tcp_port = static_cast<quint16>(tcp_port);
+  }
+  if (ls.wire == io::Wire::text && !o.has("profile")) throw UsageError("--wire text needs --profile FILE");
+  if (o.integer("baud") < 0) throw UsageError("--baud must be a positive number of bit/s");
+  if (o.num("poll-hz") < 0) throw UsageError("--poll-hz must be 0 or a positive rate in Hz");
+  if (o.integer("slave-id") < 0 || o.integer("slave-id") > 247) throw UsageError("--slave-id must be 1..247");
+  ls.baud = static_cast<qint32>(o.integer("baud"));
+  ls.unit = static_cast<int>(o.integer("slave-id"));
+  ls.map = QString::fromStdString(o.str("map"));
+  ls.profile = QString::fromStdString(o.has("profile") ? o.str("profile") : std::string());
+  ls.poll_hz = o.num("poll-hz");
+  ls.rate_hz = static_cast<uint32_t>(o.integer("rate"));
+  if (o.has("calibration")) {
+    std::ifstream f(o.str("calibration"));
+    if (!f) throw UsageError("cannot read " + o.str("calibration"));
+    ls.calibration = io::Calibration::parse(std::string(std::istreambuf_iterator<char>(f), {}));
+  }
+  return ls;
+}
+
 /// An acceptance plan run over the link (the command line as the wizard, prompts answered by the plan's
 /// defaults): docs/acceptance.md, "Over the serial link".
 int run_plan_over_link(const Options& o, io::Source& link, const accept::Plan& plan,
-                       const std::filesystem::path& path) {
+                       const std::filesystem::path& path, const std::string& where) {
   const rig::RigConfig rigc = o.has("rig") ? rig::load_rig_file(o.str("rig")) : rig::default_rig();
   try {
     accept::validate_plan(plan, rigc);
@@ -60,7 +118,7 @@ int run_plan_over_link(const Options& o, io::Source& link, const accept::Plan& p
   {
     CampaignStore store = CampaignStore::create(part);
     accept::init_campaign(store, rigc, plan, "acquired");
-    store.set_meta("port", o.str("port"));
+    store.set_meta("port", where);
     accept::RunWriter writer(store);
     accept::TwinRunOptions opt;
     Progress bar("acceptance");
@@ -100,16 +158,14 @@ int run_plan_over_link(const Options& o, io::Source& link, const accept::Plan& p
     std::cout << j.dump() << std::endl;
   else
     std::printf("acceptance plan '%s' over %s: %zu records, %zu samples, %s -> %s\n", plan.id.c_str(),
-                o.str("port").c_str(), run.records.size(), samples, v.pass ? "pass" : "FAIL",
-                path.string().c_str());
+                where.c_str(), run.records.size(), samples, v.pass ? "pass" : "FAIL", path.string().c_str());
   return run.aborted.empty() ? 0 : 1;
 }
 
 int cmd_acquire(const std::vector<std::string>& args) {
   Options o("acquire", "Records from a DAQ device on a serial port (or Modbus TCP) into a campaign file.");
   o.value("port", "PATH",
-          "serial port (COM3, /dev/ttyUSB0, or a hydrocast-rig link); modbus-tcp: the TCP port (502)",
-          std::nullopt, true)
+          "serial port (COM3, /dev/ttyUSB0, or a hydrocast-rig link); modbus-tcp: the TCP port (502)")
       .value("wire", "line|modbus|text|modbus-tcp",
              "wire protocol (text: one line of numbers per sample; modbus-tcp: an Ethernet I/O module)",
              "line")
@@ -135,45 +191,47 @@ int cmd_acquire(const std::vector<std::string>& args) {
              "with --protocol: the rig file of the rig behind the link (default: the paper rig)")
       .value("serial", "S", "with --protocol: the cylinder's serial number", "DAQ-0001")
       .value("operator", "NAME", "with --protocol: who runs the test", "hydrocast-cli")
+      .flag("last",
+            "the link that worked last (wire, port or address, baud, map, profile, rates, calibration), "
+            "in hydrocast or an earlier acquire; instead of --port, --wire and the other link options")
       .flag("json", "print one JSON object with the figures");
   if (!o.parse(args)) return 0;
-  const bool tcp = o.str("wire") == "modbus-tcp";
-  const bool modbus = o.str("wire") == "modbus" || tcp, text = o.str("wire") == "text";
-  if (!modbus && !text && o.str("wire") != "line")
-    throw UsageError("--wire must be line, modbus, text or modbus-tcp");
-  if (tcp != o.has("host")) throw UsageError("--host goes with --wire modbus-tcp, and modbus-tcp needs it");
-  long tcp_port = 0;
-  if (tcp) {
-    try {
-      std::size_t used = 0;
-      tcp_port = std::stol(o.str("port"), &used);
-      if (used != o.str("port").size()) tcp_port = -1;
-    } catch (const std::exception&) {
-      tcp_port = -1;
+  io::LinkSettings ls;
+  if (o.on("last")) {
+    for (const char* n : kLinkOptions)
+      if (given(args, n))
+        throw UsageError(std::string("--last takes the link from the last working settings: leave out --") +
+                         n);
+    const std::optional<io::LinkSettings> l = io::last_working(app_settings());
+    if (!l) {
+      std::cerr
+          << "hydrocast-cli acquire: no link has worked yet (--last takes the last link that came up)\n";
+      return 1;
     }
-    if (tcp_port < 1 || tcp_port > 65535)
-      throw UsageError("--wire modbus-tcp: --port must be a TCP port, 1..65535");
+    ls = *l;
+  } else {
+    ls = link_from_options(o);
   }
+  const bool tcp = ls.wire == io::Wire::modbus_tcp;
+  const bool modbus = ls.wire == io::Wire::modbus_rtu || tcp, text = ls.wire == io::Wire::text;
+  const std::string where =
+      tcp ? ls.host.toStdString() + ":" + std::to_string(ls.tcp_port) : ls.port.toStdString();
   std::optional<io::TextProfile> profile;
   if (text) {
-    if (!o.has("profile")) throw UsageError("--wire text needs --profile FILE");
     try {
-      profile = io::load_text_profile(o.str("profile"));
+      profile = io::load_text_profile(ls.profile.toStdString());
     } catch (const io::TextProfileError& e) {
       throw UsageError(std::string("--profile: ") + e.what());
     }
     if (o.has("protocol")) throw UsageError("--protocol needs a device that takes commands (line or modbus)");
     if (o.num("stroke-flow") > 0) throw UsageError("--stroke-flow: a text device takes no commands");
-    if (o.integer("rate") > 0)
+    if (ls.rate_hz > 0)
       throw UsageError("--rate: a text device takes no commands; set its rate on the device");
   }
-  if (o.integer("baud") < 0) throw UsageError("--baud must be a positive number of bit/s");
-  if (o.num("poll-hz") < 0) throw UsageError("--poll-hz must be 0 or a positive rate in Hz");
-  if (o.integer("slave-id") < 0 || o.integer("slave-id") > 247) throw UsageError("--slave-id must be 1..247");
   std::optional<io::ModbusMap> map;
   if (modbus) {
     try {
-      map = io::ModbusMap::load(o.str("map"));
+      map = io::ModbusMap::load(ls.map.toStdString());
     } catch (const std::exception& e) {
       throw UsageError(std::string("--map: ") + e.what());
     }
@@ -184,15 +242,6 @@ int cmd_acquire(const std::vector<std::string>& args) {
   static char* argv[] = {name, nullptr};
   QCoreApplication app(argc, argv);
 
-  io::SerialLineOptions so;
-  so.port = QString::fromStdString(o.str("port"));
-  so.baud = o.integer("baud") > 0 ? static_cast<qint32>(o.integer("baud")) : 921600;
-  so.rate_hz = static_cast<uint32_t>(o.integer("rate"));
-  if (o.has("calibration")) {
-    std::ifstream f(o.str("calibration"));
-    if (!f) throw UsageError("cannot read " + o.str("calibration"));
-    so.calibration = io::Calibration::parse(std::string(std::istreambuf_iterator<char>(f), {}));
-  }
   const std::filesystem::path path = o.str("campaign");
   std::optional<accept::Plan> plan;
   if (o.has("protocol")) {
@@ -209,34 +258,23 @@ int cmd_acquire(const std::vector<std::string>& args) {
   CampaignStore* store_p = recording ? &*recording : nullptr;
   if (store_p && !store_p->meta("source")) {
     store_p->set_meta("source", "acquired");
-    store_p->set_sensors(so.calibration.annotate(rig::sensor_infos(rig::default_rig())));
+    store_p->set_sensors(ls.calibration.annotate(rig::sensor_infos(rig::default_rig())));
   }
   if (store_p) {
-    store_p->set_meta("port", tcp ? o.str("host") + ":" + o.str("port") : o.str("port"));
+    store_p->set_meta("port", where);
     if (modbus) store_p->set_meta("modbus_map", map->name);
     if (text) store_p->set_meta("text_profile", profile->name);
-    store_p->set_meta("calibration", so.calibration.to_json());
+    store_p->set_meta("calibration", ls.calibration.to_json());
   }
   const int64_t before = store_p ? store_p->sample_count() : 0;
 
-  // one settings record, one builder (io::open_link), as the desktop app's data source
-  io::LinkSettings ls;
-  ls.wire = io::wire_from_string(o.str("wire"));
-  ls.port = so.port;
-  ls.baud = static_cast<qint32>(o.integer("baud"));
-  if (tcp) {
-    ls.host = QString::fromStdString(o.str("host"));
-    ls.tcp_port = static_cast<quint16>(tcp_port);
-  }
-  ls.unit = static_cast<int>(o.integer("slave-id"));
-  ls.map = QString::fromStdString(o.str("map"));
-  ls.profile = QString::fromStdString(o.has("profile") ? o.str("profile") : std::string());
-  ls.poll_hz = o.num("poll-hz");
-  ls.rate_hz = so.rate_hz;
-  ls.calibration = so.calibration;
+  // one settings record, one builder (io::open_link), as the desktop app's data source; the record is
+  // remembered once its link is up (for --last, and offered first in the app's source dialog)
+  QSettings memory = app_settings();
   const std::unique_ptr<io::Source> source = io::open_link(ls);
   io::Source& link = *source;
-  if (plan) return run_plan_over_link(o, link, *plan, path);
+  io::remember_when_up(link, ls, memory);
+  if (plan) return run_plan_over_link(o, link, *plan, path, where);
   CampaignStore& store = *store_p;
   io::AcquisitionSession session(store, link);
   io::LinkStats stats;
@@ -251,10 +289,10 @@ int cmd_acquire(const std::vector<std::string>& args) {
       QTimer::singleShot(0, &app, [&] { app.exit(1); });
     }
   });
-  if (modbus && so.rate_hz > 0) {
+  if (modbus && ls.rate_hz > 0) {
     // the rig's sample rate is a holding register: set it once the device answers
     QObject::connect(&link, &io::Source::stateChanged,
-                     [&link, r = so.rate_hz](io::LinkState s, const QString&) {
+                     [&link, r = ls.rate_hz](io::LinkState s, const QString&) {
                        if (s == io::LinkState::streaming) link.send(daq::SetRate{0, r});
                      });
   }
@@ -307,7 +345,7 @@ int cmd_acquire(const std::vector<std::string>& args) {
         {"complete", c.complete},
         {"aborted", c.aborted},
         {"latency_ms", stats.latency_ms},
-        {"wire", o.str("wire")},
+        {"wire", std::string(io::to_string(ls.wire))},
         {"counts_losses", stats.counts_losses},
         {"polls", stats.polls},
         {"polls_per_s", modbus && wall_s > 0 ? static_cast<double>(stats.polls) / wall_s : 0.0},

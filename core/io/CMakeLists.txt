@@ -15,6 +15,7 @@ hc_core_library(hc_io
   SOURCES
     source.hpp source.cpp
     calibration.cpp
+    link_lifecycle.hpp link_lifecycle.cpp
     serial_port_worker.hpp serial_port_worker.cpp
     serial_line_transport.hpp serial_line_transport.cpp
     simulated_source.hpp simulated_source.cpp

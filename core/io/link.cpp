@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "io/link.hpp"
 
+#include <QSettings>
 #include <array>
 #include <string>
 #include <utility>
@@ -96,6 +97,51 @@ bool takes_commands(const LinkSettings& s) {
   } catch (const LinkError&) {
     return false;
   }
+}
+
+void save_last_working(const LinkSettings& s, QSettings& store) {
+  store.beginGroup(QStringLiteral("link/last"));
+  const std::string_view wire = to_string(s.wire);
+  store.setValue("wire", QString::fromLatin1(wire.data(), static_cast<qsizetype>(wire.size())));
+  store.setValue("port", s.port);
+  store.setValue("baud", s.baud);
+  store.setValue("host", s.host);
+  store.setValue("tcp_port", s.tcp_port);
+  store.setValue("unit", s.unit);
+  store.setValue("map", s.map);
+  store.setValue("profile", s.profile);
+  store.setValue("poll_hz", s.poll_hz);
+  store.setValue("rate_hz", s.rate_hz);
+  store.setValue("calibration", QString::fromStdString(s.calibration.to_json()));
+  store.endGroup();
+}
+
+std::optional<LinkSettings> last_working(const QSettings& store) {
+  const auto v = [&](const char* key) { return store.value(QStringLiteral("link/last/") + key); };
+  if (!v("wire").isValid()) return std::nullopt;
+  LinkSettings s;
+  try {
+    s.wire = wire_from_string(v("wire").toString().toStdString());
+    s.calibration = Calibration::parse(v("calibration").toString().toStdString());
+  } catch (const std::exception&) {
+    return std::nullopt;  // written by another version, or edited: not a record to connect with
+  }
+  s.port = v("port").toString();
+  s.baud = v("baud").toInt();
+  s.host = v("host").toString();
+  s.tcp_port = static_cast<quint16>(v("tcp_port").toUInt());
+  s.unit = v("unit").toInt();
+  s.map = v("map").toString();
+  s.profile = v("profile").toString();
+  s.poll_hz = v("poll_hz").toDouble();
+  s.rate_hz = v("rate_hz").toUInt();
+  return s;
+}
+
+void remember_when_up(Source& source, const LinkSettings& s, QSettings& store) {
+  QObject::connect(&source, &Source::stateChanged, &source, [s, &store](LinkState st, const QString&) {
+    if (st == LinkState::streaming) save_last_working(s, store);
+  });
 }
 
 }  // namespace hydrocast::io

@@ -3,17 +3,21 @@
 // from it: the desktop app's data source, its acceptance run and
 // `hydrocast-cli acquire` all go through open_link(), so every wire (the line
 // protocol, Modbus RTU and TCP with any register map, a text stream) is
-// reachable from each of them alike. Qt Core only.
+// reachable from each of them alike. The last record whose link came up is
+// remembered in the settings (last_working()). Qt Core only.
 #pragma once
 
 #include <QString>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string_view>
 
 #include "io/calibration.hpp"
 #include "io/source.hpp"
+
+class QSettings;
 
 namespace hydrocast::io {
 
@@ -50,5 +54,14 @@ std::unique_ptr<Source> open_link(const LinkSettings& s);
 /// Whether the device behind `s` takes the operator's set points: the line protocol, and Modbus with a
 /// register map that names command registers (of the shipped ones, the simulated rig's; docs/modbus.md).
 bool takes_commands(const LinkSettings& s);
+
+/// The last working link: every field of `s` under `link/last/` in `store` (the desktop app's settings
+/// file, which `hydrocast-cli acquire` shares).
+void save_last_working(const LinkSettings& s, QSettings& store);
+/// The record save_last_working() stored; nullopt when none was, or it is not understood.
+std::optional<LinkSettings> last_working(const QSettings& store);
+/// Stores `s` as the last working link whenever `source` reaches streaming (not before: a link that
+/// never came up is not remembered). `store` must outlive `source`.
+void remember_when_up(Source& source, const LinkSettings& s, QSettings& store);
 
 }  // namespace hydrocast::io

@@ -16,6 +16,7 @@
 
 #include "daq/modbus_rtu.hpp"
 #include "daq/sequence.hpp"
+#include "io/link_lifecycle.hpp"
 
 namespace hydrocast::io {
 
@@ -30,15 +31,24 @@ QModbusDataUnit::RegisterType unit_type(RegisterTable t) {
   return t == RegisterTable::input ? QModbusDataUnit::InputRegisters : QModbusDataUnit::HoldingRegisters;
 }
 
+/// The line settings and the slave id of the map where the options leave them to it.
+ModbusOptions with_map_defaults(ModbusOptions o) {
+  if (o.baud <= 0) o.baud = o.map.baud;
+  if (o.slave_id <= 0) o.slave_id = o.map.slave_id;
+  return o;
+}
+
 }  // namespace
 
-/// Lives in the source's thread; owns the Modbus client and its port.
-class ModbusRtuWorker : public SourceWorker {
+/// Lives in the source's thread; owns the Modbus client and its port. Its life (open, identify, lost and
+/// reconnected, given up) is run by the one LinkLifecycle.
+class ModbusRtuWorker : public SourceWorker, private LinkActions {
   Q_OBJECT
  public:
-  explicit ModbusRtuWorker(ModbusOptions opt) : opt_(std::move(opt)) {
-    if (opt_.baud <= 0) opt_.baud = opt_.map.baud;
-    if (opt_.slave_id <= 0) opt_.slave_id = opt_.map.slave_id;
+  explicit ModbusRtuWorker(ModbusOptions opt)
+      : opt_(with_map_defaults(std::move(opt))),
+        link_(*this, {where(), tcp() ? where() : opt_.port, opt_.reconnect_ms, opt_.identify_timeout_ms},
+              this) {
     blocks_ = opt_.map.plan();
     values_.resize(blocks_.size());
     for (std::size_t i = 0; i < blocks_.size(); ++i) values_[i].assign(blocks_[i].count, 0);
@@ -50,9 +60,6 @@ class ModbusRtuWorker : public SourceWorker {
  public slots:
   void begin() override {
     clock_.start();
-    reconnect_ = new QTimer(this);
-    reconnect_->setSingleShot(true);
-    connect(reconnect_, &QTimer::timeout, this, &ModbusRtuWorker::open_client);
     poll_timer_ = new QTimer(this);
     poll_timer_->setSingleShot(true);
     poll_timer_->setTimerType(Qt::PreciseTimer);
@@ -64,14 +71,11 @@ class ModbusRtuWorker : public SourceWorker {
     hb_ = new QTimer(this);
     connect(hb_, &QTimer::timeout, this, [this] {
       const auto it = opt_.map.commands.find("heartbeat");
-      if (opt_.heartbeat && it != opt_.map.commands.end() && state_ == LinkState::streaming)
+      if (opt_.heartbeat && it != opt_.map.commands.end() && link_.up())
         write_register("heartbeat", it->second, ++heartbeat_);
     });
     hb_->start(opt_.heartbeat_ms);
-    identify_ = new QTimer(this);
-    identify_->setSingleShot(true);
-    connect(identify_, &QTimer::timeout, this, &ModbusRtuWorker::on_identify_timeout);
-    open_client();
+    link_.start();
   }
 
   void end() override {
@@ -84,10 +88,9 @@ class ModbusRtuWorker : public SourceWorker {
       loop.exec();
     }
     flush_batch();
-    close_client();
-    for (QTimer* t : {tick_, hb_, reconnect_, identify_, poll_timer_})
+    link_.stop();  // the client closed; state closed
+    for (QTimer* t : {tick_, hb_, poll_timer_})
       if (t) t->stop();
-    set_state(LinkState::closed, {});
     update_stats(clock_.nsecsElapsed() * 1e-9);
   }
 
@@ -146,8 +149,8 @@ class ModbusRtuWorker : public SourceWorker {
                  : QString("%1 (Modbus slave %2)").arg(opt_.port).arg(opt_.slave_id);
   }
 
-  void open_client() {
-    if (state_ == LinkState::failed) return;
+  // ---- LinkActions ----
+  void open_link() override {
     if (tcp()) {
       client_ = new QModbusTcpClient(this);
       client_->setConnectionParameter(QModbusDevice::NetworkAddressParameter, opt_.host);
@@ -203,24 +206,45 @@ class ModbusRtuWorker : public SourceWorker {
     client_->disconnect(this);
     client_->deleteLater();
     client_ = nullptr;
-    if (!ever_open_ && !lost_) {
-      set_state(LinkState::failed, err);
-      emit errorOccurred(QString("cannot open %1: %2").arg(tcp() ? where() : opt_.port, err));
-      return;
-    }
-    set_state(LinkState::lost, err);
-    reconnect_->start(opt_.reconnect_ms);
+    link_.open_failed(err);
   }
 
-  void connected() {
-    ever_open_ = true;
-    answered_since_open_ = false;
+  void connected() { link_.opened(); }
+
+  void identify_link() override {
     consecutive_timeouts_ = 0;
     in_flight_ = 0;
-    set_state(LinkState::identifying, where());
-    identify_->start(opt_.identify_timeout_ms);
     next_poll_s_ = now();
     poll();
+  }
+
+  void close_link() override {
+    flush_batch();
+    close_client();
+  }
+
+  QString no_answer_text() const override {
+    if (tcp())
+      return QString(
+                 "%1 does not answer: no valid Modbus TCP reply in %2 ms (%3 timeouts). Check the unit id "
+                 "of the register map and that the device serves Modbus on that port")
+          .arg(where())
+          .arg(opt_.identify_timeout_ms)
+          .arg(stats_.timeouts);
+    return QString(
+               "%1 does not answer: no valid Modbus RTU reply in %2 ms (%3 timeouts at %4 baud). Check the "
+               "slave id, baud rate and parity of the register map, and that the device is powered")
+        .arg(where())
+        .arg(opt_.identify_timeout_ms)
+        .arg(stats_.timeouts)
+        .arg(opt_.baud);
+  }
+
+  void report_state(LinkState s, const QString& detail) override { set_state(s, detail); }
+  void report_error(const QString& message) override { emit errorOccurred(message); }
+  void report_event(const QString& message) override {
+    flush_batch();  // the samples before it were taken before it
+    emit_event(last_t_, "link", message);
   }
 
   void close_client() {
@@ -238,50 +262,7 @@ class ModbusRtuWorker : public SourceWorker {
     if (opening_ || connecting_ || !client_) return;
     if (e == QModbusDevice::ConnectionError || e == QModbusDevice::ReadError ||
         e == QModbusDevice::WriteError)
-      lose_link(client_->errorString());
-  }
-
-  void lose_link(const QString& why) {
-    flush_batch();
-    close_client();
-    identify_->stop();
-    if (!lost_) {  // one error per disconnect
-      lost_ = true;
-      const QString msg = QString("link to %1 lost: %2").arg(where(), why);
-      emit errorOccurred(msg);
-      emit_event(last_t_, "link", msg);
-    }
-    set_state(LinkState::lost, why);
-    reconnect_->start(opt_.reconnect_ms);
-  }
-
-  void fail(const QString& msg) {
-    close_client();
-    identify_->stop();
-    set_state(LinkState::failed, msg);
-    emit errorOccurred(msg);
-  }
-
-  void on_identify_timeout() {
-    if (answered_since_open_ || !client_) return;
-    if (ever_answered_) {  // the device came back but does not answer (yet): keep trying
-      lose_link(QString("no answer in %1 ms after reconnecting").arg(opt_.identify_timeout_ms));
-      return;
-    }
-    if (tcp()) {
-      fail(QString("%1 does not answer: no valid Modbus TCP reply in %2 ms (%3 timeouts). Check the unit id "
-                   "of the register map and that the device serves Modbus on that port")
-               .arg(where())
-               .arg(opt_.identify_timeout_ms)
-               .arg(stats_.timeouts));
-      return;
-    }
-    fail(QString("%1 does not answer: no valid Modbus RTU reply in %2 ms (%3 timeouts at %4 baud). Check the "
-                 "slave id, baud rate and parity of the register map, and that the device is powered")
-             .arg(where())
-             .arg(opt_.identify_timeout_ms)
-             .arg(stats_.timeouts)
-             .arg(opt_.baud));
+      link_.lost(client_->errorString());
   }
 
   void poll() {
@@ -347,15 +328,15 @@ class ModbusRtuWorker : public SourceWorker {
                               .arg(b.table == RegisterTable::input ? "input" : "holding")
                               .arg(b.address)
                               .arg(b.address + b.count - 1);
-      if (!ever_answered_) {
-        fail(msg);
+      if (!link_.ever_up()) {
+        link_.give_up(msg);
         return;
       }
       consecutive_timeouts_ = 0;
     } else if (e == QModbusDevice::TimeoutError) {
       ++stats_.timeouts;
-      if (++consecutive_timeouts_ >= opt_.lost_after_timeouts && ever_answered_ && answered_since_open_) {
-        lose_link(QString("no answer to %1 requests in a row").arg(consecutive_timeouts_));
+      if (++consecutive_timeouts_ >= opt_.lost_after_timeouts && link_.up()) {
+        link_.lost(QString("no answer to %1 requests in a row").arg(consecutive_timeouts_));
         return;
       }
     } else if (e == QModbusDevice::ReplyAbortedError) {
@@ -363,7 +344,7 @@ class ModbusRtuWorker : public SourceWorker {
     }
     if (--in_flight_ > 0) return;
     if (parts_ok_ == static_cast<int>(blocks_.size())) on_poll_complete();
-    if (state_ == LinkState::failed) {
+    if (link_.phase() == LinkPhase::failed) {
       if (stopping_) emit drained();
       return;
     }
@@ -380,10 +361,10 @@ class ModbusRtuWorker : public SourceWorker {
       }
       return nullptr;
     };
-    if (!ever_answered_ && m.identity) {
+    if (!link_.ever_up() && m.identity) {
       const double v = m.identity->field.raw(field_regs(m.identity->field));
       if (v != m.identity->value) {
-        fail(
+        link_.give_up(
             QString("%1 is not a %2: register %3 reads %4, the map expects %5")
                 .arg(where(), QString::fromStdString(m.name.empty() ? "device of this register map" : m.name))
                 .arg(m.identity->field.address)
@@ -393,17 +374,7 @@ class ModbusRtuWorker : public SourceWorker {
       }
     }
     ++stats_.polls;
-    if (!answered_since_open_) {
-      answered_since_open_ = true;
-      identify_->stop();
-      if (lost_) {
-        lost_ = false;
-        ++stats_.reconnects;
-        emit_event(last_t_, "link", QString("link to %1 restored").arg(where()));
-      }
-      ever_answered_ = true;
-      set_state(LinkState::streaming, where());
-    }
+    link_.identified();  // the first complete answer since the opening: up
     Sample s;
     s.epoch = m.epoch ? static_cast<uint32_t>(m.epoch->raw(field_regs(*m.epoch))) : 0;
     if (m.counter) {
@@ -411,11 +382,8 @@ class ModbusRtuWorker : public SourceWorker {
       const daq::SeqObservation o = seq_.observe(s.epoch, s.seq);
       if (o.status == daq::SeqStatus::duplicate || o.status == daq::SeqStatus::backwards)
         return;  // no new sample
-      if (o.status == daq::SeqStatus::new_epoch && seq_started_) {
-        ++stats_.resets;
-        flush_batch();
-        emit_event(last_t_, "link", QString("device reset: epoch %1").arg(s.epoch));
-      }
+      if (o.status == daq::SeqStatus::new_epoch && seq_started_)
+        link_.device_reset(QString("device reset: epoch %1").arg(s.epoch));
       seq_started_ = true;
     } else {
       s.seq = own_seq_++;
@@ -467,6 +435,8 @@ class ModbusRtuWorker : public SourceWorker {
     stats_.gaps = ss.gaps;
     stats_.missing = ss.missing;
     stats_.duplicates = ss.duplicates;
+    stats_.reconnects = link_.reconnects();
+    stats_.resets = link_.resets();
     const double dt = std::max(t - last_stats_t_, 1e-9);
     stats_.frames_per_s = static_cast<double>(stats_.frames - frames_last_) / dt;
     stats_.polls_per_s = static_cast<double>(stats_.polls - polls_last_) / dt;
@@ -478,17 +448,16 @@ class ModbusRtuWorker : public SourceWorker {
   }
 
   ModbusOptions opt_;
+  LinkLifecycle link_;
   std::vector<ReadBlock> blocks_;
   std::vector<std::vector<uint16_t>> values_;
   QModbusClient* client_ = nullptr;
   bool connecting_ = false;  ///< a TCP connection under way
-  QTimer *reconnect_ = nullptr, *tick_ = nullptr, *hb_ = nullptr, *identify_ = nullptr,
-         *poll_timer_ = nullptr;
+  QTimer *tick_ = nullptr, *hb_ = nullptr, *poll_timer_ = nullptr;
   QElapsedTimer clock_;
   daq::SequenceTracker seq_;
   LinkStats stats_;
-  bool opening_ = false, lost_ = false, ever_open_ = false, ever_answered_ = false,
-       answered_since_open_ = false;
+  bool opening_ = false;
   bool seq_started_ = false, stopping_ = false;
   int in_flight_ = 0, parts_ok_ = 0, consecutive_timeouts_ = 0;
   uint64_t generation_ = 0;

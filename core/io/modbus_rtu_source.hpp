@@ -7,7 +7,7 @@
 // and device resets (a new epoch); without one every poll is a sample. A
 // lost link (ConnectionError or ReadError from the port, or a device that
 // stops answering) closes the client and reconnects on a timer, with one
-// error per disconnect; a device that gives no valid answer within
+// error per disconnect (link_lifecycle.hpp); a device that gives no valid answer within
 // `identify_timeout_ms` of the first opening, or answers but does not fit
 // the map, is reported and given up.
 #pragma once
@@ -32,7 +32,7 @@ struct ModbusOptions {
   double poll_hz = 0;           ///< 0: as fast as the link allows (the next poll as soon as an answer is in)
   int timeout_ms = 100;         ///< answer timeout of one request
   int lost_after_timeouts = 4;  ///< consecutive timeouts that count as a lost link
-  int identify_timeout_ms = 1500;  ///< no valid answer this long after opening: give up
+  int identify_timeout_ms = 1500;  ///< no valid answer this long after the first opening: give up
   int reconnect_ms = 200;
   int tick_ms = 20;        ///< batch period towards the receiver
   int heartbeat_ms = 250;  ///< heartbeat register write period (when the map has one)

@@ -115,10 +115,7 @@ class SerialLineWorker : public SerialPortWorker {
   void note_reset(uint32_t epoch) {
     if (epoch == reset_epoch_) return;
     reset_epoch_ = epoch;
-    if (!seq_.has_last()) return;
-    ++stats_.resets;
-    flush_batch();
-    emit_event(last_t_, "link", QString("device reset: epoch %1").arg(epoch));
+    if (seq_.has_last()) device_reset(QString("device reset: epoch %1").arg(epoch));
   }
 
   void fill_stats(LinkStats& st) override {

@@ -5,9 +5,10 @@
 // runs there with direct calls, and samples leave in batches at tick rate.
 // A lost link (ResourceError, or the ReadError flood a pseudo-terminal
 // gives) closes the port and reopens it on a timer, with one error per
-// disconnect. A port that delivers bytes but no valid frame within
-// `identify_timeout_ms` is reported as not a HydroCast device (or a wrong
-// baud rate) and given up.
+// disconnect (link_lifecycle.hpp). A port that delivers bytes but no valid
+// frame within `identify_timeout_ms` of the first opening is reported as not
+// a HydroCast device (or a wrong baud rate) and given up; after the link was
+// up, such a reopening counts as still lost and is retried.
 #pragma once
 
 #include <QString>
@@ -27,7 +28,7 @@ struct SerialLineOptions {
   int tick_ms = 20;      ///< batch period towards the receiver
   int heartbeat_ms = 250;
   int reconnect_ms = 200;
-  int identify_timeout_ms = 1500;  ///< no valid frame this long after opening: give up
+  int identify_timeout_ms = 1500;  ///< no valid frame this long after the first opening: give up
   bool heartbeat = true;           ///< false: never send HB (tests of the device watchdog)
   Calibration calibration;
 };

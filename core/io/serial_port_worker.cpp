@@ -3,19 +3,17 @@
 
 namespace hydrocast::io {
 
+SerialPortWorker::SerialPortWorker(PortOptions o)
+    : po_(std::move(o)),
+      link_(*this, {po_.port, po_.port, po_.reconnect_ms, po_.identify_timeout_ms}, this) {}
+
 void SerialPortWorker::begin() {
   clock_.start();
-  reconnect_ = new QTimer(this);
-  reconnect_->setSingleShot(true);
-  connect(reconnect_, &QTimer::timeout, this, &SerialPortWorker::open_port);
   tick_ = new QTimer(this);
   tick_->setTimerType(Qt::PreciseTimer);
   connect(tick_, &QTimer::timeout, this, &SerialPortWorker::on_tick);
   tick_->start(po_.tick_ms);
-  identify_ = new QTimer(this);
-  identify_->setSingleShot(true);
-  connect(identify_, &QTimer::timeout, this, &SerialPortWorker::on_identify_timeout);
-  open_port();
+  link_.start();
 }
 
 void SerialPortWorker::end() {
@@ -27,19 +25,14 @@ void SerialPortWorker::end() {
     QElapsedTimer drain;
     drain.start();
     while (drain.elapsed() < 300 && port_->waitForReadyRead(50)) on_ready_read();
-    on_ready_read();
   }
   flush_batch();
-  close_port();
+  link_.stop();  // the rest of the bytes, the batch, the port closed; state closed
   if (tick_) tick_->stop();
-  if (reconnect_) reconnect_->stop();
-  if (identify_) identify_->stop();
-  set_state(LinkState::closed, {});
   update_stats(host_now());
 }
 
-void SerialPortWorker::open_port() {
-  if (state_ == LinkState::failed) return;
+void SerialPortWorker::open_link() {
   port_ = new QSerialPort(this);
   port_->setPortName(po_.port);
   port_->setBaudRate(po_.baud);
@@ -48,36 +41,28 @@ void SerialPortWorker::open_port() {
     const QString err = port_->errorString();
     delete port_;
     port_ = nullptr;
-    if (!ever_open_ && !lost_) {
-      set_state(LinkState::failed, err);
-      emit errorOccurred(QString("cannot open %1: %2").arg(po_.port, err));
-      return;
-    }
-    set_state(LinkState::lost, err);
-    reconnect_->start(po_.reconnect_ms);
+    link_.open_failed(err);
     return;
   }
   connect(port_, &QSerialPort::readyRead, this, &SerialPortWorker::on_ready_read);
   connect(port_, &QSerialPort::errorOccurred, this, &SerialPortWorker::on_error);
   bytes_at_open_ = bytes_;
-  got_valid_ = false;
-  if (lost_) {
-    ++stats_.reconnects;
-    emit_event(last_t_, "link", QString("link to %1 restored").arg(po_.port));
-    lost_ = false;
-  }
-  ever_open_ = true;
-  set_state(LinkState::identifying, po_.port);
-  on_open();
-  identify_->start(po_.identify_timeout_ms);
+  link_.opened();
 }
 
-void SerialPortWorker::close_port() {
+void SerialPortWorker::close_link() {
+  on_ready_read();
+  flush_batch();
   if (!port_) return;
   port_->disconnect(this);
   port_->close();
   port_->deleteLater();
   port_ = nullptr;
+}
+
+void SerialPortWorker::report_event(const QString& message) {
+  flush_batch();  // the samples before it were taken before it
+  emit_event(last_t_, "link", message);
 }
 
 void SerialPortWorker::on_error(QSerialPort::SerialPortError e) {
@@ -86,36 +71,7 @@ void SerialPortWorker::on_error(QSerialPort::SerialPortError e) {
     emit errorOccurred(QString("%1: %2").arg(po_.port, port_ ? port_->errorString() : QString()));
     return;
   }
-  lose_link(port_ ? port_->errorString() : QString("link lost"));
-}
-
-void SerialPortWorker::lose_link(const QString& why) {
-  on_ready_read();
-  flush_batch();
-  close_port();
-  identify_->stop();
-  if (!lost_) {  // one error per disconnect
-    lost_ = true;
-    emit errorOccurred(QString("link to %1 lost: %2").arg(po_.port, why));
-    emit_event(last_t_, "link", QString("link to %1 lost: %2").arg(po_.port, why));
-  }
-  set_state(LinkState::lost, why);
-  reconnect_->start(po_.reconnect_ms);
-}
-
-void SerialPortWorker::on_identify_timeout() {
-  if (got_valid_ || !port_) return;
-  const QString msg = no_valid_data(bytes_ - bytes_at_open_);
-  close_port();
-  set_state(LinkState::failed, msg);
-  emit errorOccurred(msg);
-}
-
-void SerialPortWorker::got_valid() {
-  if (got_valid_) return;
-  got_valid_ = true;
-  identify_->stop();
-  set_state(LinkState::streaming, po_.port);
+  link_.lost(port_ ? port_->errorString() : QString("link lost"));
 }
 
 void SerialPortWorker::write_bytes(const char* data, qint64 n) {
@@ -139,6 +95,8 @@ void SerialPortWorker::on_tick() {
 void SerialPortWorker::update_stats(double now) {
   fill_stats(stats_);
   stats_.bytes = bytes_;
+  stats_.reconnects = link_.reconnects();
+  stats_.resets = link_.resets();
   stats_.frames_per_s =
       now > last_stats_t_ ? static_cast<double>(stats_.frames - frames_last_) / (now - last_stats_t_) : 0.0;
   frames_last_ = stats_.frames;

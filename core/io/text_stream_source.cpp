@@ -82,10 +82,7 @@ class TextStreamWorker : public SerialPortWorker {
     if (std::isfinite(last_t_) && s.t < last_t_) {
       // the device's clock went back: it restarted
       ++epoch_;
-      ++stats_.resets;
-      flush_batch();
-      emit_event(last_t_, "link",
-                 QString("device time went back from %1 s to %2 s: a restart").arg(last_t_).arg(s.t));
+      device_reset(QString("device time went back from %1 s to %2 s: a restart").arg(last_t_).arg(s.t));
     }
     s.epoch = epoch_;
     if (l.has_seq) {

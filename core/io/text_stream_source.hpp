@@ -20,7 +20,7 @@ struct TextStreamOptions {
   qint32 baud = 0;   ///< 0: the profile's
   int tick_ms = 20;  ///< batch period towards the receiver
   int reconnect_ms = 200;
-  int identify_timeout_ms = 3000;  ///< no line that fits the profile this long after opening: give up
+  int identify_timeout_ms = 3000;  ///< no fitting line this long after the first opening: give up
   Calibration calibration;
 };
 

@@ -3,6 +3,8 @@
 # rig's --log, never against the acquiring side's own counters.
 hc_gtest(test_io_units LABELS io SOURCES test_io_units.cpp DEPS hc_io hc_rig Qt6::Core TIMEOUT 60)
 hc_gtest(test_io_text LABELS io SOURCES test_io_text.cpp DEPS hc_io TIMEOUT 60)
+# the one reconnect state machine with a mock transport, and the last working link remembered
+hc_gtest(test_io_reconnect LABELS io SOURCES test_io_reconnect.cpp DEPS hc_io Qt6::Core TIMEOUT 60)
 if(UNIX AND TARGET hydrocast-rig AND TARGET hydrocast-cli)
   hc_gtest(test_io_link LABELS io SOURCES test_io_link.cpp link_harness.cpp DEPS hc_io hc_daq hc_data Qt6::Core TIMEOUT 300)
   # a text-stream device (hydrocast-rig --wire text) read through a profile
@@ -35,3 +37,10 @@ if(UNIX AND TARGET hydrocast-rig AND TARGET hydrocast-cli)
     DEPS hc_io hc_accept hc_daq hc_data Qt6::Core TIMEOUT 400)
   add_dependencies(test_io_acceptance hydrocast-rig hydrocast-cli)
 endif()
+# acquire remembers the last working link in the desktop app's settings: in the tests, settings of their own
+foreach(t test_io_link test_io_text_link test_io_soak test_io_modbus test_io_modbus_bench test_io_modbus_soak
+    test_io_acceptance)
+  if(TEST ${t})
+    set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/settings")
+  endif()
+endforeach()

@@ -210,6 +210,65 @@ TEST(RigLink, NotAHydroCastDeviceGivesAClearErrorWithin2s) {
   EXPECT_LE(a.wall_s, 2.0);
 }
 
+// The link that came up is remembered (in the desktop app's settings): acquire --last opens it again, with
+// its sample rate; before any link has worked it says so, and a link that never came up is not remembered.
+TEST(RigLink, LastOpensTheLinkThatWorkedLast) {
+  const QByteArray saved = qgetenv("XDG_CONFIG_HOME");
+  const std::string config = tmp_path("config-last");
+  std::filesystem::create_directories(config);
+  qputenv("XDG_CONFIG_HOME", QByteArray::fromStdString(config));  // the settings the children see
+  struct Run {
+    int exit_code = -1;
+    std::string err;
+    nlohmann::json figures;
+  };
+  const auto acquire_last = [](const std::string& db, const QStringList& extra = {}) {
+    QProcess p;
+    p.start(QString::fromStdString(bin("hydrocast-cli")),
+            QStringList{"acquire", "--last", "--campaign", QString::fromStdString(db), "--seconds", "2",
+                        "--json"} +
+                extra);
+    p.waitForFinished(60000);
+    Run r;
+    r.exit_code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    r.err = p.readAllStandardError().toStdString();
+    const std::string out = p.readAllStandardOutput().toStdString();
+    if (!out.empty()) r.figures = nlohmann::json::parse(out, nullptr, false);
+    return r;
+  };
+  const Run none = acquire_last(tmp_path("last-0.hcdb"));
+  EXPECT_EQ(none.exit_code, 1);
+  EXPECT_NE(none.err.find("no link has worked yet"), std::string::npos) << none.err;
+  const Acquired nowhere = acquire(tmp_path("no-such-port"), tmp_path("last-1.hcdb"), 1.0);
+  EXPECT_EQ(nowhere.exit_code, 1) << "a port that does not open";
+  EXPECT_NE(acquire_last(tmp_path("last-2.hcdb")).err.find("no link has worked yet"), std::string::npos)
+      << "a link that never came up is not remembered";
+
+  const std::string link = tmp_path("rig-last"), log = tmp_path("rig-last.log");
+  Rig rig(link, log, {});  // 1000 Hz unless told otherwise
+  const Acquired first = acquire(link, tmp_path("last-3.hcdb"), 2.0, {"--rate", "500"});
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  const std::string db = tmp_path("last-4.hcdb");
+  const Run again = acquire_last(db);
+  rig.stop();
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  std::printf("--last: %lld samples, %.0f samples/s\n", again.figures.value("received", -1LL),
+              again.figures.value("samples_per_s", -1.0));
+  EXPECT_EQ(again.figures.value("wire", std::string()), "line");
+  EXPECT_GT(again.figures.value("received", 0LL), 200);
+  EXPECT_LT(again.figures.value("samples_per_s", 1e9), 750.0)
+      << "the remembered rate (500 Hz) was not asked for";
+  EXPECT_EQ(again.figures.value("received", -1LL), again.figures.value("stored", -2LL));
+  EXPECT_EQ(hydrocast::CampaignStore::open(db).meta("port").value_or(""), link);
+  const Run both = acquire_last(tmp_path("last-5.hcdb"), {"--port", "/dev/ttyS0"});
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_NE(both.err.find("leave out --port"), std::string::npos) << both.err;
+  if (saved.isNull())
+    qunsetenv("XDG_CONFIG_HOME");
+  else
+    qputenv("XDG_CONFIG_HOME", saved);
+}
+
 // A bare host on the pty: feeds the watchdog, sets valves and heater, then
 // stops the heartbeat and waits for the safe state.
 TEST(RigLink, HeartbeatLossPutsTheRigInItsSafeStateWithinTheWatchdogTime) {

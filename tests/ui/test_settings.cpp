@@ -4,19 +4,24 @@
 // schema is read and left untouched; bad values read as defaults; the
 // units helper against hand values (1 MPa = 10 bar, 1e-4 m^3/s = 6 L/min);
 // the live view's readouts and axis titles follow the units; the window
-// layout survives a restart; the preferences dialog returns what was chosen.
+// layout survives a restart; the preferences dialog returns what was chosen;
+// the source dialog offers the last working link when no source was chosen.
 #include <QComboBox>
 #include <QSplitter>
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "io/link.hpp"
+#include "io/mock_transport.hpp"
 #include "plot/plot_panel.hpp"
 #include "settings/app_settings.hpp"
 #include "settings/units.hpp"
+#include "sources/io_source.hpp"
 #include "test_support.hpp"
 #include "widgets/live_view.hpp"
 #include "widgets/main_window.hpp"
 #include "widgets/preferences_dialog.hpp"
+#include "widgets/source_dialog.hpp"
 
 using namespace hydrocast;
 using namespace hydrocast::ui;
@@ -211,6 +216,60 @@ class TestSettings : public QObject {
     d.show();
     QVERIFY(QTest::qWaitForWindowExposed(&d));
     QVERIFY(d.grab().save(test::screenshot_dir() + QStringLiteral("/preferences.png")));
+  }
+
+  void sourceDialogOffersTheLastWorkingLink() {
+    QTemporaryDir dir;
+    const QString ini = dir.filePath("last.conf");
+    {
+      AppSettings fresh(ini);
+      QVERIFY(!fresh.hasSource());
+      QVERIFY(!fresh.lastWorkingLink());
+      QCOMPARE(initial_source(fresh).kind, QStringLiteral("simulated"));
+    }
+    {  // a Modbus RTU link came up in hydrocast-cli acquire, which writes the same file
+      io::LinkSettings l;
+      l.wire = io::Wire::modbus_rtu;
+      l.port = QStringLiteral("/dev/ttyUSB4");
+      l.baud = 38400;
+      l.unit = 7;
+      l.map = QStringLiteral("/maps/press.json");
+      QSettings raw(ini, QSettings::IniFormat);
+      io::save_last_working(l, raw);
+    }
+    AppSettings s(ini);
+    const SourceSettings offered = initial_source(s);
+    QCOMPARE(offered.kind, QStringLiteral("modbus-rtu"));
+    QCOMPARE(offered.modbus_port, QStringLiteral("/dev/ttyUSB4"));
+    QCOMPARE(offered.modbus_baud, 38400);
+    QCOMPARE(offered.modbus_unit, 7);
+    QCOMPARE(offered.modbus_map, QStringLiteral("/maps/press.json"));
+    SourceDialog d(offered);
+    const SourceSettings chosen = d.settings();  // the dialog opens on it
+    QCOMPARE(chosen.kind, QStringLiteral("modbus-rtu"));
+    QCOMPARE(chosen.modbus_port, QStringLiteral("/dev/ttyUSB4"));
+    QCOMPARE(chosen.modbus_baud, 38400);
+    QCOMPARE(chosen.modbus_unit, 7);
+    QCOMPARE(chosen.modbus_map, QStringLiteral("/maps/press.json"));
+    QCOMPARE(link_of(chosen)->map, QStringLiteral("/maps/press.json"));
+    // a source chosen explicitly wins over the last working link
+    SourceSettings replay;
+    replay.kind = QStringLiteral("replay");
+    replay.replay_file = QStringLiteral("/data/a.hcdb");
+    s.setSource(replay);
+    QVERIFY(s.hasSource());
+    QCOMPARE(initial_source(s).kind, QStringLiteral("replay"));
+    // the app's own link is remembered once it streams, not before
+    io::LinkSettings line;
+    line.wire = io::Wire::line;
+    line.port = QStringLiteral("/dev/ttyACM1");
+    io::MockTransport src;
+    s.rememberWhenUp(src, line);
+    src.set_state(io::LinkState::identifying, QStringLiteral("/dev/ttyACM1"));
+    QCOMPARE(s.lastWorkingLink()->wire, io::Wire::modbus_rtu);
+    src.set_state(io::LinkState::streaming, QStringLiteral("/dev/ttyACM1"));
+    QCOMPARE(s.lastWorkingLink()->wire, io::Wire::line);
+    QCOMPARE(s.lastWorkingLink()->port, QStringLiteral("/dev/ttyACM1"));
   }
 };
 

@@ -85,6 +85,14 @@ void AppSettings::setSource(const SourceSettings& r) {
   s_->setValue("source/modbus-tcp/map", r.modbus_tcp_map);
 }
 
+bool AppSettings::hasSource() const { return s_->contains("source/kind"); }
+
+std::optional<io::LinkSettings> AppSettings::lastWorkingLink() const { return io::last_working(*s_); }
+
+void AppSettings::rememberWhenUp(io::Source& source, const io::LinkSettings& link) {
+  io::remember_when_up(source, link, *s_);
+}
+
 DisplaySettings AppSettings::display() const {
   DisplaySettings d;
   d.pressure = pressure_unit_from_key(s_->value("units/pressure").toString()).value_or(d.pressure);

@@ -11,7 +11,9 @@
 #include <QString>
 #include <QStringList>
 #include <memory>
+#include <optional>
 
+#include "io/link.hpp"
 #include "settings/theme.hpp"
 #include "settings/units.hpp"
 
@@ -76,6 +78,13 @@ class AppSettings {
 
   SourceSettings source() const;
   void setSource(const SourceSettings& s);
+  /// Whether a data source was chosen (setSource); without one source() reads the defaults.
+  bool hasSource() const;
+  /// The last link that came up, in the app or in `hydrocast-cli acquire` (link/last/...).
+  std::optional<io::LinkSettings> lastWorkingLink() const;
+  /// Remembers `link` as the last working link whenever `source` reaches streaming; `source` must not
+  /// outlive these settings.
+  void rememberWhenUp(io::Source& source, const io::LinkSettings& link);
 
   /// Values that are missing or not understood read as the defaults.
   DisplaySettings display() const;

@@ -47,6 +47,44 @@ std::optional<io::LinkSettings> link_of(const SourceSettings& s) {
   return l;
 }
 
+SourceSettings source_of(const io::LinkSettings& l, SourceSettings base) {
+  SourceSettings& s = base;
+  switch (l.wire) {
+    case io::Wire::line:
+      s.kind = QStringLiteral("serial");
+      s.serial_port = l.port;
+      if (l.baud > 0) s.serial_baud = l.baud;
+      break;
+    case io::Wire::modbus_rtu:
+      s.kind = QStringLiteral("modbus-rtu");
+      s.modbus_port = l.port;
+      if (l.baud > 0) s.modbus_baud = l.baud;
+      if (l.unit > 0) s.modbus_unit = l.unit;
+      s.modbus_map = l.map;
+      break;
+    case io::Wire::modbus_tcp:
+      s.kind = QStringLiteral("modbus-tcp");
+      s.modbus_tcp_host = l.host;
+      s.modbus_tcp_port = l.tcp_port;
+      s.modbus_tcp_unit = l.unit;
+      s.modbus_tcp_map = l.map;
+      break;
+    case io::Wire::text:
+      s.kind = QStringLiteral("text");
+      s.text_port = l.port;
+      if (l.baud > 0) s.text_baud = l.baud;
+      s.text_profile = l.profile;
+      break;
+  }
+  return s;
+}
+
+SourceSettings initial_source(const AppSettings& a) {
+  if (a.hasSource()) return a.source();
+  if (const auto last = a.lastWorkingLink()) return source_of(*last, a.source());
+  return a.source();
+}
+
 QString source_name(const SourceSettings& s) {
   if (s.kind == QLatin1String("serial"))
     return IoSource::tr("Serial %1, %2 Bd").arg(s.serial_port).arg(s.serial_baud);

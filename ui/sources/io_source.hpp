@@ -20,6 +20,12 @@ namespace hydrocast::ui {
 /// The link record (io::open_link) of the app's data-source settings: the line protocol, Modbus RTU or TCP
 /// with the chosen register map, a text stream; nullopt for the simulated rig, a replay, or no port chosen.
 std::optional<io::LinkSettings> link_of(const SourceSettings& s);
+/// The app's data-source settings for a link record, the inverse of link_of: `base` with the kind and the
+/// fields of that kind set from `l` (the calibration and rates are not the data source's settings).
+SourceSettings source_of(const io::LinkSettings& l, SourceSettings base = {});
+/// What the source dialog offers first: the source chosen; without one, the last working link (in the
+/// app or `hydrocast-cli acquire`); without that, the defaults (the simulated rig).
+SourceSettings initial_source(const AppSettings& a);
 /// The source's name for the link line ("Modbus RTU /dev/ttyUSB0, 19200 Bd, unit 1").
 QString source_name(const SourceSettings& s);
 

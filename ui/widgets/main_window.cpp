@@ -128,7 +128,7 @@ void MainWindow::buildUi() {
   });
   auto* src = menuBar()->addMenu(tr("&Source"));
   src->addAction(tr("Data &source and settings\u2026"), this, [this] {
-    SourceDialog d(settings_.source(), this);
+    SourceDialog d(initial_source(settings_), this);  // without a choice yet: the last working link
     if (d.exec() == QDialog::Accepted) {
       settings_.setSource(d.settings());
       applySource(d.settings());
@@ -423,7 +423,9 @@ void MainWindow::applySource(const SourceSettings& s) {
     // protocol and the simulated rig's Modbus map take the operator's set points (docs/acquisition.md)
     const QString name = source_name(s);
     try {
-      source_ = std::make_unique<IoSource>(io::open_link(*link), name, rig, io::takes_commands(*link));
+      auto src = std::make_unique<IoSource>(io::open_link(*link), name, rig, io::takes_commands(*link));
+      settings_.rememberWhenUp(src->source(), *link);  // offered first when no source is chosen
+      source_ = std::move(src);
     } catch (const std::exception& e) {
       statusBar()->showMessage(tr("%1 not started: %2").arg(name, QString::fromUtf8(e.what())), 10000);
     }
