@@ -15,3 +15,6 @@ endif()
 # Every Markdown file the sources cite is in the repository (scripts/check-doc-refs.sh).
 add_test(NAME docs_refs COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-doc-refs.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs_refs PROPERTIES LABELS core)
+# docs/architecture.md names every folder of the tree and only files that exist (scripts/check-architecture.sh).
+add_test(NAME docs_architecture COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-architecture.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs_architecture PROPERTIES LABELS core)
