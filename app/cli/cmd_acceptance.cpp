@@ -14,6 +14,7 @@
 
 #ifdef HC_HAVE_REPORT
 #include "report/certificate.hpp"
+#include "report/report_writer.hpp"
 #endif
 
 namespace hydrocast::cli {

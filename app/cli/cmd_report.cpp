@@ -12,6 +12,7 @@
 #include "cli.hpp"
 #include "gui_app.hpp"
 #include "report/exports.hpp"
+#include "report/report_writer.hpp"
 
 namespace hydrocast::cli {
 namespace {

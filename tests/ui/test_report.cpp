@@ -29,6 +29,7 @@
 #include "report/chart_render.hpp"
 #include "report/exports.hpp"
 #include "report/report.hpp"
+#include "report/report_writer.hpp"
 #include "test_support.hpp"
 
 using namespace hydrocast;

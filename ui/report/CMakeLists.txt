@@ -1,13 +1,25 @@
-# ui/report: the report (HTML and PDF) and the exports the desktop app and
-# hydrocast-cli share (library hc_report). Its charts are drawn on Qt Charts
-# (chart_render.cpp), the same renderer as the app's interactive charts, so
-# it needs Qt Widgets and a QApplication; the command line makes one on the
-# offscreen platform, no display needed.
-add_library(hc_report STATIC chart.cpp chart_render.cpp report_builder.cpp report_writer.cpp exports.cpp
+# ui/report: the report model and its page renderers, shared by the desktop
+# app and hydrocast-cli.
+# hc_report_model: the report as a model (sections, tables, numbers, chart
+# descriptions; report.hpp, chart.hpp), loaded (report_data), computed
+# (report_analysis) and laid out as sections (report_builder), and the test
+# certificate's model. Qt Core and Gui value types only: no widgets, no
+# painting.
+add_library(hc_report_model STATIC chart.cpp report_data.cpp report_analysis.cpp report_builder.cpp
   certificate.cpp)
-target_include_directories(hc_report PUBLIC ${PROJECT_SOURCE_DIR}/ui ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(hc_report PUBLIC Qt6::Widgets Qt6::Charts Qt6::Svg hc_eval hc_predict hc_data hc_accept)
-target_compile_definitions(hc_report PRIVATE HC_VERSION="${PROJECT_VERSION}")
+target_include_directories(hc_report_model PUBLIC ${PROJECT_SOURCE_DIR}/ui ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(hc_report_model PUBLIC Qt6::Gui hc_eval hc_predict hc_data hc_accept)
+target_compile_definitions(hc_report_model PRIVATE HC_VERSION="${PROJECT_VERSION}")
+set_target_properties(hc_report_model PROPERTIES AUTOMOC OFF)
+hc_target_defaults(hc_report_model)
+
+# hc_report: the renderers that only lay out pages (HTML with inline SVG, PDF)
+# through the one chart renderer on Qt Charts (chart_render.cpp), the same as
+# the app's interactive charts, so it needs Qt Widgets and a QApplication; the
+# command line makes one on the offscreen platform, no display needed. And
+# the exports (weights, data, report files).
+add_library(hc_report STATIC chart_render.cpp report_writer.cpp exports.cpp)
+target_link_libraries(hc_report PUBLIC hc_report_model Qt6::Widgets Qt6::Charts Qt6::Svg)
 set_target_properties(hc_report PROPERTIES AUTOMOC OFF)
 hc_target_defaults(hc_report)
 

@@ -9,6 +9,7 @@
 #include "data/csv.hpp"
 #include "predict/export.hpp"
 #include "predict/model_file.hpp"
+#include "report/report_writer.hpp"
 
 namespace hydrocast::report {
 

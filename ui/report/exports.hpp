@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "report/report.hpp"
+#include "report/report_writer.hpp"
 
 namespace hydrocast::predict {
 struct Model;

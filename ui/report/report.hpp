@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The HydroCast report: a campaign and a model file turned into one document
-// (rig and sensors, the campaign's conditions, the model and its node
-// search, metrics against every baseline, per-regime errors, predicted
-// against measured displacement, error scatter, robustness, runtime table,
-// positioning) and written as a self-contained HTML file or an A4 PDF.
-// Its charts are drawn on Qt Charts (report/chart_render.hpp): a QApplication
-// must exist (the offscreen platform will do). The numbers come from eval::evaluate_model,
-// the function behind `hydrocast-cli evaluate`. See docs/report.md.
+// The HydroCast report model: a campaign and a model file turned into one
+// document of sections, tables (every number with the JSON pointer into
+// `hydrocast-cli evaluate --json` it came from), paragraphs and chart
+// descriptions (report/chart.hpp): rig and sensors, the campaign's
+// conditions, the model and its node search, metrics against every
+// baseline, per-regime errors, predicted against measured displacement,
+// error scatter, robustness, runtime table, positioning. No widgets and no
+// painting here: report_writer.hpp lays it out as HTML or PDF pages and the
+// results view shows it on screen. See docs/report.md.
 #pragma once
 
 #include <QString>
@@ -103,22 +104,5 @@ struct ReportInputs {
 /// Loads, evaluates and lays out the report. Throws ReportError (unreadable
 /// file, model and campaign that do not belong together, bad positioning file).
 Report build_report(const ReportInputs& in);
-
-enum class Format { html, pdf };
-/// Format from the file's extension (.html, .htm, .pdf, any case); throws
-/// ReportError naming the extension otherwise.
-Format format_of(const std::filesystem::path& out);
-
-/// Writes the report (to a temporary file next to `out`, renamed when
-/// complete, so a failure leaves no partial file).
-void write_html(const Report& r, const std::filesystem::path& out);
-/// A4 portrait, page numbers "page N of M", charts as vectors, text as text.
-/// Returns the number of pages.
-int write_pdf(const Report& r, const std::filesystem::path& out);
-/// By extension; returns the number of pages (1 for HTML).
-int write_report(const Report& r, const std::filesystem::path& out);
-
-/// The HTML text itself (what write_html writes).
-QByteArray html_text(const Report& r);
 
 }  // namespace hydrocast::report

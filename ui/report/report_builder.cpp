@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// build_report: gathers the campaign, the model and its evaluation and lays
-// them out as sections of tables and charts.
+// build_report: the sections of tables and charts of the report model, laid
+// out from what report_data.hpp loads and report_analysis.hpp computes.
 #include <QDateTime>
 #include <algorithm>
 #include <cmath>
@@ -19,6 +19,8 @@
 #include "numeric/line_fit.hpp"
 #include "predict/model_file.hpp"
 #include "report/report.hpp"
+#include "report/report_analysis.hpp"
+#include "report/report_data.hpp"
 
 #ifndef HC_VERSION
 #define HC_VERSION "unknown"
@@ -102,32 +104,6 @@ QString nodes_text(const std::vector<int>& h) {
   QStringList s;
   for (int v : h) s << QString::number(v);
   return s.size() == 1 ? s[0] : "(" + s.join(", ") + ")";
-}
-
-struct Predictions {
-  std::vector<eval::Row> rows;
-  std::map<std::string, std::vector<double>> by_model;
-};
-
-/// Predictions of every model on rows, through the functions evaluate_model uses.
-Predictions predict_rows(const eval::CampaignData& data, const predict::Model& m, std::vector<eval::Row> rows,
-                         const eval::RowSettings& rs) {
-  Predictions p;
-  p.rows = std::move(rows);
-  if (p.rows.empty()) return p;
-  p.by_model["cascade"] = eval::cascade_batch(m.cascade, p.rows, rs);
-  if (m.has_ensemble) p.by_model["ensemble"] = eval::ensemble_batch(m.ensemble, p.rows, rs);
-  if (m.has_single_bp) p.by_model["single_bp"] = eval::single_batch(m.single_bp, p.rows, rs);
-  const eval::Oracle oracle(data.rig);
-  for (const eval::Row& r : p.rows) {
-    p.by_model["kinematic"].push_back(
-        eval::kinematic_predict(data.strokes[static_cast<std::size_t>(r.stroke)], r.i,
-                                m.baselines.kinematic_n, data.sample_period, rs.horizon));
-    if (!rs.measured_flow) continue;  // eq. 17 and the oracle read the measured flow
-    p.by_model["eq17"].push_back(eval::eq17_predict(data, r, m.baselines, rs));
-    p.by_model["oracle"].push_back(oracle.predict(r, rs.horizon));
-  }
-  return p;
 }
 
 QString channel_name(Channel c) {
@@ -737,20 +713,6 @@ Section scatter_section(const eval::CampaignData& data, const predict::Model& m,
   return s;
 }
 
-/// Least-squares slope of y over x (0 for fewer than two points).
-double ls_slope(const std::vector<double>& x, const std::vector<double>& y, std::size_t a, std::size_t b) {
-  if (b <= a) return 0.0;
-  const numeric::LineFit f = numeric::fit_line(std::span<const double>(x.data() + a, b - a),
-                                               std::span<const double>(y.data() + a, b - a));
-  return f.ok() ? f.slope : 0.0;
-}
-
-double median_of(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
-
 /// The characteristic plots a rig engineer reads, from the measured channels
 /// of every complete stroke: piston speed against load pressure per flow and
 /// temperature, pressures against displacement, and the flow not accounted
@@ -758,25 +720,7 @@ double median_of(std::vector<double> v) {
 /// against the pressure difference across the piston.
 Section characteristics_section(const eval::CampaignData& data) {
   Section s{QStringLiteral("characteristics"), QStringLiteral("Characteristics of the cylinder"), {}};
-  const double s0 = data.rig.piston_area();
-  struct Point {
-    double pn, dp, v, leak, flow, temp;
-  };
-  std::vector<Point> pts;
-  for (const auto& st : data.strokes) {
-    const std::size_t n = st.size();
-    if (n < 20) continue;
-    // the middle 60 % of the stroke: past the start transient, before the end
-    const std::size_t a = n / 5, b = n - n / 5;
-    const double v = ls_slope(st.t, st.x, a, b);
-    std::vector<double> pn(st.pn.begin() + static_cast<std::ptrdiff_t>(a),
-                           st.pn.begin() + static_cast<std::ptrdiff_t>(b));
-    std::vector<double> dp, qs;
-    for (std::size_t i = a; i < b; ++i) dp.push_back(st.pn[i] - st.pr[i]), qs.push_back(st.qs[i]);
-    const double q = median_of(qs);
-    if (!std::isfinite(v) || !std::isfinite(q)) continue;
-    pts.push_back({median_of(pn), median_of(dp), v, q - s0 * v, st.condition.flow_m3s, st.condition.temp_c});
-  }
+  const std::vector<StrokeCharacteristic> pts = stroke_characteristics(data);
   s.blocks.push_back(
       para(QString("From the measured channels of %1 complete strokes; each point is one stroke: "
                    "speed from a least-squares fit of displacement over the middle 60 % of the "
@@ -785,8 +729,8 @@ Section characteristics_section(const eval::CampaignData& data) {
                    "internal and external leakage, plus the flow sensor's error.")
                .arg(pts.size())));
   // groups: flow set point and temperature (to 5 degC), at most 8 series
-  std::map<std::pair<long, long>, std::vector<const Point*>> groups;
-  for (const Point& p : pts)
+  std::map<std::pair<long, long>, std::vector<const StrokeCharacteristic*>> groups;
+  for (const StrokeCharacteristic& p : pts)
     groups[{std::lround(p.flow * 6e4 * 10), std::lround(p.temp / 5.0)}].push_back(&p);
   Chart sp;
   sp.id = QStringLiteral("speed-load");
@@ -806,7 +750,7 @@ Section characteristics_section(const eval::CampaignData& data) {
         QString("%1 L/min, %2 °C").arg(key.first / 10.0, 0, 'f', 1).arg(key.second * 5.0, 0, 'f', 0);
     Series a{name, {}, Series::Style::points, {}};
     Series b{name, {}, Series::Style::points, {}};
-    for (const Point* p : members) {
+    for (const StrokeCharacteristic* p : members) {
       a.points.emplace_back(p->pn * 1e-6, p->v * 1e3);
       b.points.emplace_back(p->dp * 1e-6, p->leak * 6e4);
     }
@@ -1040,73 +984,18 @@ Section positioning_section(const json& pj) {
   return s;
 }
 
-template <class F>
-auto guarded(const std::string& what, F&& f) -> decltype(f()) {
-  try {
-    return f();
-  } catch (const ReportError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw ReportError(what + ": " + e.what());
-  }
-}
-
 }  // namespace
 
 Report build_report(const ReportInputs& in) {
   auto step = [&](double f, const std::string& what) {
     if (in.progress && !in.progress(f, what)) throw ReportError("report cancelled");
   };
-  step(0.0, "loading");
-  const std::string cpath = in.campaign.string(), mpath = in.model.string();
-  const eval::CampaignData data =
-      guarded("campaign '" + cpath + "'", [&] { return eval::load_campaign(cpath); });
-  std::vector<Stroke> all;
-  std::vector<SensorInfo> sensors;
-  std::map<std::string, std::string> meta;
-  guarded("campaign '" + cpath + "'", [&] {
-    const CampaignStore st = CampaignStore::open(in.campaign);
-    all = st.strokes(false);
-    sensors = st.sensors();
-    meta = st.all_meta();
-    return 0;
-  });
-  predict::LoadExpectations ex;
-  ex.rig = predict::RigIdentity{data.rig.id, data.rig.cylinder.bore, data.rig.cylinder.rod,
-                                data.rig.cylinder.stroke};
-  const predict::Model m = guarded("model '" + mpath + "'", [&] {
-    try {
-      return predict::load_model(mpath, ex);
-    } catch (const predict::ModelFileError& e) {
-      if (e.field().rfind("rig", 0) == 0 && std::string(e.what()).find("trained on") != std::string::npos)
-        throw ReportError("model '" + mpath + "' does not belong to campaign '" + cpath + "': " + e.what());
-      throw;
-    }
-  });
-  std::optional<json> pos;
-  if (in.positioning) {
-    const std::string p = in.positioning->string();
-    std::ifstream f(*in.positioning);
-    if (!f) throw ReportError("positioning file '" + p + "': cannot be read");
-    try {
-      pos = json::parse(f);
-    } catch (const std::exception& e) {
-      throw ReportError("positioning file '" + p + "': not JSON: " + e.what());
-    }
-    if (!pos->is_object()) throw ReportError("positioning file '" + p + "': not a JSON object");
-  }
-  const eval::ModelSummary sum = guarded("model '" + mpath + "'", [&] { return eval::summary_of(m); });
-  const std::vector<int> test = eval::test_strokes_of(data, sum);
-  if (test.empty())
-    throw ReportError("model '" + mpath + "' does not belong to campaign '" + cpath +
-                      "': none of the model's test strokes is in the campaign");
-  step(0.05, "evaluating");
-  eval::RobustnessOptions ro;
-  ro.repetitions = in.robustness_repetitions;
-  const json ev = guarded("evaluation of model '" + mpath + "' on campaign '" + cpath + "'",
-                          [&] { return eval::evaluate_model(data, m, ro); });
-  const eval::RowSettings rs = eval::row_settings_of(m);
-
+  const ReportData rd = load_report_data(in, 0.0, 0.4);
+  const eval::CampaignData& data = rd.data;
+  const predict::Model& m = rd.model;
+  const json& ev = rd.evaluation;
+  const std::vector<int>& test = rd.test;
+  const eval::RowSettings& rs = rd.rows;
   Report r;
   r.title = QStringLiteral("HydroCast report");
   r.created_utc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
@@ -1133,36 +1022,18 @@ Report build_report(const ReportInputs& in) {
     r.sections.push_back(phases_section(ev));
   r.sections.push_back(scatter_section(data, m, test, rs, in.max_scatter_points));
   step(0.5, "rig and campaign");
-  r.sections.push_back(rig_section(data, sensors));
-  r.sections.push_back(campaign_section(in.campaign, all, data, meta));
-  r.sections.push_back(model_section(m, sum, in.model));
+  r.sections.push_back(rig_section(data, rd.sensors));
+  r.sections.push_back(campaign_section(in.campaign, rd.strokes, data, rd.meta));
+  r.sections.push_back(model_section(m, rd.summary, in.model));
   r.sections.push_back(characteristics_section(data));
   r.sections.push_back(robustness_section(ev));
   step(0.7, "runtime");
   r.sections.push_back(guarded("runtime table", [&] { return runtime_section(data, m); }));
-  if (pos)
+  if (rd.positioning)
     r.sections.push_back(guarded("positioning file '" + in.positioning->string() + "'",
-                                 [&] { return positioning_section(*pos); }));
+                                 [&] { return positioning_section(*rd.positioning); }));
   step(0.8, "laid out");
   return r;
-}
-
-Format format_of(const std::filesystem::path& out) {
-  std::string e = out.extension().string();
-  std::transform(e.begin(), e.end(), e.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (e == ".html" || e == ".htm") return Format::html;
-  if (e == ".pdf") return Format::pdf;
-  throw ReportError("--out '" + out.string() + "': unknown extension '" +
-                    (e.empty() ? std::string("(none)") : e) + "' (expected .html, .htm or .pdf)");
-}
-
-int write_report(const Report& r, const std::filesystem::path& out) {
-  if (format_of(out) == Format::html) {
-    write_html(r, out);
-    return 1;
-  }
-  return write_pdf(r, out);
 }
 
 }  // namespace hydrocast::report

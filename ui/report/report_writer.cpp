@@ -14,6 +14,7 @@
 
 #include "report/chart_render.hpp"
 #include "report/report.hpp"
+#include "report/report_writer.hpp"
 
 namespace hydrocast::report {
 namespace {
@@ -416,6 +417,24 @@ int write_pdf(const Report& r, const fs::path& out) {
   if (!p.end()) throw ReportError("cannot write '" + out.string() + "'");
   af.commit();
   return total;
+}
+
+Format format_of(const std::filesystem::path& out) {
+  std::string e = out.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (e == ".html" || e == ".htm") return Format::html;
+  if (e == ".pdf") return Format::pdf;
+  throw ReportError("--out '" + out.string() + "': unknown extension '" +
+                    (e.empty() ? std::string("(none)") : e) + "' (expected .html, .htm or .pdf)");
+}
+
+int write_report(const Report& r, const std::filesystem::path& out) {
+  if (format_of(out) == Format::html) {
+    write_html(r, out);
+    return 1;
+  }
+  return write_pdf(r, out);
 }
 
 }  // namespace hydrocast::report

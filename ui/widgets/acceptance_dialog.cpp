@@ -20,6 +20,7 @@
 #include <set>
 
 #include "report/certificate.hpp"
+#include "report/report_writer.hpp"
 
 namespace hydrocast::ui {
 
