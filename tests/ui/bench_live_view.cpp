@@ -118,9 +118,9 @@ class BenchLiveView : public QObject {
     QTimer stroke;
     int dir_sign = 1;
     connect(&stroke, &QTimer::timeout, [&] {
-      rig::RigInputs u = src.lastCommand();
+      rig::Setpoints u = src.lastCommand();
       u.valve7 = dir_sign;
-      u.throttle9_area = 4e-6;
+      u.throttle9 = 6.0 / 60000.0;  // 6 L/min
       dir_sign = -dir_sign;
       src.command(u);
     });

@@ -224,7 +224,7 @@ class TestExperimentRun : public QObject {
     QVERIFY(alarm_logged);
 
     // the emergency stop by hand, with the heater on again and valves moving
-    rig::RigInputs u = src.lastCommand();
+    rig::Setpoints u = src.lastCommand();
     u.heater_on = true;
     u.valve17 = 1;
     src.command(u);

@@ -46,7 +46,7 @@ std::unique_ptr<IoSource> serial_source(const QString& link) {
   o.port = link;
   o.baud = 921600;
   return std::make_unique<IoSource>(std::make_unique<io::SerialLineTransport>(o), QStringLiteral("test"),
-                                    rig::default_rig(), true);
+                                    true);
 }
 
 }  // namespace
@@ -71,22 +71,6 @@ class TestIoSource : public QObject {
     QVERIFY2(QFile::exists(rig_binary()), qPrintable(rig_binary()));
   }
 
-  void throttleFlowInvertsThrottleArea() {
-    const rig::RigConfig rig = rig::default_rig();
-    for (double load : {1e6, 4.5e6, 9e6}) {
-      for (double lpm : {0.5, 2.0, 6.0, 9.0}) {
-        const double q = lpm / 60000.0;
-        const double area = rig::throttle_area_for(rig, load, q);
-        const double back = IoSource::throttle_flow_for(rig, load, area);
-        QVERIFY2(std::abs(back - q) < 1e-6 * q, qPrintable(QString("load %1 Pa, %2 L/min -> %3 L/min")
-                                                               .arg(load)
-                                                               .arg(lpm)
-                                                               .arg(back * 60000.0, 0, 'g', 10)));
-      }
-    }
-    QCOMPARE(IoSource::throttle_flow_for(rig, 3e6, 0.0), 0.0);
-  }
-
   void commandsAndEmergencyStopReachTheRig() {
     const QString link = dir_.filePath("rig-a"), log = dir_.filePath("rig-a.log");
     RigProcess rigp(link, log);
@@ -99,10 +83,10 @@ class TestIoSource : public QObject {
     QVERIFY(src->health().up);
     // extend at 6 L/min against 3 MPa: v = q / S0 on the rig file's bore
     const rig::RigConfig rig = rig::default_rig();
-    rig::RigInputs u = src->lastCommand();
-    u.relief25_set = 3e6;
+    rig::Setpoints u = src->lastCommand();
+    u.relief25 = 3e6;
     u.valve17 = 0;
-    u.throttle9_area = rig::throttle_area_for(rig, u.relief25_set, 6.0 / 60000.0);
+    u.throttle9 = 6.0 / 60000.0;  // the flow set point, as the protocol's TH9 carries it
     u.valve7 = 1;
     src->command(u);
     QTRY_VERIFY_WITH_TIMEOUT(std::isfinite(last_x_) && last_x_ > 0.02, 8000);
@@ -138,17 +122,15 @@ class TestIoSource : public QObject {
     o.port = link;
     o.map = io::ModbusMap::load("hydrocast-rig");
     QVERIFY(!o.map.commands.empty());
-    IoSource src(std::make_unique<io::ModbusRtuSource>(std::move(o)), QStringLiteral("modbus"),
-                 rig::default_rig(), true);
+    IoSource src(std::make_unique<io::ModbusRtuSource>(std::move(o)), QStringLiteral("modbus"), true);
     samples_ = 0;
     last_x_ = NAN;
     track(src);
     src.start();
     QTRY_VERIFY_WITH_TIMEOUT(samples_ > 20, 8000);
-    const rig::RigConfig rig = rig::default_rig();
-    rig::RigInputs u = src.lastCommand();
-    u.relief25_set = 3e6;
-    u.throttle9_area = rig::throttle_area_for(rig, u.relief25_set, 6.0 / 60000.0);
+    rig::Setpoints u = src.lastCommand();
+    u.relief25 = 3e6;
+    u.throttle9 = 6.0 / 60000.0;
     u.valve7 = 1;
     src.command(u);
     QTRY_VERIFY_WITH_TIMEOUT(std::isfinite(last_x_) && last_x_ > 0.02, 10000);

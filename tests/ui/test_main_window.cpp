@@ -131,7 +131,7 @@ class TestMainWindow : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     auto* sim = qobject_cast<SimRigSource*>(w.source());
     QVERIFY(sim);
-    rig::RigInputs u = sim->lastCommand();
+    rig::Setpoints u = sim->lastCommand();
     u.valve7 = 1;
     u.valve17 = 1;
     u.heater_on = true;

@@ -110,7 +110,7 @@ void ExperimentRun::enter(Phase p) {
   emit changed();
 }
 
-void ExperimentRun::act(const rig::RigInputs& u, const QString& what) {
+void ExperimentRun::act(const rig::Setpoints& u, const QString& what) {
   if (src_.commandable()) {
     src_.command(u);
     awaiting_ = false;
@@ -171,8 +171,8 @@ void ExperimentRun::beginCondition() {
     nextCondition();
     return;
   }
-  rig::RigInputs u = src_.lastCommand();
-  u.relief25_set = c->load_pa;
+  rig::Setpoints u = src_.lastCommand();
+  u.relief25 = c->load_pa;
   u.valve17 = 1;
   u.valve7 = -1;
   u.heater_on = true;
@@ -197,7 +197,7 @@ void ExperimentRun::nextCondition() {
 }
 
 void ExperimentRun::safeState() {
-  rig::RigInputs u = src_.lastCommand();
+  rig::Setpoints u = src_.lastCommand();
   u.valve7 = 0;
   u.valve17 = 0;
   if (src_.commandable()) src_.command(u);
@@ -345,16 +345,11 @@ void ExperimentRun::onSamples(const SampleBatch& batch) {
       const bool done = still_since_ >= 0 && s.t - still_since_ > 0.3;
       if (done || s.t - t_phase_ > 20.0) {
         if (!done) log("info", tr("cylinder 12 did not reach the retracted end in 20 s"));
-        rig::RigInputs u = src_.lastCommand();
+        rig::Setpoints u = src_.lastCommand();
         u.valve17 = 0;
         u.valve7 = 0;
-        if (c->valve8_only) {
-          u.throttle9_area = 0.0;
-          u.valve8_flow = c->flow_m3s;
-        } else {
-          u.throttle9_area = rig::throttle_area_for(rig_, c->load_pa, c->flow_m3s);
-          u.valve8_flow = 0.0;
-        }
+        u.throttle9 = c->valve8_only ? 0.0 : c->flow_m3s;
+        u.valve8 = c->valve8_only ? c->flow_m3s : 0.0;
         enter(Phase::settle);
         act(u, c->valve8_only
                    ? tr("speed-control valve 8 set to %1 L/min").arg(c->flow_m3s / kLmin, 0, 'f', 1)
@@ -368,7 +363,7 @@ void ExperimentRun::onSamples(const SampleBatch& batch) {
       }
     } else if (phase_ == Phase::heat) {
       if (std::isfinite(s.measured.temp) && std::abs(s.measured.temp - c->temp_c) <= proto_.temp_tolerance) {
-        rig::RigInputs u = src_.lastCommand();
+        rig::Setpoints u = src_.lastCommand();
         u.valve7 = 1;
         enter(Phase::extend);
         rec_.clear();
@@ -395,7 +390,7 @@ void ExperimentRun::onSamples(const SampleBatch& batch) {
 
 void ExperimentRun::finishStroke() {
   const auto c = current();
-  rig::RigInputs u = src_.lastCommand();
+  rig::Setpoints u = src_.lastCommand();
   u.valve7 = 0;
   act(u, tr("directional valve 7 to centre"));
   awaiting_ = false;  // centring needs no confirmation to store the stroke

@@ -95,7 +95,7 @@ class ExperimentRun : public QObject {
 
  private:
   void enter(Phase p);
-  void act(const rig::RigInputs& u, const QString& what);
+  void act(const rig::Setpoints& u, const QString& what);
   void beginCondition();
   void nextCondition();
   void abortStroke(const QString& why);

@@ -100,13 +100,8 @@ QString source_name(const SourceSettings& s) {
   return s.kind;
 }
 
-IoSource::IoSource(std::unique_ptr<io::Source> source, QString name, rig::RigConfig rig, bool commandable,
-                   QObject* parent)
-    : SampleSource(parent),
-      src_(std::move(source)),
-      name_(std::move(name)),
-      rig_(std::move(rig)),
-      commandable_(commandable) {
+IoSource::IoSource(std::unique_ptr<io::Source> source, QString name, bool commandable, QObject* parent)
+    : SampleSource(parent), src_(std::move(source)), name_(std::move(name)), commandable_(commandable) {
   src_->setParent(nullptr);
   connect(src_.get(), &io::Source::samplesReady, this, &IoSource::onBatch);
   connect(src_.get(), &io::Source::statsUpdated, this, &IoSource::onStats);
@@ -156,40 +151,30 @@ void IoSource::onState(io::LinkState s, const QString& detail) {
   emit healthChanged(health_);
   // a device that comes back (or was reset) gets the operator's settings again
   if (up && !was_up && commandable_ && sent_any_) {
-    const rig::RigInputs u = last_;
+    const rig::Setpoints u = last_;
     sent_any_ = false;
     command(u);
   }
 }
 
-double IoSource::throttle_flow_for(const rig::RigConfig& rig, double load_pa, double area) {
-  if (!(area > 0)) return 0.0;
-  const double p = std::max(load_pa, 1e5);
-  double lo = 0.0, hi = 1e-4;  // 6 L/min is 1e-4 m^3/s; widen until the area is covered
-  for (int i = 0; i < 20 && rig::throttle_area_for(rig, p, hi) < area; ++i) hi *= 2;
-  for (int i = 0; i < 60; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (rig::throttle_area_for(rig, p, mid) < area ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
-
-void IoSource::command(const rig::RigInputs& u) {
+void IoSource::command(const rig::Setpoints& s) {
   if (!commandable_) return;
   const bool all = !sent_any_;
-  if (all || u.relief25_set != last_.relief25_set)
-    src_->send(daq::SetRelief25{0, static_cast<int32_t>(std::lround(u.relief25_set / 1000.0))});
-  if (all || u.throttle9_area != last_.throttle9_area || u.relief25_set != last_.relief25_set)
-    src_->send(
-        daq::SetThrottle9{0, milli_l_per_min(throttle_flow_for(rig_, u.relief25_set, u.throttle9_area))});
-  if (all || u.valve8_flow != last_.valve8_flow)
-    src_->send(daq::SetValve8{0, milli_l_per_min(u.valve8_flow)});
-  if (all || u.heater_set != last_.heater_set)
-    src_->send(daq::SetHeaterSetpoint{0, static_cast<int32_t>(std::lround(u.heater_set * 100.0))});
-  if (all || u.heater_on != last_.heater_on) src_->send(daq::SetHeater{0, u.heater_on});
-  if (all || u.valve17 != last_.valve17) src_->send(daq::SetDirectionalValve{0, 17, position_of(u.valve17)});
-  if (all || u.valve7 != last_.valve7) src_->send(daq::SetDirectionalValve{0, 7, position_of(u.valve7)});
-  last_ = u;
+  if (all || s.relief25 != last_.relief25)
+    src_->send(daq::SetRelief25{0, static_cast<int32_t>(std::lround(s.relief25 / 1000.0))});
+  // the system pressure and the shut-off valve only when the operator changes them: a device map
+  // without those commands then never sees them
+  if (s.relief23 != last_.relief23)
+    src_->send(daq::SetRelief23{0, static_cast<int32_t>(std::lround(s.relief23 / 1000.0))});
+  if (s.line_a_shut != last_.line_a_shut) src_->send(daq::SetShutoff26{0, s.line_a_shut});
+  if (all || s.throttle9 != last_.throttle9) src_->send(daq::SetThrottle9{0, milli_l_per_min(s.throttle9)});
+  if (all || s.valve8 != last_.valve8) src_->send(daq::SetValve8{0, milli_l_per_min(s.valve8)});
+  if (all || s.heater_set != last_.heater_set)
+    src_->send(daq::SetHeaterSetpoint{0, static_cast<int32_t>(std::lround(s.heater_set * 100.0))});
+  if (all || s.heater_on != last_.heater_on) src_->send(daq::SetHeater{0, s.heater_on});
+  if (all || s.valve17 != last_.valve17) src_->send(daq::SetDirectionalValve{0, 17, position_of(s.valve17)});
+  if (all || s.valve7 != last_.valve7) src_->send(daq::SetDirectionalValve{0, 7, position_of(s.valve7)});
+  last_ = s;
   sent_any_ = true;
 }
 

@@ -2,8 +2,8 @@
 // The desktop app's view of a core/io source (io::Source): the DAQ line
 // protocol over a serial port, Modbus RTU, or any other transport of
 // core/io. Converts its batches, statistics and link states to the app's
-// SampleSource, and the operator's settings (rig::RigInputs) to the
-// protocol's command frames, sending only what changed.
+// SampleSource, and the operator's set points (rig::Setpoints, the
+// protocol's own vocabulary) to its command frames, sending only what changed.
 #pragma once
 
 #include <memory>
@@ -11,7 +11,6 @@
 
 #include "io/link.hpp"
 #include "io/source.hpp"
-#include "rig/rig_config.hpp"
 #include "settings/app_settings.hpp"
 #include "sources/sample_source.hpp"
 
@@ -35,16 +34,15 @@ class IoSource : public SampleSource {
   /// `commandable`: the device obeys the operator's commands (valves,
   /// relief valve, flows, heater), as HydroCast's simulated rig and a DAQ
   /// with actuator outputs do; `rig` converts throttle areas to flows.
-  IoSource(std::unique_ptr<io::Source> source, QString name, rig::RigConfig rig, bool commandable,
-           QObject* parent = nullptr);
+  IoSource(std::unique_ptr<io::Source> source, QString name, bool commandable, QObject* parent = nullptr);
   ~IoSource() override;
 
   QString name() const override { return name_; }
   void start() override;
   void stop() override;
   bool commandable() const override { return commandable_; }
-  void command(const rig::RigInputs& u) override;
-  rig::RigInputs lastCommand() const override { return last_; }
+  void command(const rig::Setpoints& s) override;
+  rig::Setpoints lastCommand() const override { return last_; }
   LinkHealth health() const override { return health_; }
   /// Sends the protocol's ESTOP (the device centres valves 7 and 17 and
   /// switches the heater off by itself) and records that state.
@@ -52,9 +50,6 @@ class IoSource : public SampleSource {
   void clearEmergency() override;
 
   io::Source& source() { return *src_; }
-  /// Flow of throttle 9 [m^3/s] that gives `area` at `load_pa` on this rig
-  /// (the inverse of rig::throttle_area_for, by bisection).
-  static double throttle_flow_for(const rig::RigConfig& rig, double load_pa, double area);
 
  private:
   void onBatch(const io::SampleBatch& b);
@@ -63,10 +58,9 @@ class IoSource : public SampleSource {
 
   std::unique_ptr<io::Source> src_;
   QString name_;
-  rig::RigConfig rig_;
   bool commandable_ = false;
   bool sent_any_ = false;
-  rig::RigInputs last_;
+  rig::Setpoints last_;
   LinkHealth health_;
 };
 

@@ -21,8 +21,8 @@ class ReplaySource : public SampleSource {
   void start() override;
   void stop() override;
   bool commandable() const override { return false; }
-  void command(const rig::RigInputs&) override {}
-  rig::RigInputs lastCommand() const override { return {}; }
+  void command(const rig::Setpoints&) override {}
+  rig::Setpoints lastCommand() const override { return {}; }
   LinkHealth health() const override;
 
  private:

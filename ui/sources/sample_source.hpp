@@ -13,7 +13,7 @@
 
 #include "data/sample.hpp"
 #include "io/source.hpp"  // declares the Event meta type for every signal that carries one
-#include "rig/rig_model.hpp"
+#include "rig/setpoints.hpp"
 
 namespace hydrocast::ui {
 
@@ -44,18 +44,20 @@ class SampleSource : public QObject {
   /// True when the rig takes the operator's settings through the source
   /// (the simulated rig); otherwise the operator acts and confirms.
   virtual bool commandable() const = 0;
-  /// Sends the operator's settings to the rig; ignored when not commandable.
-  virtual void command(const rig::RigInputs& u) = 0;
+  /// Sends the operator's settings to the rig, as the DAQ protocol's set points (valve positions, load
+  /// and system pressure, flow set points, shut-off valve, heater); ignored when not commandable. The twin
+  /// turns them into its own inputs in one place (rig::inputs_for), a device takes them as commands.
+  virtual void command(const rig::Setpoints& s) = 0;
   /// The settings last sent (or the rig's initial settings).
-  virtual rig::RigInputs lastCommand() const = 0;
+  virtual rig::Setpoints lastCommand() const = 0;
   virtual LinkHealth health() const = 0;
   /// Emergency stop: valves 7 and 17 centred, heater off. A device with its
   /// own emergency stop (the line protocol's ESTOP) is sent that instead.
   virtual void emergencyStop() {
-    rig::RigInputs u = lastCommand();
-    u.valve7 = u.valve17 = 0;
-    u.heater_on = false;
-    command(u);
+    rig::Setpoints s = lastCommand();
+    s.valve7 = s.valve17 = 0;
+    s.heater_on = false;
+    command(s);
   }
   /// The operator acknowledged the emergency stop (the device may leave its safe state).
   virtual void clearEmergency() {}

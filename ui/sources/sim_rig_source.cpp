@@ -30,7 +30,9 @@ class SimRigWorker : public QObject {
   void end() {
     if (timer_) timer_->stop();
   }
-  void apply(const rig::RigInputs& u) { rig_.command(u); }
+  /// The set points in the twin's inputs; what the protocol does not set (a disturbance's force, the
+  /// pump's ripple) stays as it is.
+  void apply(const rig::Setpoints& s) { rig_.command(rig::inputs_for(opt_.rig, s, rig_.inputs())); }
   void setSpeed(double s) { speed_ = std::max(s, 0.01); }
   void setPlugged(bool p) {
     if (p == plugged_) return;
@@ -111,12 +113,12 @@ SimRigSource::SimRigSource(Options options, QObject* parent)
   worker_ = new SimRigWorker(this, opt_);
   worker_->moveToThread(&thread_);
   connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
-  last_ = rig::RigInputs{};
-  last_.relief25_set = opt_.load_pa;
+  last_ = rig::Setpoints{};
+  last_.relief25 = opt_.load_pa;
   last_.heater_set = opt_.temp_c;
   // the rig starts with these settings
-  QMetaObject::invokeMethod(worker_, [w = worker_, u = last_] { w->apply(u); });
-  snap_.inputs = last_;
+  QMetaObject::invokeMethod(worker_, [w = worker_, s = last_] { w->apply(s); });
+  snap_.inputs = rig::inputs_for(opt_.rig, last_);
   thread_.start();
 }
 
@@ -146,15 +148,15 @@ void SimRigSource::stop() {
       worker_, [w = worker_] { w->end(); }, Qt::BlockingQueuedConnection);
 }
 
-void SimRigSource::command(const rig::RigInputs& u) {
+void SimRigSource::command(const rig::Setpoints& s) {
   {
     std::lock_guard lk(mu_);
-    last_ = u;
+    last_ = s;
   }
-  QMetaObject::invokeMethod(worker_, [w = worker_, u] { w->apply(u); });
+  QMetaObject::invokeMethod(worker_, [w = worker_, s] { w->apply(s); });
 }
 
-rig::RigInputs SimRigSource::lastCommand() const {
+rig::Setpoints SimRigSource::lastCommand() const {
   std::lock_guard lk(mu_);
   return last_;
 }

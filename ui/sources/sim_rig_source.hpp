@@ -43,8 +43,8 @@ class SimRigSource : public SampleSource {
   void start() override;
   void stop() override;
   bool commandable() const override { return true; }
-  void command(const rig::RigInputs& u) override;
-  rig::RigInputs lastCommand() const override;
+  void command(const rig::Setpoints& s) override;
+  rig::Setpoints lastCommand() const override;
   LinkHealth health() const override;
 
   void setSpeed(double speed);
@@ -64,7 +64,7 @@ class SimRigSource : public SampleSource {
   mutable std::mutex mu_;
   Snapshot snap_;
   LinkHealth health_;
-  rig::RigInputs last_;
+  rig::Setpoints last_;
   bool running_ = false;
 };
 

@@ -423,7 +423,7 @@ void MainWindow::applySource(const SourceSettings& s) {
     // protocol and the simulated rig's Modbus map take the operator's set points (docs/acquisition.md)
     const QString name = source_name(s);
     try {
-      auto src = std::make_unique<IoSource>(io::open_link(*link), name, rig, io::takes_commands(*link));
+      auto src = std::make_unique<IoSource>(io::open_link(*link), name, io::takes_commands(*link));
       settings_.rememberWhenUp(src->source(), *link);  // offered first when no source is chosen
       source_ = std::move(src);
     } catch (const std::exception& e) {
