@@ -244,6 +244,12 @@ void command(Writer& w, uint32_t id, std::string_view verb) {
   w.sep();
   w.put(verb);
 }
+/// A command with one set point: "$C,<id>,<verb>,<value with its decimals>".
+void set_point_command(Writer& w, uint32_t id, std::string_view verb, int32_t counts, int decimals) {
+  command(w, id, verb);
+  w.sep();
+  fixed_set_point(w, counts, decimals);
+}
 
 void write_body(Writer& w, const StartStreaming& f) { command(w, f.id, "START"); }
 void write_body(Writer& w, const StopStreaming& f) { command(w, f.id, "STOP"); }
@@ -262,40 +268,24 @@ void write_body(Writer& w, const SetDirectionalValve& f) {
   w.sep();
   w.put(enum_text(f.position, kValveText));
 }
-void write_body(Writer& w, const SetRelief25& f) {
-  command(w, f.id, "RV25");
-  w.sep();
-  fixed_set_point(w, f.kpa, kKpaDecimals);
-}
-void write_body(Writer& w, const SetRelief23& f) {
-  command(w, f.id, "RV23");
-  w.sep();
-  fixed_set_point(w, f.kpa, kKpaDecimals);
-}
+void write_body(Writer& w, const SetRelief25& f) { set_point_command(w, f.id, "RV25", f.kpa, kKpaDecimals); }
+void write_body(Writer& w, const SetRelief23& f) { set_point_command(w, f.id, "RV23", f.kpa, kKpaDecimals); }
 void write_body(Writer& w, const SetShutoff26& f) {
   command(w, f.id, "SV26");
   w.sep();
   w.put(f.shut ? '1' : '0');
 }
 void write_body(Writer& w, const SetThrottle9& f) {
-  command(w, f.id, "TH9");
-  w.sep();
-  fixed_set_point(w, f.ml_min, kFlowDecimals);
+  set_point_command(w, f.id, "TH9", f.ml_min, kFlowDecimals);
 }
-void write_body(Writer& w, const SetValve8& f) {
-  command(w, f.id, "SC8");
-  w.sep();
-  fixed_set_point(w, f.ml_min, kFlowDecimals);
-}
+void write_body(Writer& w, const SetValve8& f) { set_point_command(w, f.id, "SC8", f.ml_min, kFlowDecimals); }
 void write_body(Writer& w, const SetHeater& f) {
   command(w, f.id, "HEAT");
   w.sep();
   w.put(f.on ? '1' : '0');
 }
 void write_body(Writer& w, const SetHeaterSetpoint& f) {
-  command(w, f.id, "HEATSP");
-  w.sep();
-  fixed_set_point(w, f.cdeg, kCdegDecimals);
+  set_point_command(w, f.id, "HEATSP", f.cdeg, kCdegDecimals);
 }
 
 // ---- field parsers -------------------------------------------------------------
