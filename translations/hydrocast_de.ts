@@ -1752,6 +1752,10 @@
         <source>%1 not started: %2</source>
         <translation>%1 nicht gestartet: %2</translation>
     </message>
+    <message>
+        <source>Replay of %1</source>
+        <translation>Wiedergabe von %1</translation>
+    </message>
 </context>
 <context>
     <name>hydrocast::ui::MatrixPage</name>
@@ -1912,17 +1916,6 @@
     <message>
         <source>The new language applies to every window when HydroCast is started again.</source>
         <translation>Die neue Sprache gilt für alle Fenster nach dem nächsten Start von HydroCast.</translation>
-    </message>
-</context>
-<context>
-    <name>hydrocast::ui::ReplaySource</name>
-    <message>
-        <source>Replay of %1</source>
-        <translation>Wiedergabe von %1</translation>
-    </message>
-    <message>
-        <source>cannot replay %1: %2</source>
-        <translation>%1 kann nicht wiedergegeben werden: %2</translation>
     </message>
 </context>
 <context>

@@ -1752,6 +1752,10 @@
         <source>%1 not started: %2</source>
         <translation>%1 未启动：%2</translation>
     </message>
+    <message>
+        <source>Replay of %1</source>
+        <translation>回放 %1</translation>
+    </message>
 </context>
 <context>
     <name>hydrocast::ui::MatrixPage</name>
@@ -1912,17 +1916,6 @@
     <message>
         <source>The new language applies to every window when HydroCast is started again.</source>
         <translation>新语言将在下次启动 HydroCast 后应用于所有窗口。</translation>
-    </message>
-</context>
-<context>
-    <name>hydrocast::ui::ReplaySource</name>
-    <message>
-        <source>Replay of %1</source>
-        <translation>回放 %1</translation>
-    </message>
-    <message>
-        <source>cannot replay %1: %2</source>
-        <translation>无法回放 %1：%2</translation>
     </message>
 </context>
 <context>

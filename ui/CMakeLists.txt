@@ -9,8 +9,6 @@ add_library(hc_ui STATIC
   settings/app_settings.cpp
   sources/sample_source.hpp
   sources/sim_rig_source.cpp
-  sources/replay_source.cpp
-  sources/replay_source.hpp
   sources/io_source.cpp
   presenters/experiment_run.cpp
   presenters/safety_monitor.cpp

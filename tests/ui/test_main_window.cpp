@@ -14,6 +14,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "data/campaign_store.hpp"
 #include "plot/plot_panel.hpp"
 #include "presenters/experiment_run.hpp"
 #include "rig/rig_model.hpp"
@@ -185,6 +186,55 @@ class TestMainWindow : public QObject {
     QCOMPARE(static_cast<int>(fin.size()), 2);
     QCOMPARE(fin[0], 1);
     QCOMPARE(fin[1], 1);
+  }
+
+  void replaysACampaignFileOnOneClock() {
+    // a campaign of one stroke of 40 samples at 100 Hz, replayed (looped) as the app's data source
+    QTemporaryDir dir;
+    const QString path = dir.filePath("replay.hcdb");
+    {
+      CampaignStore st = CampaignStore::create(path.toStdString());
+      Condition c;
+      c.index = 0;
+      c.load_pa = 2e6;
+      c.flow_m3s = 1e-4;
+      c.temp_c = 30;
+      const int64_t id = st.begin_stroke(c, 5.0);
+      std::vector<Sample> v;
+      for (int i = 0; i < 40; ++i) {
+        Sample smp;
+        smp.t = 5.0 + 0.01 * i;
+        smp.epoch = 1;
+        smp.measured.x = 1e-3 * i;
+        v.push_back(smp);
+      }
+      st.append_samples(id, v);
+      st.finish_stroke(id, StrokeStatus::complete);
+    }
+    MainWindow w;
+    SourceSettings s;
+    s.kind = QStringLiteral("replay");
+    s.replay_file = path;
+    w.applySource(s);
+    QVERIFY(w.source());
+    QCOMPARE(w.source()->name(), QStringLiteral("Replay of %1").arg(path));
+    QVERIFY(!w.source()->commandable());
+    double t_last = -1.0, x_max = -1.0;
+    int back_steps = 0;
+    qint64 n = 0;
+    connect(w.source(), &SampleSource::samplesReady, &w, [&](const SampleBatch& b) {
+      for (const Sample& smp : b) {
+        if (smp.t <= t_last) ++back_steps;
+        t_last = smp.t;
+        x_max = std::max(x_max, smp.measured[Channel::x]);
+        ++n;
+      }
+    });
+    // past the end of the file (0.4 s) and round again, time running on
+    QTRY_VERIFY_WITH_TIMEOUT(n > 60, 5000);
+    QVERIFY(w.source()->health().up);
+    QCOMPARE(back_steps, 0);
+    QCOMPARE(x_max, 39e-3);
   }
 
   void reopensTheLastCampaign() {

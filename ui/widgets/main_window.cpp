@@ -31,6 +31,7 @@
 #include <utility>
 
 #include "data/csv.hpp"
+#include "io/replay_source.hpp"
 #include "io/source.hpp"
 #include "io/text_stream_source.hpp"
 #include "plot/chart_view.hpp"
@@ -38,7 +39,6 @@
 #include "presenters/experiment_run.hpp"
 #include "settings/theme.hpp"
 #include "sources/io_source.hpp"
-#include "sources/replay_source.hpp"
 #include "sources/sim_rig_source.hpp"
 #include "widgets/acceptance_dialog.hpp"
 #include "widgets/experiment_wizard.hpp"
@@ -417,7 +417,12 @@ void MainWindow::applySource(const SourceSettings& s) {
   source_.reset();
   const rig::RigConfig rig = campaign_ ? campaign_->rig() : rig::default_rig();
   if (s.kind == QLatin1String("replay") && !s.replay_file.isEmpty()) {
-    source_ = std::make_unique<ReplaySource>(s.replay_file);
+    // a campaign file played on one continuous clock, looped, as a live view of it (io::ReplaySource)
+    io::ReplayOptions o;
+    o.loop = true;
+    o.continuous_clock = true;
+    source_ = std::make_unique<IoSource>(std::make_unique<io::ReplaySource>(s.replay_file.toStdString(), o),
+                                         tr("Replay of %1").arg(s.replay_file), false);
   } else if (const auto link = link_of(s)) {
     // a device on a serial port or on the network, built by io::open_link from one settings record; the line
     // protocol and the simulated rig's Modbus map take the operator's set points (docs/acquisition.md)
