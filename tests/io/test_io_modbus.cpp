@@ -23,6 +23,7 @@
 #include <fstream>
 #include <set>
 
+#include "../support/core_app.hpp"
 #include "daq/modbus_rtu.hpp"
 #include "io/link.hpp"
 #include "io/modbus_map.hpp"
@@ -44,13 +45,7 @@ io::RegisterField field(io::RegisterType type, io::WordOrder order = io::WordOrd
   return f;
 }
 
-QCoreApplication& app() {
-  static int argc = 1;
-  static char name[] = "test_io_modbus";
-  static char* argv[] = {name, nullptr};
-  static QCoreApplication a(argc, argv);
-  return a;
-}
+QCoreApplication& app() { return hydrocast::test::core_app(); }
 
 std::string source_dir() {
   const char* d = std::getenv("HC_SOURCE_DIR");

@@ -20,6 +20,7 @@
 #include <utility>
 #include <vector>
 
+#include "../support/core_app.hpp"
 #include "io/link.hpp"
 #include "io/link_lifecycle.hpp"
 #include "io/mock_transport.hpp"
@@ -29,13 +30,7 @@ using namespace hydrocast::io;
 
 namespace {
 
-QCoreApplication& app() {
-  static int argc = 1;
-  static char name[] = "test_io_reconnect";
-  static char* argv[] = {name, nullptr};
-  static QCoreApplication a(argc, argv);
-  return a;
-}
+QCoreApplication& app() { return hydrocast::test::core_app(); }
 
 /// Virtual milliseconds: the lifecycle's two timers and the mock device's own delays, fired in time order
 /// by advance().
@@ -363,15 +358,7 @@ TEST(LinkLifecycle, EventsThatDoNotFitThePhaseAreIgnored) {
 // ---- the same machine on its QTimers (as the serial and Modbus workers run it) ------------------
 
 namespace {
-bool wait_for(const std::function<bool()>& done, int deadline_ms) {
-  QElapsedTimer t;
-  t.start();
-  while (!done()) {
-    if (t.elapsed() > deadline_ms) return false;
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
-  }
-  return true;
-}
+using hydrocast::test::wait_for;
 }  // namespace
 
 TEST(LinkLifecycle, OnQTimersItReopensEveryIntervalUntilThePortIsBack) {

@@ -12,6 +12,7 @@
 #include <functional>
 #include <vector>
 
+#include "../support/core_app.hpp"
 #include "data/campaign_store.hpp"
 #include "io/replay_source.hpp"
 
@@ -20,23 +21,9 @@ using namespace hydrocast::io;
 
 namespace {
 
-QCoreApplication& app() {
-  static int argc = 1;
-  static char name[] = "test_io_replay";
-  static char* argv[] = {name, nullptr};
-  static QCoreApplication a(argc, argv);
-  return a;
-}
+QCoreApplication& app() { return hydrocast::test::core_app(); }
 
-bool wait_for(const std::function<bool()>& done, int deadline_ms) {
-  QElapsedTimer t;
-  t.start();
-  while (!done()) {
-    if (t.elapsed() > deadline_ms) return false;
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
-  }
-  return true;
-}
+using hydrocast::test::wait_for;
 
 Sample sample(double t, uint32_t epoch, double x) {
   Sample s;
