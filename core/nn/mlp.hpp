@@ -20,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include "nn/logistic_exp.hpp"
 #include "nn/random.hpp"
 
 namespace hydrocast::nn {
@@ -42,8 +43,10 @@ enum class InitScheme {
 std::string_view to_string(OutputActivation a);
 std::string_view to_string(InitScheme s);
 
-/// The logistic function 1 / (1 + exp(-z)), used by every hidden unit.
-inline double logistic(double z) { return 1.0 / (1.0 + std::exp(-z)); }
+/// The logistic function 1 / (1 + exp(-z)) of forward_one, with the
+/// exponential of logistic_exp.hpp (the real-time predictor's exact mode
+/// computes the same bits four units at a time).
+inline double logistic(double z) { return 1.0 / (1.0 + logistic_exp(-z)); }
 
 class Mlp {
  public:

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "predict/realtime.hpp"
 
+#include <array>
 #include <bit>
 #include <cmath>
+#include <cstddef>
 #include <initializer_list>
 #include <limits>
 #include <stdexcept>
@@ -13,6 +15,9 @@
 #include <immintrin.h>
 #endif
 
+#include "nn/logistic_exp.hpp"
+#include "nn/mlp.hpp"
+
 namespace hydrocast::predict {
 namespace {
 
@@ -22,26 +27,16 @@ using CompiledCascade = RealtimePredictor::CompiledCascade;
 
 #define HC_INLINE inline __attribute__((always_inline))
 
-// Coefficients 1/k! of the degree-13 Taylor polynomial of exp(r).
-constexpr double kC[14] = {1.0,
-                           1.0,
-                           0.5,
-                           1.0 / 6.0,
-                           1.0 / 24.0,
-                           1.0 / 120.0,
-                           1.0 / 720.0,
-                           1.0 / 5040.0,
-                           1.0 / 40320.0,
-                           1.0 / 362880.0,
-                           1.0 / 3628800.0,
-                           1.0 / 39916800.0,
-                           1.0 / 479001600.0,
-                           1.0 / 6227020800.0};
-constexpr double kLog2e = 1.4426950408889634074;
-constexpr double kLn2Hi = 6.93147180369123816490e-01;  // high bits of ln 2 (exact product with n)
-constexpr double kLn2Lo = 1.90821492927058770002e-10;
-constexpr double kShift = 6755399441055744.0;  // 1.5 * 2^52: rounds to an integer in the low bits
-constexpr double kExpLo = -708.0, kExpHi = 709.0;
+// The constants of core/nn's logistic_exp: both exponentials (the exact
+// mode's and the fast mode's) reduce and evaluate the same way; the fast one
+// fuses products with the following additions where the CPU can.
+using nn::exp_detail::kC;
+using nn::exp_detail::kExpHi;
+using nn::exp_detail::kExpLo;
+using nn::exp_detail::kLn2Hi;
+using nn::exp_detail::kLn2Lo;
+using nn::exp_detail::kLog2e;
+using nn::exp_detail::kShift;
 
 std::size_t block_stride(const Layer& L) { return 4 + 4 * static_cast<std::size_t>(L.n_in); }
 
@@ -70,7 +65,7 @@ inline double exp_portable(double x) noexcept {
 template <ExpMode M>
 inline double sigmoid_portable(double z) noexcept {
   if constexpr (M == ExpMode::Exact) {
-    return 1.0 / (1.0 + std::exp(-z));
+    return nn::logistic(z);  // exactly core/nn's unit
   } else {
     return 1.0 / (1.0 + exp_portable(-z));
   }
@@ -178,25 +173,60 @@ HC_AVX2 HC_INLINE __m256d exp4(__m256d x) noexcept {
   }
 }
 
-template <ExpMode M>
-HC_AVX2 HC_INLINE __m256d sigmoid4(__m256d z, int lanes) noexcept {
-  const __m256d one = _mm256_set1_pd(1.0);
-  if constexpr (M == ExpMode::Exact) {
-    alignas(32) double v[4];
-    _mm256_store_pd(v, z);
-    for (int k = 0; k < 4; ++k) v[k] = k < lanes ? std::exp(-v[k]) : 1.0;
-    return _mm256_div_pd(one, _mm256_add_pd(one, _mm256_load_pd(v)));
-  } else {
-    (void)lanes;
-    return _mm256_div_pd(one, exp4<true>(_mm256_sub_pd(_mm256_setzero_pd(), z)));
-  }
-}
-
 // Keeps the compiler from fusing a product with the following addition (the
 // exact mode rounds both, as the training code's build does).
 HC_AVX2 HC_INLINE __m256d no_contract(__m256d v) noexcept {
   asm("" : "+x"(v));
   return v;
+}
+
+// kC[k] + kC[k + 1] * r, product rounded first.
+HC_AVX2 HC_INLINE __m256d coef_pair_exact(__m256d r, int k) noexcept {
+  return _mm256_add_pd(_mm256_set1_pd(kC[k]), no_contract(_mm256_mul_pd(_mm256_set1_pd(kC[k + 1]), r)));
+}
+
+// nn::logistic_exp on 4 lanes: the same IEEE operations in the same order,
+// no fused multiply-add, so each lane has the bits of the scalar function.
+// The clamp is not on the path of the result: lanes outside [lo, hi] get the
+// function's constant values there by a blend at the end (NaN compares false
+// and stays NaN through the core).
+HC_AVX2 HC_INLINE __m256d exp4_exact(__m256d x) noexcept {
+  using nn::exp_detail::kExpAtHi;
+  using nn::exp_detail::kExpAtLo;
+  const __m256d below = _mm256_cmp_pd(x, _mm256_set1_pd(kExpLo), _CMP_LT_OQ);
+  const __m256d above = _mm256_cmp_pd(x, _mm256_set1_pd(kExpHi), _CMP_GT_OQ);
+  const __m256d shift = _mm256_set1_pd(kShift);
+  const __m256d t = _mm256_add_pd(no_contract(_mm256_mul_pd(x, _mm256_set1_pd(kLog2e))), shift);
+  const __m256d n = _mm256_sub_pd(t, shift);
+  const __m256d r = _mm256_sub_pd(_mm256_sub_pd(x, no_contract(_mm256_mul_pd(n, _mm256_set1_pd(kLn2Hi)))),
+                                  no_contract(_mm256_mul_pd(n, _mm256_set1_pd(kLn2Lo))));
+  const __m256d r2 = _mm256_mul_pd(r, r), r4 = _mm256_mul_pd(r2, r2), r8 = _mm256_mul_pd(r4, r4);
+  const __m256d q0 =
+      _mm256_add_pd(coef_pair_exact(r, 0), no_contract(_mm256_mul_pd(coef_pair_exact(r, 2), r2)));
+  const __m256d q1 =
+      _mm256_add_pd(coef_pair_exact(r, 4), no_contract(_mm256_mul_pd(coef_pair_exact(r, 6), r2)));
+  const __m256d q2 =
+      _mm256_add_pd(coef_pair_exact(r, 8), no_contract(_mm256_mul_pd(coef_pair_exact(r, 10), r2)));
+  const __m256d s0 = _mm256_add_pd(q0, no_contract(_mm256_mul_pd(q1, r4)));
+  const __m256d s1 = _mm256_add_pd(q2, no_contract(_mm256_mul_pd(coef_pair_exact(r, 12), r4)));
+  const __m256d p = _mm256_add_pd(s0, no_contract(_mm256_mul_pd(s1, r8)));
+  const __m256i e = _mm256_add_epi64(_mm256_slli_epi64(_mm256_castpd_si256(t), 52),
+                                     _mm256_set1_epi64x(std::int64_t{1023} << 52));
+  const __m256d y = _mm256_mul_pd(p, _mm256_castsi256_pd(e));
+  return _mm256_blendv_pd(_mm256_blendv_pd(y, _mm256_set1_pd(kExpAtLo), below), _mm256_set1_pd(kExpAtHi),
+                          above);
+}
+
+template <ExpMode M>
+HC_AVX2 HC_INLINE __m256d sigmoid4(__m256d z) noexcept {
+  const __m256d one = _mm256_set1_pd(1.0);
+  if constexpr (M == ExpMode::Exact) {
+    // 1 / (1 + exp(-z)), as nn::logistic: -z flips the sign bit.
+    const __m256d neg = _mm256_xor_pd(z, _mm256_set1_pd(-0.0));
+    return _mm256_div_pd(one, _mm256_add_pd(one, exp4_exact(neg)));
+  } else {
+    return _mm256_div_pd(one, exp4<true>(_mm256_sub_pd(_mm256_setzero_pd(), z)));
+  }
 }
 
 HC_AVX2 HC_INLINE __m256d term(const double* w, const double* in, int j) noexcept {
@@ -255,7 +285,7 @@ HC_AVX2 HC_INLINE void dense(const Layer& L, const double* params, const double*
   const double* blk = params + L.w;
   for (int ib = 0; ib < blocks; ++ib, blk += stride) {
     __m256d z = block_sum<M, NIn, LateLast>(blk, in, n_in);
-    if (Sig == 1 || (Sig < 0 && L.sigmoid)) z = sigmoid4<M>(z, n_out - 4 * ib);
+    if (Sig == 1 || (Sig < 0 && L.sigmoid)) z = sigmoid4<M>(z);
     _mm256_storeu_pd(out + 4 * ib, z);
   }
 }
@@ -276,6 +306,21 @@ HC_AVX2 HC_INLINE void finish(const Net& n, const double* x, double* y) noexcept
     for (int i = 0; i < n.n_out; ++i) y[i] += x[i];
 }
 
+// x[0..3] by four 8-byte loads: the stage's inputs come from different
+// earlier stores (the previous stage's 4-wide outputs, its residual, the
+// constant inputs), and one 32-byte load across them could not take its data
+// from the store buffer: it would wait until they reach the cache, about
+// 20 ns per prediction. (The barrier keeps the compiler from merging the
+// loads.)
+HC_AVX2 HC_INLINE double separate(double v) noexcept {
+  asm("" : "+x"(v));
+  return v;
+}
+HC_AVX2 HC_INLINE __m256d load4_separately(const double* x) noexcept {
+  const double a = separate(x[0]), b = separate(x[1]), c = separate(x[2]), d = separate(x[3]);
+  return _mm256_set_pd(d, c, b, a);
+}
+
 // The exact mode's input scaling, exactly the scaler's (x - min) / (max - min)
 // (a fixed column has an infinite range and becomes 0). x holds the stage's
 // inputs padded to a multiple of 4.
@@ -284,13 +329,15 @@ HC_AVX2 HC_INLINE const double* scale_inputs(const Net& n, const double* x, doub
   for (int i = 0; i < n.n_in; i += 4) {
     const auto c = static_cast<std::size_t>(i);
     _mm256_store_pd(buf + i,
-                    _mm256_div_pd(_mm256_sub_pd(_mm256_loadu_pd(x + i), _mm256_loadu_pd(&n.in_min[c])),
+                    _mm256_div_pd(_mm256_sub_pd(load4_separately(x + i), _mm256_loadu_pd(&n.in_min[c])),
                                   _mm256_loadu_pd(&n.in_range[c])));
   }
   return buf;
 }
 
-// Any shape: layers of runtime sizes through two stack buffers.
+// Any shape: layer after layer through two stack buffers, each layer by the
+// kernel instantiated for its sizes (Layer::run) or, beyond those, by the
+// kernel of runtime sizes.
 template <ExpMode M>
 HC_AVX2 HC_INLINE void net_any(const Net& n, const double* params, const double* x, double* y) noexcept {
   alignas(64) double bufa[kMaxUnits + 4];
@@ -301,7 +348,11 @@ HC_AVX2 HC_INLINE void net_any(const Net& n, const double* params, const double*
   for (int l = 0; l < n.n_layers; ++l) {
     const Layer& L = n.layers[static_cast<std::size_t>(l)];
     double* dst = l == n.n_layers - 1 ? y : out;
-    dense<M, 0, 0>(L, params, in, dst);
+    if (L.run != nullptr) {
+      L.run(params + L.w, in, dst);
+    } else {
+      dense<M, 0, 0>(L, params, in, dst);
+    }
     in = dst;
     out = out == bufa ? bufb : bufa;
   }
@@ -391,12 +442,52 @@ HC_AVX2 HC_INLINE void dense_fixed(const Layer& L, const double* params, Src in,
   const double* blk = params + L.w;
   for (int ib = 0; ib < blocks; ++ib, blk += stride) {
     __m256d z = block_sum_fixed<M, NIn, LateLast>(blk, in);
-    if (Hidden || L.sigmoid) z = sigmoid4<M>(z, NOut - 4 * ib);
+    if (Hidden || L.sigmoid) z = sigmoid4<M>(z);
     put(out, ib, z);
   }
 }
 
 constexpr int kMaxBlocks = kMaxUnits / 4;
+
+// A layer of NIn inputs and Blocks blocks of 4 units, every loop unrolled:
+// all blocks' sums first (independent chains the CPU overlaps), then all
+// their exponentials, then the stores.
+template <ExpMode M, int NIn, bool Sig, int... B>
+HC_AVX2 HC_INLINE void layer_blocks(const double* blocks, const double* in, double* out,
+                                    std::integer_sequence<int, B...>) noexcept {
+  constexpr std::size_t stride = 4 + 4 * static_cast<std::size_t>(NIn);
+  __m256d z[sizeof...(B)];
+  ((z[B] = block_sum_fixed<M, NIn, false>(blocks + B * stride, MemIn{in})), ...);
+  if constexpr (Sig) ((z[B] = sigmoid4<M>(z[B])), ...);
+  (_mm256_storeu_pd(out + 4 * B, z[B]), ...);
+}
+
+template <ExpMode M, int NIn, int Blocks, bool Sig>
+HC_AVX2 void layer_sized(const double* blocks, const double* in, double* out) noexcept {
+  layer_blocks<M, NIn, Sig>(blocks, in, out, std::make_integer_sequence<int, Blocks>{});
+}
+
+constexpr int kSizedBlocks = (kMaxSizedUnits + 3) / 4;
+using LayerKernel = RealtimePredictor::LayerKernel;
+using SizedTable = std::array<LayerKernel, static_cast<std::size_t>(kMaxSizedUnits* kSizedBlocks)>;
+
+// Entry (n_in - 1) * kSizedBlocks + blocks - 1.
+template <ExpMode M, bool Sig, std::size_t... I>
+constexpr SizedTable sized_table(std::index_sequence<I...>) {
+  return {&layer_sized<M, static_cast<int>(I) / kSizedBlocks + 1, static_cast<int>(I) % kSizedBlocks + 1,
+                       Sig>...};
+}
+
+template <ExpMode M, bool Sig>
+constexpr SizedTable kSized = sized_table<M, Sig>(std::make_index_sequence<std::tuple_size_v<SizedTable>>{});
+
+LayerKernel sized_kernel(ExpMode mode, const Layer& L) {
+  if (L.n_in < 1 || L.n_in > kMaxSizedUnits || L.n_out < 1 || L.n_out > kMaxSizedUnits) return nullptr;
+  const auto i = static_cast<std::size_t>((L.n_in - 1) * kSizedBlocks + L.blocks - 1);
+  if (mode == ExpMode::Exact)
+    return L.sigmoid ? kSized<ExpMode::Exact, true>[i] : kSized<ExpMode::Exact, false>[i];
+  return L.sigmoid ? kSized<ExpMode::Fast, true>[i] : kSized<ExpMode::Fast, false>[i];
+}
 
 template <ExpMode M, bool LateLast, int Last, int L, int NIn, int NOut>
 HC_AVX2 HC_INLINE void layer_fixed(const Net& n, const double* params, const double* in,
@@ -469,6 +560,28 @@ HC_AVX2 void cascade_avx2(const CompiledCascade& c, const double* params, const 
 }
 
 HC_AVX2 double exp_avx2(double x) noexcept { return _mm256_cvtsd_f64(exp4(_mm256_set1_pd(x))); }
+HC_AVX2 double exact_exp_avx2(double x) noexcept { return _mm256_cvtsd_f64(exp4_exact(_mm256_set1_pd(x))); }
+
+// RealtimePredictor::check_envelope on 4 + 2 lanes, the same operations.
+// Features' fields are the envelope's inputs in order (static_assert below).
+HC_AVX2 void envelope_avx2(const Features& f, const double* lo, const double* hi, Prediction& p) noexcept {
+  const __m256d zero = _mm256_setzero_pd(), nan = _mm256_set1_pd(std::numeric_limits<double>::quiet_NaN());
+  const __m256d x[2] = {_mm256_loadu_pd(&f.pn), _mm256_zextpd128_pd256(_mm_loadu_pd(&f.x))};
+  __m256d ex[2];
+  int flags = 0;
+  for (int h = 0; h < 2; ++h) {
+    const __m256d below = _mm256_sub_pd(x[h], _mm256_loadu_pd(lo + 4 * h));
+    const __m256d above = _mm256_sub_pd(x[h], _mm256_loadu_pd(hi + 4 * h));
+    __m256d e = _mm256_and_pd(above, _mm256_cmp_pd(above, zero, _CMP_GT_OQ));
+    e = _mm256_blendv_pd(e, below, _mm256_cmp_pd(below, zero, _CMP_LT_OQ));
+    e = _mm256_blendv_pd(nan, e, _mm256_cmp_pd(_mm256_sub_pd(x[h], x[h]), zero, _CMP_EQ_OQ));
+    ex[h] = e;
+    flags |= _mm256_movemask_pd(_mm256_cmp_pd(e, zero, _CMP_NEQ_UQ)) << (4 * h);
+  }
+  _mm256_storeu_pd(p.excess.data(), ex[0]);
+  _mm_storeu_pd(p.excess.data() + 4, _mm256_castpd256_pd128(ex[1]));
+  p.out_of_envelope = static_cast<std::uint32_t>(flags & 0x3f);
+}
 
 #endif  // AVX2 kernel
 
@@ -478,6 +591,22 @@ bool cpu_has_avx2() noexcept {
   return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
 #else
   return false;
+#endif
+}
+
+// The layer kernels of the vector kernel, by each layer's sizes.
+void assign_sized_kernels([[maybe_unused]] ExpMode mode, std::array<CompiledCascade, 4>& cascades) {
+#ifdef HC_HAVE_AVX2_KERNEL
+  for (CompiledCascade& c : cascades) {
+    for (Net* n : {&c.s1, &c.s2, &c.s3}) {
+      for (int l = 0; l < n->n_layers; ++l) {
+        Layer& L = n->layers[static_cast<std::size_t>(l)];
+        L.run = sized_kernel(mode, L);
+      }
+    }
+  }
+#else
+  (void)cascades;
 #endif
 }
 
@@ -506,6 +635,15 @@ double fast_exp(double x, bool simd) noexcept {
   (void)simd;
 #endif
   return exp_portable(x);
+}
+
+double exact_exp(double x, bool simd) noexcept {
+#ifdef HC_HAVE_AVX2_KERNEL
+  if (simd && cpu_has_avx2()) return exact_exp_avx2(x);
+#else
+  (void)simd;
+#endif
+  return nn::logistic_exp(x);
 }
 
 namespace {
@@ -675,7 +813,10 @@ RealtimePredictor::RealtimePredictor(const Model& m, ExpMode mode, bool simd)
   params_.shrink_to_fit();
   simd_ = simd && cpu_has_avx2();
   kernel_ = pick_kernel(mode_, simd_, standard);
+  if (simd_) assign_sized_kernels(mode_, cascades_);
   const Envelope& e = m.envelope;
+  env_lo_.fill(-std::numeric_limits<double>::infinity());
+  env_hi_.fill(std::numeric_limits<double>::infinity());
   if (e.lo.size() != e.names.size() || e.hi.size() != e.names.size()) {
     throw std::invalid_argument("envelope: names, lo and hi differ in length");
   }
@@ -686,29 +827,57 @@ RealtimePredictor::RealtimePredictor(const Model& m, ExpMode mode, bool simd)
                                   "'");
     env_lo_[static_cast<std::size_t>(k)] = e.lo[i];
     env_hi_[static_cast<std::size_t>(k)] = e.hi[i];
-    env_present_ |= 1u << k;
   }
 }
 
-void RealtimePredictor::check_envelope(const Features& f, Prediction& p) const noexcept {
+int RealtimePredictor::sized_layer_count() const noexcept {
+  int k = 0;
+  const std::size_t used = has_ensemble_ ? cascades_.size() : 1;
+  for (std::size_t i = (has_ensemble_ ? 1 : 0); i < used; ++i) {
+    for (const Net* n : {&cascades_[i].s1, &cascades_[i].s2, &cascades_[i].s3}) {
+      for (int l = 0; l < n->n_layers; ++l) k += n->layers[static_cast<std::size_t>(l)].run != nullptr;
+    }
+  }
+  return k;
+}
+
+namespace {
+
+// Branch-free: readings outside the range would otherwise cost a
+// mispredicted branch each. An input the envelope does not name has the
+// range (-inf, +inf) (constructor), so only a non-finite reading flags it.
+void envelope_portable(const Features& f, const double* lo, const double* hi, Prediction& p) noexcept {
   const double v[kEnvelopeInputs] = {f.pn, f.pr, f.qs, f.temp, f.x, f.dx};
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   std::uint32_t flags = 0;
   for (int i = 0; i < kEnvelopeInputs; ++i) {
     const auto c = static_cast<std::size_t>(i);
-    double ex = 0.0;
-    if (!std::isfinite(v[i])) {
-      ex = std::nan("");
-    } else if (v[i] < env_lo_[c]) {
-      ex = v[i] - env_lo_[c];
-    } else if (v[i] > env_hi_[c]) {
-      ex = v[i] - env_hi_[c];
-    }
-    if (!(env_present_ & (1u << i))) ex = std::isfinite(v[i]) ? 0.0 : ex;
+    const double below = v[i] - lo[i], above = v[i] - hi[i];
+    double ex = above > 0.0 ? above : 0.0;
+    ex = below < 0.0 ? below : ex;
+    ex = v[i] - v[i] == 0.0 ? ex : nan;  // inf - inf and NaN - NaN are NaN
     p.excess[c] = ex;
-    if (ex != 0.0) flags |= 1u << i;  // NaN != 0 is true
+    flags |= static_cast<std::uint32_t>(ex != 0.0) << i;  // NaN != 0 is true
   }
   p.out_of_envelope = flags;
 }
+
+}  // namespace
+
+void RealtimePredictor::check_envelope(const Features& f, Prediction& p) const noexcept {
+#ifdef HC_HAVE_AVX2_KERNEL
+  if (simd_) {
+    envelope_avx2(f, env_lo_.data(), env_hi_.data(), p);
+    return;
+  }
+#endif
+  envelope_portable(f, env_lo_.data(), env_hi_.data(), p);
+}
+
+static_assert(offsetof(Features, pr) == 1 * sizeof(double) && offsetof(Features, qs) == 2 * sizeof(double) &&
+                  offsetof(Features, temp) == 3 * sizeof(double) &&
+                  offsetof(Features, x) == 4 * sizeof(double) && offsetof(Features, dx) == 5 * sizeof(double),
+              "Features' fields are kEnvelopeNames in order");
 
 Prediction RealtimePredictor::predict(const Features& f) const noexcept {
   Prediction p;
@@ -717,8 +886,12 @@ Prediction RealtimePredictor::predict(const Features& f) const noexcept {
   if (has_ensemble_) {
     const double v[kEnvelopeInputs] = {f.pn, f.pr, f.qs, f.temp, f.x, f.dx};
     const double g = v[rule_field_];
-    p.regime = g < th0_ ? 0 : (g < th1_ ? 1 : 2);
-    idx = static_cast<std::size_t>(p.regime) + 1;
+    // 0 below thresholds[0], else 1 below thresholds[1], else 2 (NaN: 2),
+    // without branches.
+    int r = 2 - static_cast<int>(g < th1_);
+    r = g < th0_ ? 0 : r;
+    p.regime = r;
+    idx = static_cast<std::size_t>(r) + 1;
   }
   kernel_(cascades_[idx], params_.data(), f, horizon_, window_, p);
   return p;

@@ -67,6 +67,11 @@ inline constexpr double kFastExpMaxRelError = 6e-16;
 /// CPU has it; false: the portable kernel's.
 double fast_exp(double x, bool simd = true) noexcept;
 
+/// The exact mode's exponential: nn::logistic_exp (core/nn's), computed by the
+/// AVX2 kernel's lane code when simd is true and the CPU has it, else by the
+/// scalar function; both give the same bits (tested).
+double exact_exp(double x, bool simd = true) noexcept;
+
 /// True when this CPU runs the AVX2 + FMA kernel.
 bool simd_available() noexcept;
 
@@ -89,6 +94,9 @@ struct Prediction {
 /// Compile-time capacity of one network in the predictor.
 inline constexpr int kMaxUnits = 64;        ///< units per layer (and inputs)
 inline constexpr int kMaxWeightLayers = 5;  ///< hidden layers + output
+/// Layers with at most this many inputs and units run a kernel instantiated
+/// for their sizes (RealtimePredictor::Layer::run).
+inline constexpr int kMaxSizedUnits = 16;
 
 class RealtimePredictor {
  public:
@@ -109,14 +117,25 @@ class RealtimePredictor {
   bool simd() const { return simd_; }
   bool has_ensemble() const { return has_ensemble_; }
   double horizon() const { return horizon_; }
+  /// Layers (over all cascades) that run a kernel instantiated for their
+  /// sizes; 0 in the portable kernel.
+  int sized_layer_count() const noexcept;
 
   // Compiled form, public for the kernels.
+  /// A layer kernel for sizes fixed at compile time: reads the layer's
+  /// parameter blocks from `blocks` and its inputs from `in`, writes its
+  /// units (rounded up to a multiple of 4) to `out`.
+  using LayerKernel = void (*)(const double* blocks, const double* in, double* out) noexcept;
   struct Layer {
     int n_in = 0, n_out = 0, blocks = 0;  ///< blocks = ceil(n_out / 4)
     bool sigmoid = true;
     /// Offset into params of block 0; block i starts at w + i * (4 + 4 * n_in):
     /// 4 biases, then n_in groups of 4 weights.
     std::size_t w = 0;
+    /// The vector kernel instantiated for this layer's sizes (both up to
+    /// kMaxSizedUnits), chosen when the model loads; null: the kernel of
+    /// runtime sizes (and always in the portable kernel).
+    LayerKernel run = nullptr;
   };
   struct Net {
     /// n_in: inputs the first layer reads (in the fast mode the stage's inputs
@@ -147,8 +166,9 @@ class RealtimePredictor {
   int rule_field_ = 0;  // index into the Features fields (pn, pr, qs, temp, x, dx)
   double th0_ = 0, th1_ = 0;
   std::array<CompiledCascade, 4> cascades_{};  // [0] the single cascade, [1..3] ensemble members
-  std::array<double, kEnvelopeInputs> env_lo_{}, env_hi_{};
-  std::uint32_t env_present_ = 0;
+  // Range of each input, (-inf, +inf) for one the envelope does not name;
+  // padded to 8 for the vector check.
+  std::array<double, 8> env_lo_{}, env_hi_{};
   std::vector<double> params_;  // sized once in the constructor
 };
 

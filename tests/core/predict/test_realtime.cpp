@@ -3,6 +3,8 @@
 // core/nn (Mlp::forward_one) with the scalers' own transforms.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -57,18 +59,28 @@ double rel(double a, double b) {
   return s == 0 ? 0 : std::abs(a - b) / s;
 }
 
-double max_rel_vs_reference(const Model& m, ExpMode mode, int n, std::uint64_t seed, bool simd = true) {
+std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
+
+// Largest relative difference to core/nn over n random readings; *unequal
+// (if given) counts the outputs whose bits differ.
+double max_rel_vs_reference(const Model& m, ExpMode mode, int n, std::uint64_t seed, bool simd = true,
+                            long* unequal = nullptr) {
   const RealtimePredictor rt(m, mode, simd);
   std::mt19937_64 rng(seed);
   double worst = 0;
+  long differ = 0;
   for (int i = 0; i < n; ++i) {
     const Features f = random_features(rng);
     const Prediction p = rt.predict(f);
     const RefOut r = ref_model(m, f);
     worst = std::max({worst, rel(p.x1, r.x1), rel(p.qs, r.qs)});
-    for (int k = 0; k < 5; ++k)
+    differ += (bits(p.x1) != bits(r.x1)) + (bits(p.qs) != bits(r.qs));
+    for (int k = 0; k < 5; ++k) {
       worst = std::max(worst, rel(p.state[static_cast<std::size_t>(k)], r.state[k]));
+      differ += bits(p.state[static_cast<std::size_t>(k)]) != bits(r.state[k]);
+    }
   }
+  if (unequal != nullptr) *unequal = differ;
   return worst;
 }
 
@@ -81,8 +93,10 @@ TEST(Realtime, ExactModeEqualsCoreNnOnRandomModels) {
       const nn::InitScheme init = seed % 2 ? nn::InitScheme::Xavier : nn::InitScheme::Uniform01;
       const Model m = random_model(seed, seed % 3 != 0, true, init);
       EXPECT_EQ(RealtimePredictor(m, ExpMode::Exact, simd).simd(), simd && simd_available());
-      const double worst = max_rel_vs_reference(m, ExpMode::Exact, 2000, seed + 100, simd);
+      long unequal = -1;
+      const double worst = max_rel_vs_reference(m, ExpMode::Exact, 2000, seed + 100, simd, &unequal);
       EXPECT_LE(worst, 1e-12) << "seed " << seed << " simd " << simd;
+      EXPECT_EQ(unequal, 0) << "outputs not bit for bit core/nn's, seed " << seed << " simd " << simd;
       all = std::max(all, worst);
     }
     std::printf("exact mode (%s kernel): max relative difference to core/nn %.3g (bound 1e-12)\n",
@@ -98,17 +112,94 @@ TEST(Realtime, ExactModeOnOtherShapes) {
   m.cascade.stage2.net = nn::Mlp(6, {3, 17, 5}, 5, nn::OutputActivation::Sigmoid);
   m.cascade.stage2.net.initialise(nn::InitScheme::NguyenWidrow, 5);
   for (bool simd : {true, false}) {
-    EXPECT_LE(max_rel_vs_reference(m, ExpMode::Exact, 2000, 3, simd), 1e-12);
+    long unequal = -1;
+    EXPECT_LE(max_rel_vs_reference(m, ExpMode::Exact, 2000, 3, simd, &unequal), 1e-12);
+    EXPECT_EQ(unequal, 0) << "simd " << simd;
     EXPECT_LE(max_rel_vs_reference(m, ExpMode::Fast, 2000, 3, simd), 1e-6);
   }
   m.cascade.stage1.net = nn::Mlp(5, {64, 64, 64, 64}, 1);
   m.cascade.stage1.net.initialise(nn::InitScheme::Xavier, 9);
   for (bool simd : {true, false}) {
-    EXPECT_LE(max_rel_vs_reference(m, ExpMode::Exact, 500, 4, simd), 1e-12);
+    long unequal = -1;
+    EXPECT_LE(max_rel_vs_reference(m, ExpMode::Exact, 500, 4, simd, &unequal), 1e-12);
+    EXPECT_EQ(unequal, 0) << "simd " << simd;
     EXPECT_LE(max_rel_vs_reference(m, ExpMode::Fast, 500, 4, simd), 1e-6);
   }
   m.cascade.stage1.net = nn::Mlp(5, {65}, 1);
   EXPECT_THROW(RealtimePredictor{m}, std::invalid_argument);
+}
+
+// Every pair of hidden sizes up to kMaxSizedUnits, so every instantiated layer
+// kernel (inputs 1..16, units 1..16, logistic and linear) runs: the vector
+// kernel against the portable one, bit for bit in the exact mode.
+TEST(Realtime, SizedKernelsEqualThePortableKernel) {
+  if (!simd_available()) GTEST_SKIP() << "no AVX2 + FMA on this CPU";
+  std::mt19937_64 rng(78);
+  long compared = 0;
+  double fast_worst = 0;
+  for (int h = 1; h <= kMaxSizedUnits; ++h) {
+    for (int g = 1; g <= kMaxSizedUnits; ++g) {
+      Model m = random_model(22, false, false);
+      m.cascade = random_cascade(rng, m.horizon, m.window, {h}, {g, h}, {h, g});
+      if ((h + g) % 3 == 0) {  // logistic outputs too
+        m.cascade.stage2.net = nn::Mlp(6, {h, g}, 5, nn::OutputActivation::Sigmoid);
+        m.cascade.stage2.net.initialise(nn::InitScheme::NguyenWidrow, static_cast<std::uint64_t>(h * 17 + g));
+      }
+      for (ExpMode mode : {ExpMode::Exact, ExpMode::Fast}) {
+        const RealtimePredictor vec(m, mode, true), port(m, mode, false);
+        // 2 + 3 + 3 layers, each sized.
+        EXPECT_EQ(vec.sized_layer_count(), 8);
+        EXPECT_EQ(port.sized_layer_count(), 0);
+        for (int i = 0; i < 40; ++i) {
+          const Features f = random_features(rng);
+          const Prediction a = vec.predict(f), b = port.predict(f);
+          std::array<double, 7> va{a.x1, a.qs}, vb{b.x1, b.qs};
+          for (std::size_t k = 0; k < 5; ++k) {
+            va[k + 2] = a.state[k];
+            vb[k + 2] = b.state[k];
+          }
+          for (std::size_t k = 0; k < va.size(); ++k) {
+            if (mode == ExpMode::Exact) {
+              ASSERT_EQ(bits(va[k]), bits(vb[k])) << "h " << h << " g " << g << " output " << k;
+              ++compared;
+            } else {
+              fast_worst = std::max(fast_worst, rel(va[k], vb[k]));
+            }
+          }
+        }
+      }
+    }
+  }
+  std::printf("sized kernels: %ld exact outputs equal to the portable kernel's; fast mode within %.3g\n",
+              compared, fast_worst);
+  EXPECT_LE(fast_worst, 1e-6);
+}
+
+TEST(Realtime, ExactExpIsCoreNnsExp) {
+  std::mt19937_64 rng(6);
+  std::uniform_real_distribution<double> u(-708.0, 709.0), small(-40.0, 40.0);
+  double worst = 0;
+  for (int i = 0; i < 1'000'000; ++i) {
+    const double x = i % 2 ? u(rng) : small(rng);
+    const double e = nn::logistic_exp(x);
+    ASSERT_EQ(bits(exact_exp(x, true)), bits(e)) << x;
+    ASSERT_EQ(bits(exact_exp(x, false)), bits(e)) << x;
+    worst = std::max(worst, std::abs(e / std::exp(x) - 1.0));
+  }
+  for (double x : {0.0, -0.0, 1.0, -1.0, 0.5 * std::log(2.0), -0.5 * std::log(2.0), -708.0, 709.0, 1e-300,
+                   -1000.0, 1000.0}) {
+    EXPECT_EQ(bits(exact_exp(x, true)), bits(nn::logistic_exp(x))) << x;
+    if (std::abs(x) <= 709) worst = std::max(worst, std::abs(nn::logistic_exp(x) / std::exp(x) - 1.0));
+  }
+  EXPECT_TRUE(std::isnan(exact_exp(std::numeric_limits<double>::quiet_NaN(), true)));
+  // Beyond the clamp: the compile-time constants are the values at the bounds.
+  volatile double lo = -708.0, hi = 709.0;
+  EXPECT_EQ(bits(nn::logistic_exp(-1e9)), bits(nn::logistic_exp(lo)));
+  EXPECT_EQ(bits(nn::logistic_exp(1e9)), bits(nn::logistic_exp(hi)));
+  EXPECT_EQ(bits(exact_exp(-std::numeric_limits<double>::infinity(), true)), bits(nn::logistic_exp(lo)));
+  std::printf("logistic_exp: max relative error to std::exp %.3g (bound %.3g)\n", worst,
+              nn::kLogisticExpMaxRelError);
+  EXPECT_LE(worst, nn::kLogisticExpMaxRelError);
 }
 
 TEST(Realtime, ConstructedModelGivesTheHandComputedValue) {
@@ -233,6 +324,31 @@ TEST(Realtime, EnvelopeFlagsWithTheAmount) {
   for (ExpMode mode : {ExpMode::Exact, ExpMode::Fast}) {
     for (bool simd : {true, false}) EXPECT_TRUE(std::isnan(RealtimePredictor(m, mode, simd).predict(f).x1));
   }
+  // Both kernels' checks agree on readings inside, outside, non-finite and
+  // on inputs the envelope does not name.
+  const RealtimePredictor vec(m, ExpMode::Exact, true), port(m, ExpMode::Exact, false);
+  std::mt19937_64 rng(8);
+  const double odd[] = {std::numeric_limits<double>::quiet_NaN(),
+                        std::numeric_limits<double>::infinity(),
+                        -std::numeric_limits<double>::infinity(),
+                        1e300,
+                        -1e300,
+                        0.0};
+  int flagged = 0;
+  for (int i = 0; i < 5000; ++i) {
+    Features g = random_features(rng);
+    g.temp = 10 + 60 * (static_cast<double>(rng() % 1000) / 1000.0);
+    double* fields[] = {&g.pn, &g.pr, &g.qs, &g.temp, &g.x, &g.dx};
+    if (i % 3 == 0) *fields[rng() % 6] = odd[rng() % 6];
+    Prediction a, b;
+    vec.check_envelope(g, a);
+    port.check_envelope(g, b);
+    ASSERT_EQ(a.out_of_envelope, b.out_of_envelope) << i;
+    for (std::size_t k = 0; k < kEnvelopeInputs; ++k) ASSERT_EQ(bits(a.excess[k]), bits(b.excess[k])) << i;
+    flagged += a.out_of_envelope != 0;
+  }
+  EXPECT_GT(flagged, 1000);
+  EXPECT_LT(flagged, 4900);
   m.envelope.names[0] = "load";
   EXPECT_THROW(RealtimePredictor{m}, std::invalid_argument);
 }
