@@ -23,6 +23,17 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 include(cmake/HydroCast.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# One layout and one allocator of Eigen's objects for every target and every
+# program that links the libraries, whatever its -march. By default Eigen
+# assumes 16-byte alignment for SSE, 32 for AVX and 64 for AVX-512, and
+# allocates with malloc for 16 but with its own aligned allocator above, so a
+# controller built with -march=x86-64-v3 freed the library's networks with
+# the wrong allocator (docs/deployment.md "Linking the predictor"). Pinned:
+# objects assumed 16-byte aligned (the x86-64 baseline's own value, so the
+# library's arithmetic does not change) and Eigen's allocator everywhere
+# (it frees a block whatever alignment the other build allocated it with).
+set_property(TARGET Eigen3::Eigen APPEND PROPERTY INTERFACE_COMPILE_DEFINITIONS EIGEN_MAX_ALIGN_BYTES=16
+  EIGEN_MALLOC_ALREADY_ALIGNED=0)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(SQLite3 REQUIRED)
