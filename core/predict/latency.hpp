@@ -34,9 +34,9 @@ struct LatencyFigures {
 };
 
 /// The mode the application uses for live prediction: the fast exponential
-/// (outputs within 1e-6 relative of the exact mode, tested; about 3x faster:
-/// the exact mode spends most of its time in 39 calls of std::exp). The
-/// comparisons with FANN and the exported C use the exact mode.
+/// and the scalers folded into the weights (outputs within 1e-6 relative of
+/// the exact mode, tested; about 1.5x faster). The comparisons with FANN and
+/// the exported C use the exact mode.
 inline constexpr ExpMode kAppExpMode = ExpMode::Fast;
 
 /// Times `rounds` passes over `samples` (at least 1 sample). Throws

@@ -22,28 +22,35 @@
 //  - Exact mode: the scalers stay separate ((x - min) / range before, min +
 //    y * range after) and each sum runs in the order of the inputs, as in the
 //    training code's networks, so that the outputs equal Mlp::forward_one with
-//    the scalers to <= 1e-12 relative (tested). Folding would change the
-//    rounding by a few units in the last place, which the outputs that are
-//    themselves small differences (x1 - x0, dp1) magnify beyond that bound.
+//    the scalers bit for bit (tested). Folding would change the rounding by a
+//    few units in the last place, which the outputs that are themselves small
+//    differences (x1 - x0, dp1) magnify.
 //
 // Kernels, chosen in the constructor:
 //  - AVX2 + FMA (__builtin_cpu_supports), compiled for that target only in
-//    its own functions, so the release build needs no -march flag; fully
-//    unrolled for the standard shapes (5-12-1, 6-9-10-5, 8-8-1), with
-//    runtime sizes for other shapes;
-//  - a portable scalar kernel (x86-64 baseline and other CPUs).
+//    its own functions, so the release build needs no -march flag. Every
+//    layer with at most kMaxSizedUnits inputs and units runs a layer kernel
+//    instantiated for its sizes (a table of 16 x 4 instantiations per mode
+//    and activation, picked when the model loads: Layer::run); wider layers
+//    run the kernel of runtime sizes. The fast mode runs the paper's shapes
+//    (5-12-1, 6-9-10-5, 8-8-1) fully unrolled, hidden values in registers;
+//  - a portable scalar kernel (x86-64 baseline and other CPUs), tested
+//    against the vector one.
 //
 // Two exponentials (ExpMode):
-//  - Exact: std::exp, so the outputs equal those of the training code to
-//    rounding. Comparisons with FANN and the exported C use this mode.
-//  - Fast: fast_exp(), 4 lanes at a time in the AVX2 kernel: range reduction
-//    x = n ln2 + r, |r| <= ln2 / 2, the degree-13 Taylor polynomial of exp(r)
-//    evaluated by Estrin's scheme (depth 4 instead of 13), times 2^n built in
-//    the exponent bits. Relative error against std::exp at most
-//    kFastExpMaxRelError on [-708, 709] (tested); the outputs of the whole
-//    cascade are within 1e-6 relative of the exact mode (tested; measured of
-//    the order of 1e-12). The application's live predictions use this mode
-//    (latency.hpp, kAppExpMode).
+//  - Exact: nn::logistic_exp, the exponential of core/nn's logistic units
+//    (range reduction and a degree-13 polynomial with every product rounded
+//    before the addition), 4 lanes at a time in the AVX2 kernel with the same
+//    bits as the scalar function, so the outputs equal those of the training
+//    code's single-sample inference exactly. Comparisons with FANN and the
+//    exported C use this mode.
+//  - Fast: fast_exp(), the same reduction and polynomial with fused
+//    multiply-adds, 4 lanes at a time in the AVX2 kernel, and the scalers
+//    folded into the weights (above). Relative error of fast_exp against
+//    std::exp at most kFastExpMaxRelError on [-708, 709] (tested); the
+//    outputs of the whole cascade are within 1e-6 relative of the exact mode
+//    (tested; measured of the order of 1e-11). The application's live
+//    predictions use this mode (latency.hpp, kAppExpMode).
 #pragma once
 
 #include <array>
