@@ -290,22 +290,6 @@ HC_AVX2 HC_INLINE void dense(const Layer& L, const double* params, const double*
   }
 }
 
-// Output scaling when not folded, and the residual input. y holds the last
-// layer's values (padded to a multiple of 4).
-HC_AVX2 HC_INLINE void finish(const Net& n, const double* x, double* y) noexcept {
-  if (!n.out_folded) {
-    // min + y * range, rounded as the scaler's inverse_value (no fusing).
-    for (int i = 0; i < n.n_out; i += 4) {
-      const auto c = static_cast<std::size_t>(i);
-      const __m256d t = no_contract(_mm256_mul_pd(_mm256_loadu_pd(y + i), _mm256_loadu_pd(&n.out_range[c])));
-      _mm256_storeu_pd(y + i, _mm256_add_pd(_mm256_loadu_pd(&n.out_min[c]), t));
-    }
-  }
-  if (n.residual >= 0) y[0] += x[n.residual];
-  if (n.residual_all)
-    for (int i = 0; i < n.n_out; ++i) y[i] += x[i];
-}
-
 // x[0..3] by four 8-byte loads: the stage's inputs come from different
 // earlier stores (the previous stage's 4-wide outputs, its residual, the
 // constant inputs), and one 32-byte load across them could not take its data
@@ -319,6 +303,29 @@ HC_AVX2 HC_INLINE double separate(double v) noexcept {
 HC_AVX2 HC_INLINE __m256d load4_separately(const double* x) noexcept {
   const double a = separate(x[0]), b = separate(x[1]), c = separate(x[2]), d = separate(x[3]);
   return _mm256_set_pd(d, c, b, a);
+}
+
+// Output scaling when not folded, and the residual input. y holds the last
+// layer's values (padded to a multiple of 4).
+HC_AVX2 HC_INLINE void finish(const Net& n, const double* x, double* y) noexcept {
+  if (!n.out_folded) {
+    // min + y * range, rounded as the scaler's inverse_value (no fusing).
+    for (int i = 0; i < n.n_out; i += 4) {
+      const auto c = static_cast<std::size_t>(i);
+      const __m256d t = no_contract(_mm256_mul_pd(_mm256_loadu_pd(y + i), _mm256_loadu_pd(&n.out_range[c])));
+      _mm256_storeu_pd(y + i, _mm256_add_pd(_mm256_loadu_pd(&n.out_min[c]), t));
+    }
+  }
+  if (n.residual >= 0) y[0] += x[n.residual];
+  if (n.residual_all) {
+    // 4 lanes at a time while whole (y's lanes come from one 4-wide store,
+    // so the load is forwarded; a load of x across its last block's separate
+    // stores would not be), then one by one.
+    int i = 0;
+    for (; i + 4 <= n.n_out; i += 4)
+      _mm256_storeu_pd(y + i, _mm256_add_pd(_mm256_loadu_pd(y + i), load4_separately(x + i)));
+    for (; i < n.n_out; ++i) y[i] += x[i];
+  }
 }
 
 // The exact mode's input scaling, exactly the scaler's (x - min) / (max - min)
@@ -357,6 +364,16 @@ HC_AVX2 HC_INLINE void net_any(const Net& n, const double* params, const double*
     out = out == bufa ? bufb : bufa;
   }
   finish(n, x, y);
+}
+
+// A network by its whole-network kernel if it has one, else layer by layer.
+template <ExpMode M>
+HC_AVX2 HC_INLINE void run_net(const Net& n, const double* params, const double* x, double* y) noexcept {
+  if (n.run != nullptr) {
+    n.run(n, params, x, y);
+  } else {
+    net_any<M>(n, params, x, y);
+  }
 }
 
 // Fixed shapes: sizes and input indices known at compile time, so a hidden
@@ -524,6 +541,56 @@ HC_AVX2 HC_INLINE void net_fixed(const Net& n, const double* params, const doubl
   net_fixed_layers<M, LateLast, W...>(n, params, x, y, std::make_integer_sequence<int, sizeof...(W) - 1>{});
 }
 
+// Whole-network kernels of the fast mode for hidden layers of whole blocks
+// (4, 8, 12 or 16 units; the quick search's and the trained default model's
+// widths): one table per stage, by the stage's inputs (the constant folded),
+// outputs and whether its last input arrives late (stage 2's flow).
+using NetKernel = RealtimePredictor::NetKernel;
+
+template <bool LateLast, int... W>
+HC_AVX2 void net_whole(const Net& n, const double* params, const double* x, double* y) noexcept {
+  net_fixed<ExpMode::Fast, LateLast, W...>(n, params, x, y);
+}
+
+constexpr int kWholeWidths = kMaxSizedUnits / 4;  // widths 4, 8, 12, 16
+
+template <bool LateLast, int NIn, int NOut, std::size_t... I>
+constexpr std::array<NetKernel, sizeof...(I)> whole_one(std::index_sequence<I...>) {
+  return {&net_whole<LateLast, NIn, 4 * (static_cast<int>(I) + 1), NOut>...};
+}
+template <bool LateLast, int NIn, int NOut, std::size_t... I>
+constexpr std::array<NetKernel, sizeof...(I)> whole_two(std::index_sequence<I...>) {
+  return {&net_whole<LateLast, NIn, 4 * (static_cast<int>(I) / kWholeWidths + 1),
+                     4 * (static_cast<int>(I) % kWholeWidths + 1), NOut>...};
+}
+
+struct WholeTables {
+  std::array<NetKernel, kWholeWidths> one;
+  std::array<NetKernel, kWholeWidths * kWholeWidths> two;
+};
+
+template <bool LateLast, int NIn, int NOut>
+constexpr WholeTables kWhole{
+    whole_one<LateLast, NIn, NOut>(std::make_index_sequence<kWholeWidths>{}),
+    whole_two<LateLast, NIn, NOut>(std::make_index_sequence<kWholeWidths * kWholeWidths>{})};
+
+// The fast mode's whole-network kernel for stage `stage` (1, 2, 3), or null.
+NetKernel whole_kernel(int stage, const Net& n) {
+  const WholeTables& t = stage == 1   ? kWhole<false, kStage1Inputs - 1, kStage1Outputs>
+                         : stage == 2 ? kWhole<true, kStage2Inputs - 1, kStage2Outputs>
+                                      : kWhole<false, kStage3Inputs - 1, kStage3Outputs>;
+  const int hidden = n.n_layers - 1;
+  if (hidden < 1 || hidden > 2 || !n.in_folded) return nullptr;
+  int b[2] = {0, 0};
+  for (int l = 0; l < hidden; ++l) {
+    const int w = n.layers[static_cast<std::size_t>(l)].n_out;
+    if (w % 4 != 0 || w > kMaxSizedUnits) return nullptr;
+    b[l] = w / 4 - 1;
+  }
+  return hidden == 1 ? t.one[static_cast<std::size_t>(b[0])]
+                     : t.two[static_cast<std::size_t>(b[0] * kWholeWidths + b[1])];
+}
+
 // The cascade. Each stage writes its outputs straight into the next stage's
 // input buffer (4-wide stores; the padding lanes are overwritten after).
 template <ExpMode M, bool Standard>
@@ -537,13 +604,13 @@ HC_AVX2 void cascade_avx2(const CompiledCascade& c, const double* params, const 
   if constexpr (Standard) {
     net_fixed<M, false, kStage1Inputs - k, 12, kStage1Outputs>(c.s1, params, in1, in2 + 4);
   } else {
-    net_any<M>(c.s1, params, in1, in2 + 4);
+    run_net<M>(c.s1, params, in1, in2 + 4);
   }
   in2[5] = horizon;
   if constexpr (Standard) {
     net_fixed<M, true, kStage2Inputs - k, 9, 10, kStage2Outputs>(c.s2, params, in2, in3);
   } else {
-    net_any<M>(c.s2, params, in2, in3);
+    run_net<M>(c.s2, params, in2, in3);
   }
   in3[5] = in3[0] - f.pn;
   in3[6] = f.x;
@@ -552,7 +619,7 @@ HC_AVX2 void cascade_avx2(const CompiledCascade& c, const double* params, const 
   if constexpr (Standard) {
     net_fixed<M, false, kStage3Inputs - k, 8, kStage3Outputs>(c.s3, params, in3, out3);
   } else {
-    net_any<M>(c.s3, params, in3, out3);
+    run_net<M>(c.s3, params, in3, out3);
   }
   p.qs = in2[4];
   for (int i = 0; i < 5; ++i) p.state[static_cast<std::size_t>(i)] = in3[i];
@@ -598,11 +665,14 @@ bool cpu_has_avx2() noexcept {
 void assign_sized_kernels([[maybe_unused]] ExpMode mode, std::array<CompiledCascade, 4>& cascades) {
 #ifdef HC_HAVE_AVX2_KERNEL
   for (CompiledCascade& c : cascades) {
+    int stage = 1;
     for (Net* n : {&c.s1, &c.s2, &c.s3}) {
       for (int l = 0; l < n->n_layers; ++l) {
         Layer& L = n->layers[static_cast<std::size_t>(l)];
         L.run = sized_kernel(mode, L);
       }
+      if (mode == ExpMode::Fast) n->run = whole_kernel(stage, *n);
+      ++stage;
     }
   }
 #else
@@ -829,6 +899,15 @@ RealtimePredictor::RealtimePredictor(const Model& m, ExpMode mode, bool simd)
     env_lo_[static_cast<std::size_t>(k)] = e.lo[i];
     env_hi_[static_cast<std::size_t>(k)] = e.hi[i];
   }
+}
+
+int RealtimePredictor::whole_net_count() const noexcept {
+  int k = 0;
+  const std::size_t used = has_ensemble_ ? cascades_.size() : 1;
+  for (std::size_t i = (has_ensemble_ ? 1 : 0); i < used; ++i) {
+    for (const Net* n : {&cascades_[i].s1, &cascades_[i].s2, &cascades_[i].s3}) k += n->run != nullptr;
+  }
+  return k;
 }
 
 int RealtimePredictor::sized_layer_count() const noexcept {

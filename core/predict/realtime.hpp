@@ -127,6 +127,8 @@ class RealtimePredictor {
   /// Layers (over all cascades) that run a kernel instantiated for their
   /// sizes; 0 in the portable kernel.
   int sized_layer_count() const noexcept;
+  /// Networks (over all cascades) that run a whole-network kernel.
+  int whole_net_count() const noexcept;
 
   // Compiled form, public for the kernels.
   /// A layer kernel for sizes fixed at compile time: reads the layer's
@@ -144,7 +146,14 @@ class RealtimePredictor {
     /// runtime sizes (and always in the portable kernel).
     LayerKernel run = nullptr;
   };
+  struct Net;
+  /// A whole-network kernel for sizes fixed at compile time (the fast mode's,
+  /// hidden values in registers): x the stage's inputs, y its outputs.
+  using NetKernel = void (*)(const Net& n, const double* params, const double* x, double* y) noexcept;
   struct Net {
+    /// Chosen when the model loads for one or two hidden layers of 4, 8, 12
+    /// or 16 units (fast mode, AVX2); null: layer after layer.
+    NetKernel run = nullptr;
     /// n_in: inputs the first layer reads (in the fast mode the stage's inputs
     /// without its constant last one, which is folded into the biases).
     int n_in = 0, n_out = 0, n_layers = 0;

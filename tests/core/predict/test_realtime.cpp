@@ -130,8 +130,9 @@ TEST(Realtime, ExactModeOnOtherShapes) {
 }
 
 // Every pair of hidden sizes up to kMaxSizedUnits, so every instantiated layer
-// kernel (inputs 1..16, units 1..16, logistic and linear) runs: the vector
-// kernel against the portable one, bit for bit in the exact mode.
+// kernel (inputs 1..16, units 1..16, logistic and linear) and every
+// whole-network kernel of the fast mode runs: the vector kernel against the
+// portable one, bit for bit in the exact mode.
 TEST(Realtime, SizedKernelsEqualThePortableKernel) {
   if (!simd_available()) GTEST_SKIP() << "no AVX2 + FMA on this CPU";
   std::mt19937_64 rng(78);
@@ -150,6 +151,10 @@ TEST(Realtime, SizedKernelsEqualThePortableKernel) {
         // 2 + 3 + 3 layers, each sized.
         EXPECT_EQ(vec.sized_layer_count(), 8);
         EXPECT_EQ(port.sized_layer_count(), 0);
+        // Whole-network kernels (fast mode): hidden widths of whole blocks.
+        const int whole = (h % 4 == 0) + 2 * (h % 4 == 0 && g % 4 == 0);
+        EXPECT_EQ(vec.whole_net_count(), mode == ExpMode::Fast ? whole : 0) << "h " << h << " g " << g;
+        EXPECT_EQ(port.whole_net_count(), 0);
         for (int i = 0; i < 40; ++i) {
           const Features f = random_features(rng);
           const Prediction a = vec.predict(f), b = port.predict(f);
