@@ -635,7 +635,13 @@ DecodeResult decode_line(std::string_view line) {
   std::size_t start = 0;
   for (;;) {
     const std::size_t comma = body.find(',', start);
-    if (in.n == kMaxFields) return fail(DecodeError::bad_field_count);
+    if (in.n == kMaxFields) {
+      // too many fields; a command whose id parses still gets its id, for the error reply
+      DecodeFailure e = fail(DecodeError::bad_field_count);
+      uint32_t id = 0;
+      if (in.f[0] == "C" && parse_uint(in.f[1], id)) e.command_id = id;
+      return e;
+    }
     in.f[in.n++] =
         body.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
     if (comma == std::string_view::npos) break;

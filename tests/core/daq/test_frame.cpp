@@ -133,6 +133,15 @@ TEST(Frame, RejectsWhatTheGrammarDoesNot) {
   EXPECT_EQ(error_of(with_crc("Q,1")), DecodeError::unknown_type);
   EXPECT_EQ(error_of(with_crc("C,1,JUMP")), DecodeError::unknown_type);
   EXPECT_EQ(error_of(with_crc("C,1,HB,1")), DecodeError::bad_field_count);
+  {
+    // a command of more fields than any takes keeps its id for the error reply (docs/daq-protocol.md)
+    std::string many = "C,77,RATE";
+    for (int i = 0; i < 20; ++i) many += ",1";
+    const DecodeResult r = decode_line(with_crc(many));
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().code, DecodeError::bad_field_count);
+    EXPECT_EQ(r.error().command_id, 77u);
+  }
   EXPECT_EQ(error_of(with_crc("D,1,2,3,1.0000,1.0000,1.000,1.00")), DecodeError::bad_field_count);
   EXPECT_EQ(error_of(with_crc("H,2,anything")), DecodeError::unsupported_version);
 
