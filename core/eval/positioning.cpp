@@ -179,22 +179,24 @@ void History::push(double time, const Reading& r) {
 
 namespace {
 
-/// Least-squares line through the last n samples of x: slope and value at the last sample.
-std::pair<double, double> fit_last(const History& h, int n) {
-  const int m = std::min<int>(n, static_cast<int>(h.size()));
-  if (m < 2) return {0.0, h.x.empty() ? 0.0 : h.x.back()};
-  const std::size_t first = h.size() - static_cast<std::size_t>(m);
+/// Least-squares line through the last n samples of one series of the history: slope per second and
+/// value at the last sample.
+std::pair<double, double> fit_last(const History& h, const std::vector<double>& v, int n) {
+  const int m = std::min<int>(n, static_cast<int>(v.size()));
+  if (m < 2) return {0.0, v.empty() ? 0.0 : v.back()};
+  const std::size_t first = v.size() - static_cast<std::size_t>(m);
   // abscissa in samples relative to the last sample: -(m-1) .. 0
   const numeric::LineFit f = numeric::fit_line(
       static_cast<std::size_t>(m), [&](std::size_t i) { return static_cast<double>(i) - (m - 1); },
-      [&](std::size_t i) { return h.x[first + i]; });
-  if (!f.ok()) return {0.0, h.x.back()};
+      [&](std::size_t i) { return v[first + i]; });
+  if (!f.ok()) return {0.0, v.back()};
   return {f.slope / h.period, f.intercept};  // per second; the value at the last sample
 }
 
 }  // namespace
 
-double History::speed(int n) const { return fit_last(*this, n).first; }
+double History::rate(const std::vector<double>& v, int n) const { return fit_last(*this, v, n).first; }
+double History::speed(int n) const { return rate(x, n); }
 
 CommandState command_state(const History& h, int n) {
   CommandState c;
@@ -563,7 +565,7 @@ Calibration calibrate_stopping_delay(PositioningPlant& plant, const std::vector<
       const PlantSample smp = plant.sample(t0 + static_cast<double>(k) * ls.period - plant.time());
       h.push(smp.t, smp.measured);
       if (h.size() > static_cast<std::size_t>(ls.speed_samples) && h.x.back() >= command_at) {
-        const auto [v, x] = fit_last(h, ls.speed_samples);
+        const auto [v, x] = fit_last(h, h.x, ls.speed_samples);
         st_cmd = command_state(h, ls.speed_samples);
         v_cmd = v;
         x_cmd = x;

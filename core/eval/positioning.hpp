@@ -148,6 +148,9 @@ struct History {
   void push(double time, const Reading& r);
   /// Least-squares slope of x over the last n samples (n >= 2, clipped to size) [m/s].
   double speed(int n) const;
+  /// Least-squares slope per second of one of the series above (pn, x, ...) over its last n samples
+  /// (clipped to size; 0 for fewer than two).
+  double rate(const std::vector<double>& v, int n) const;
 };
 
 enum class Strategy { naive, kinematic, model };

@@ -10,7 +10,6 @@
 #include "eval/search.hpp"
 #include "nn/levenberg_marquardt.hpp"
 #include "nn/model_json.hpp"
-#include "numeric/line_fit.hpp"
 #include "rig/random.hpp"
 
 namespace hydrocast::eval {
@@ -18,26 +17,22 @@ namespace {
 
 constexpr int kShortSamples = 20;  // 20 ms at the 1 kHz loop: the short speed and the rates
 
-/// Least-squares slope per second of v over the last m samples of the history.
-double slope_last(const History& h, const std::vector<double>& v, int m) {
-  m = std::min<int>(m, static_cast<int>(v.size()));
-  if (m < 2) return 0.0;
-  const std::size_t first = v.size() - static_cast<std::size_t>(m);
-  const numeric::LineFit f = numeric::fit_line(
-      static_cast<std::size_t>(m), [](std::size_t i) { return static_cast<double>(i); },
-      [&](std::size_t i) { return v[first + i]; });
-  return f.ok() ? f.slope / h.period : 0.0;
-}
-
 }  // namespace
 
 const std::array<const char*, StopFeatures::kCount>& StopFeatures::names() {
-  static const std::array<const char*, kCount> n = {
-      "base travel [mm]",          "kinematic travel [mm]",     "speed [mm/s]",
-      "speed over 20 ms [mm/s]",   "cap pressure [MPa]",        "rod pressure [MPa]",
-      "cap pressure rate [MPa/s]", "rod pressure rate [MPa/s]", "flow [L/min]",
-      "stopping delay [ms]", "cap pressure minus its mean [MPa]", "rod pressure minus its mean [MPa]",
-      "speed over 50 ms [mm/s]"};
+  static const std::array<const char*, kCount> n = {"base travel [mm]",
+                                                    "kinematic travel [mm]",
+                                                    "speed [mm/s]",
+                                                    "speed over 20 ms [mm/s]",
+                                                    "cap pressure [MPa]",
+                                                    "rod pressure [MPa]",
+                                                    "cap pressure rate [MPa/s]",
+                                                    "rod pressure rate [MPa/s]",
+                                                    "flow [L/min]",
+                                                    "stopping delay [ms]",
+                                                    "cap pressure minus its mean [MPa]",
+                                                    "rod pressure minus its mean [MPa]",
+                                                    "speed over 50 ms [mm/s]"};
   return n;
 }
 
@@ -54,8 +49,8 @@ StopFeatures stop_features(const History& h, double base_position, const DelayMa
          h.speed(kShortSamples) * 1e3,
          recent.pn * 1e-6,
          recent.pr * 1e-6,
-         slope_last(h, h.pn, kShortSamples) * 1e-6,
-         slope_last(h, h.pr, kShortSamples) * 1e-6,
+         h.rate(h.pn, kShortSamples) * 1e-6,
+         h.rate(h.pr, kShortSamples) * 1e-6,
          recent.qs * 6e4,
          delay * 1e3,
          (recent.pn - c.pn) * 1e-6,

@@ -119,16 +119,6 @@ std::vector<ModbusLogLine> read_modbus_log(const std::string& path) {
   return out;
 }
 
-bool wait_for(const std::function<bool()>& cond, int ms) {
-  QElapsedTimer t;
-  t.start();
-  while (!cond() && t.elapsed() < ms) {
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
-    QThread::msleep(2);
-  }
-  return cond();
-}
-
 }  // namespace hctest
 
 namespace hctest {

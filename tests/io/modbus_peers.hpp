@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "../support/core_app.hpp"
+
 namespace hctest {
 
 /// A program in the background, stopped with SIGTERM on destruction.
@@ -56,8 +58,8 @@ struct ModbusLogLine {
 };
 std::vector<ModbusLogLine> read_modbus_log(const std::string& path);
 
-/// Runs the Qt event loop until cond() holds or ms pass; returns cond().
-bool wait_for(const std::function<bool()>& cond, int ms);
+/// Runs the Qt event loop until cond() holds or ms pass.
+using hydrocast::test::wait_for;
 
 }  // namespace hctest
 

@@ -83,6 +83,26 @@ struct Collector {
   bool failed() const { return !states.empty() && states.back() == io::LinkState::failed; }
 };
 
+/// Runs `src` until 50 samples (or failure) and checks them against the mixed-types slave: epoch 3,
+/// one request per poll (the counter steps by 1), every value as served. The samples stay in `c`.
+template <class S>
+void read_mixed_types_exactly(S& src, Collector& c) {
+  src.start();
+  wait_for([&] { return c.samples.size() >= 50 || c.failed(); }, 10000);
+  src.stop();
+  QCoreApplication::processEvents();
+  ASSERT_GE(c.samples.size(), 50u) << (c.errors.empty() ? "" : c.errors[0].toStdString());
+  for (std::size_t i = 0; i < c.samples.size(); ++i) {
+    const Sample& s = c.samples[i];
+    EXPECT_EQ(s.epoch, 3u);
+    if (i > 0) {
+      EXPECT_EQ(s.seq, c.samples[i - 1].seq + 1) << "one request per poll: the counter steps by 1";
+    }
+    expect_mixed_type_values(s);
+  }
+  EXPECT_TRUE(c.errors.empty());
+}
+
 }  // namespace
 
 // ---- the codec and the map against published values and libmodbus ----------
@@ -376,22 +396,9 @@ TEST(ModbusClient, ReadsALibmodbusSlaveExactly) {
   io::ModbusOptions& o = link.options;
   io::ModbusRtuSource src(o);
   Collector c(src);
-  src.start();
-  wait_for([&] { return c.samples.size() >= 50 || c.failed(); }, 10000);
-  src.stop();
-  QCoreApplication::processEvents();
-  ASSERT_GE(c.samples.size(), 50u) << (c.errors.empty() ? "" : c.errors[0].toStdString());
-  for (std::size_t i = 0; i < c.samples.size(); ++i) {
-    const Sample& s = c.samples[i];
-    EXPECT_EQ(s.epoch, 3u);
-    if (i > 0) {
-      EXPECT_EQ(s.seq, c.samples[i - 1].seq + 1) << "one request per poll: the counter steps by 1";
-    }
-    EXPECT_NEAR(s.t, s.seq * 0.010, 1e-9);
-    expect_mixed_type_values(s);
-  }
+  read_mixed_types_exactly(src, c);
+  for (const Sample& s : c.samples) EXPECT_NEAR(s.t, s.seq * 0.010, 1e-9);
   EXPECT_EQ(c.stats.gaps, 0u);
-  EXPECT_TRUE(c.errors.empty());
 }
 
 TEST(ModbusClient, ReadsTheShippedGenericTemplate) {
@@ -706,20 +713,7 @@ TEST(ModbusTcp, TheClientReadsALibmodbusTcpServerExactly) {
   wait_for([&] { return !listening_addresses(port).empty(); }, 5000);
   io::ModbusRtuSource src(tcp_options(port, source_dir() + "/tests/io/data/mixed-types.json"));
   Collector c(src);
-  src.start();
-  wait_for([&] { return c.samples.size() >= 50 || c.failed(); }, 10000);
-  src.stop();
-  QCoreApplication::processEvents();
-  ASSERT_GE(c.samples.size(), 50u) << (c.errors.empty() ? "" : c.errors[0].toStdString());
-  for (std::size_t i = 0; i < c.samples.size(); ++i) {
-    const Sample& s = c.samples[i];
-    EXPECT_EQ(s.epoch, 3u);
-    if (i > 0) {
-      EXPECT_EQ(s.seq, c.samples[i - 1].seq + 1);
-    }
-    expect_mixed_type_values(s);
-  }
-  EXPECT_TRUE(c.errors.empty());
+  read_mixed_types_exactly(src, c);
 }
 
 TEST(ModbusTcp, TheClientReconnectsWhenTheServerComesBack) {
