@@ -43,6 +43,7 @@ bool Options::parse(const std::vector<std::string>& args) {
       msg.append(name).append(" (see --help)");
       throw UsageError(msg);
     }
+    given_.insert(name);
     if (it->second.is_flag) {
       if (inline_value) throw UsageError("option --" + name + " takes no value");
       values_[name] = "1";

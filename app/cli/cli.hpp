@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -31,6 +32,8 @@ class Options {
   bool parse(const std::vector<std::string>& args);
 
   bool has(const std::string& name) const;
+  /// Whether the option was on the command line (has() is true for a default too).
+  bool given(const std::string& name) const { return given_.count(name) > 0; }
   std::string str(const std::string& name) const;
   double num(const std::string& name) const;
   long long integer(const std::string& name) const;
@@ -49,6 +52,7 @@ class Options {
   std::vector<std::string> order_;
   std::map<std::string, Spec> specs_;
   std::map<std::string, std::string> values_;
+  std::set<std::string> given_;
 };
 
 using CommandFn = std::function<int(const std::vector<std::string>& args)>;

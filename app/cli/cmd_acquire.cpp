@@ -34,13 +34,6 @@ namespace {
 constexpr const char* kLinkOptions[] = {"port", "wire",     "host",    "baud", "profile",
                                         "map",  "slave-id", "poll-hz", "rate", "calibration"};
 
-/// Whether `name` was given on the command line (not only defaulted).
-bool given(const std::vector<std::string>& args, const std::string& name) {
-  for (const std::string& a : args)
-    if (a == "--" + name || a.rfind("--" + name + "=", 0) == 0) return true;
-  return false;
-}
-
 /// The desktop app's settings (app/gui/main.cpp names them), where the last working link is remembered.
 QSettings app_settings() { return QSettings(QStringLiteral("HydroCast"), QStringLiteral("hydrocast")); }
 
@@ -199,7 +192,7 @@ int cmd_acquire(const std::vector<std::string>& args) {
   io::LinkSettings ls;
   if (o.on("last")) {
     for (const char* n : kLinkOptions)
-      if (given(args, n))
+      if (o.given(n))
         throw UsageError(std::string("--last takes the link from the last working settings: leave out --") +
                          n);
     const std::optional<io::LinkSettings> l = io::last_working(app_settings());
