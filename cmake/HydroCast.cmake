@@ -17,6 +17,27 @@ function(hc_target_defaults tgt)
   endif()
 endfunction()
 
+# hc_unity(<target>...): compile the target's sources in batches of eight
+# (one translation unit per batch), so the headers every file of a library
+# includes (Eigen, nlohmann-json, Qt) are parsed, and their templates
+# instantiated, once per batch instead of once per file. HC_UNITY=OFF builds
+# file by file. In a batch the files are included into one source, so GCC's
+# -Wsubobject-linkage (a header's class using a type of an anonymous
+# namespace) fires on each .cpp's own private types: it is off for these
+# targets only, where every such type is a .cpp's private one.
+option(HC_UNITY "Unity (batched) builds of the libraries and programs" ON)
+function(hc_unity)
+  if(NOT HC_UNITY)
+    return()
+  endif()
+  foreach(tgt ${ARGN})
+    set_target_properties(${tgt} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${tgt} PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-Wno-subobject-linkage>)
+    endif()
+  endforeach()
+endfunction()
+
 # hc_core_library(<name> SOURCES ... [DEPS ...]): a core/ module library.
 function(hc_core_library name)
   cmake_parse_arguments(A "" "" "SOURCES;DEPS" ${ARGN})
@@ -25,7 +46,42 @@ function(hc_core_library name)
   target_link_libraries(${name} PUBLIC ${A_DEPS})
   set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   hc_target_defaults(${name})
+  hc_unity(${name})
 endfunction()
+
+# Precompiled headers shared by the test programs. Most tests are one source
+# file that spends a third (GoogleTest, Eigen, nlohmann-json) to four fifths
+# (QtTest, Qt Widgets) of its compile time in the same headers; each family
+# parses them once into a holder's precompiled header and every test of the
+# family reuses it (REUSE_FROM). A precompiled header is only valid for
+# sources compiled with its flags and definitions, so each holder links what
+# its tests link, and CMake's -Winvalid-pch (an error here) reports a test
+# whose flags differ. HC_PCH=OFF compiles every test from its headers.
+option(HC_PCH "Precompiled headers shared by the test programs" ON)
+# hc_pch_holder(<name> HEADERS ... DEPS ...): the holder of one family's header.
+function(hc_pch_holder name)
+  cmake_parse_arguments(A "" "" "HEADERS;DEPS" ${ARGN})
+  if(NOT HC_PCH OR TARGET ${name})
+    return()
+  endif()
+  set(src ${CMAKE_BINARY_DIR}/pch/${name}.cpp)
+  if(NOT EXISTS ${src})
+    file(WRITE ${src} "// The holder of the ${name} precompiled header (generated).\n")
+  endif()
+  add_library(${name} OBJECT ${src})
+  target_link_libraries(${name} PRIVATE ${A_DEPS})
+  target_compile_definitions(${name} PRIVATE HC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  hc_target_defaults(${name})
+  target_precompile_headers(${name} PRIVATE ${A_HEADERS})
+endfunction()
+# hc_use_pch(<target> <holder>): the target's sources include the holder's precompiled header first.
+function(hc_use_pch tgt holder)
+  if(HC_PCH AND TARGET ${holder})
+    target_precompile_headers(${tgt} REUSE_FROM ${holder})
+  endif()
+endfunction()
+set(HC_PCH_STD_HEADERS <algorithm> <array> <cmath> <cstdint> <cstdio> <cstdlib> <filesystem> <fstream> <functional>
+  <map> <memory> <optional> <random> <set> <sstream> <stdexcept> <string> <string_view> <vector>)
 
 # hc_gtest(<name> LABELS ... SOURCES ... DEPS ...): a GoogleTest executable
 # registered with ctest under the given labels (core, io, ...).
@@ -38,6 +94,19 @@ function(hc_gtest name)
   target_link_libraries(${name} PRIVATE ${A_DEPS} GTest::gtest GTest::gtest_main Threads::Threads)
   target_compile_definitions(${name} PRIVATE HC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   hc_target_defaults(${name})
+  # the family's shared header: core tests, and the core/io tests (Qt Core, position-independent)
+  set(gtest_pch_deps GTest::gtest Threads::Threads Eigen3::Eigen nlohmann_json::nlohmann_json)
+  if("hc_io" IN_LIST A_DEPS)
+    hc_pch_holder(hc_pch_gtest_io HEADERS ${HC_PCH_STD_HEADERS} <gtest/gtest.h> <nlohmann/json.hpp> <QCoreApplication>
+      <QObject> <QString> <QTimer> DEPS ${gtest_pch_deps} hc_io hc_daq hc_data)
+    target_link_libraries(${name} PRIVATE hc_io hc_daq hc_data Eigen3::Eigen nlohmann_json::nlohmann_json)
+    hc_use_pch(${name} hc_pch_gtest_io)
+  elseif(NOT A_DEPS MATCHES "Qt6::")
+    hc_pch_holder(hc_pch_gtest HEADERS ${HC_PCH_STD_HEADERS} <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Dense>
+      DEPS ${gtest_pch_deps})
+    target_link_libraries(${name} PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
+    hc_use_pch(${name} hc_pch_gtest)
+  endif()
   add_test(NAME ${name} COMMAND ${name} --gtest_color=no)
   if(NOT A_TIMEOUT)
     set(A_TIMEOUT 600)

@@ -43,5 +43,6 @@ target_include_directories(hc_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SO
 target_link_libraries(hc_ui PUBLIC Qt6::Widgets Qt6::Charts Qt6::Svg Qt6::SerialPort hc_rig hc_data hc_eval hc_predict hc_report hc_io)
 target_compile_definitions(hc_ui PUBLIC HC_VERSION="${PROJECT_VERSION}")
 hc_target_defaults(hc_ui)
+hc_unity(hc_ui)
 
 # Translations: compiled into hc_report (ui/report/CMakeLists.txt), which hc_ui links.

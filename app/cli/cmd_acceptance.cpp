@@ -95,8 +95,9 @@ int cmd_acceptance(const std::vector<std::string>& args) {
   return v.pass ? 0 : 3;
 }
 
-const Register reg("acceptance", "judge an acceptance run and write the cylinder's test certificate",
-                   cmd_acceptance);
+const Register register_acceptance("acceptance",
+                                   "judge an acceptance run and write the cylinder's test certificate",
+                                   cmd_acceptance);
 
 }  // namespace
 }  // namespace hydrocast::cli

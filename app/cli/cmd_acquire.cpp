@@ -359,7 +359,8 @@ int cmd_acquire(const std::vector<std::string>& args) {
   return rc;
 }
 
-const Register reg("acquire", "record from a DAQ device on a serial port into a campaign file", cmd_acquire);
+const Register register_acquire("acquire", "record from a DAQ device on a serial port into a campaign file",
+                                cmd_acquire);
 
 }  // namespace
 }  // namespace hydrocast::cli

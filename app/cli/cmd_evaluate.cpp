@@ -141,8 +141,9 @@ int cmd_evaluate(const std::vector<std::string>& args) {
   return 0;
 }
 
-const Register reg("evaluate", "Metrics of every model of a model file on the campaign's test strokes.",
-                   cmd_evaluate);
+const Register register_evaluate("evaluate",
+                                 "Metrics of every model of a model file on the campaign's test strokes.",
+                                 cmd_evaluate);
 
 }  // namespace
 }  // namespace hydrocast::cli

@@ -44,7 +44,7 @@ int cmd_export(const std::vector<std::string>& args) {
   return 0;
 }
 
-const Register reg("export", "export a model as JSON, CSV weights or C99 source", cmd_export);
+const Register register_export("export", "export a model as JSON, CSV weights or C99 source", cmd_export);
 
 }  // namespace
 }  // namespace hydrocast::cli

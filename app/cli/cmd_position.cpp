@@ -399,8 +399,9 @@ int cmd_position(const std::vector<std::string>& args) {
   return 0;
 }
 
-const Register reg("position", "predictive valve closing on the digital twin: stop errors per strategy",
-                   cmd_position);
+const Register register_position("position",
+                                 "predictive valve closing on the digital twin: stop errors per strategy",
+                                 cmd_position);
 
 }  // namespace
 }  // namespace hydrocast::cli

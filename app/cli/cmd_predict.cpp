@@ -121,8 +121,8 @@ int cmd_predict(const std::vector<std::string>& args) {
   return 0;
 }
 
-const Register reg("predict", "predict displacement from CSV samples on stdin with a model file",
-                   cmd_predict);
+const Register register_predict("predict", "predict displacement from CSV samples on stdin with a model file",
+                                cmd_predict);
 
 }  // namespace
 }  // namespace hydrocast::cli

@@ -82,7 +82,7 @@ int cmd_report(const std::vector<std::string>& args) {
   return 0;
 }
 
-const Register reg("report", "report of a model on a campaign as HTML or PDF", cmd_report);
+const Register register_report("report", "report of a model on a campaign as HTML or PDF", cmd_report);
 
 }  // namespace
 }  // namespace hydrocast::cli

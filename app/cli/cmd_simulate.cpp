@@ -179,7 +179,8 @@ int cmd_simulate(const std::vector<std::string>& args) {
   return 0;
 }
 
-const Register reg("simulate", "run the protocol on the simulated rig into a campaign file", cmd_simulate);
+const Register register_simulate("simulate", "run the protocol on the simulated rig into a campaign file",
+                                 cmd_simulate);
 
 }  // namespace
 }  // namespace hydrocast::cli

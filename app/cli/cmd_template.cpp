@@ -41,8 +41,8 @@ int cmd_template(const std::vector<std::string>& args) {
   return 0;
 }
 
-const Register reg("template", "write the built-in rig, protocol or acceptance plan as an editable JSON file",
-                   cmd_template);
+const Register register_template(
+    "template", "write the built-in rig, protocol or acceptance plan as an editable JSON file", cmd_template);
 
 }  // namespace
 }  // namespace hydrocast::cli

@@ -224,8 +224,9 @@ int cmd_train(const std::vector<std::string>& args) {
   return 0;
 }
 
-const Register reg("train", "Trains the cascade, ensemble, single BP network and baselines on a campaign.",
-                   cmd_train);
+const Register register_train("train",
+                              "Trains the cascade, ensemble, single BP network and baselines on a campaign.",
+                              cmd_train);
 
 }  // namespace
 }  // namespace hydrocast::cli

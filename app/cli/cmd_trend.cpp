@@ -63,7 +63,8 @@ int cmd_trend(const std::vector<std::string>& args) {
   return 0;
 }
 
-const Register reg("trend", "seal wear of one cylinder across campaigns, with warnings", cmd_trend);
+const Register register_trend("trend", "seal wear of one cylinder across campaigns, with warnings",
+                              cmd_trend);
 
 }  // namespace
 }  // namespace hydrocast::cli

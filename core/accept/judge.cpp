@@ -7,19 +7,13 @@
 #include <nlohmann/json.hpp>
 
 #include "numeric/line_fit.hpp"
+#include "numeric/text.hpp"
+#include "numeric/units.hpp"
 #include "rig/rig_model.hpp"
 
 namespace hydrocast::accept {
 
 namespace {
-
-constexpr double kMPa = 1e6, kMm = 1e-3, kMlMin = 1e-6 / 60.0;
-
-std::string fmt(const char* f, double v) {
-  char b[128];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
 
 /// The samples of a record with t in [t0, t1], as indices [first, last): a record's samples are in time
 /// order (one device epoch), so the window is found by bisection, not by a scan.
@@ -229,7 +223,7 @@ class Judge {
     if (!std::isfinite(t_on)) {
       double pmax = 0;
       for (const auto& x : smp) pmax = std::max(pmax, x.measured[port]);
-      r.reason = "no movement up to " + fmt("%.3f MPa", pmax / kMPa);
+      r.reason = "no movement up to " + format_printf("%.3f MPa", pmax / kMPa);
       return;
     }
     const auto ramp = in_time(smp, std::max(t_ramp, t_on - 1.0), t_on);
@@ -268,9 +262,11 @@ class Judge {
       r.details.push_back({rec->part + ".pressure_drop", drop / kMPa, "MPa"});
       r.details.push_back({rec->part + ".movement", moved / kMm, "mm"});
       if (!(pm >= 0.97 * target))
-        r.reason = rec->part + ": the proof pressure " + fmt("%.2f MPa", target / kMPa) + " was not reached";
+        r.reason = rec->part + ": the proof pressure " + format_printf("%.2f MPa", target / kMPa) +
+                   " was not reached";
       if (!(moved <= s.limit2))
-        r.reason = rec->part + ": the piston moved " + fmt("%.3f mm", moved / kMm) + " during the hold";
+        r.reason =
+            rec->part + ": the piston moved " + format_printf("%.3f mm", moved / kMm) + " during the hold";
     }
     r.details.push_back({"proof_pressure", target / kMPa, "MPa"});
     r.details.push_back({"hold", s.hold, "s"});
@@ -379,7 +375,7 @@ class Judge {
       for (size_t i : idx) p += rec->samples[i].measured.pn;
       p /= std::max<double>(1.0, static_cast<double>(idx.size()));
       const double eta = rec->condition.load_pa * rig_.load_area() / (p * rig_.piston_area());
-      r.details.push_back({fmt("at_%.1f_MPa", rec->condition.load_pa / kMPa), eta * 100.0, "%"});
+      r.details.push_back({format_printf("at_%.1f_MPa", rec->condition.load_pa / kMPa), eta * 100.0, "%"});
       if (rec->condition.load_pa > top) top = rec->condition.load_pa, at_top = eta;
     }
     r.value = at_top * 100.0;

@@ -9,14 +9,13 @@
 #include <sstream>
 
 #include "common/enum_names.hpp"
+#include "numeric/units.hpp"
 
 namespace hydrocast::accept {
 
 using nlohmann::json;
 
 namespace {
-
-constexpr double kMPa = 1e6, kLmin = 1e-3 / 60.0, kMm = 1e-3, kPct = 0.01, kMlMin = 1e-6 / 60.0;
 
 constexpr EnumNames<StepId, kStepCount> kStepNames{{{
     {StepId::trial_run, "trial_run"},

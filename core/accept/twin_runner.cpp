@@ -7,6 +7,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "numeric/units.hpp"
 #include "rig/campaign_runner.hpp"
 #include "rig/setpoints.hpp"
 
@@ -14,7 +15,6 @@ namespace hydrocast::accept {
 
 namespace {
 
-constexpr double kMPa = 1e6, kMm = 1e-3;
 constexpr double kVentedLoad = 0.1e6;  ///< relief valve 25 while the load cylinder is vented
 
 /// The safety monitor tripped, or the rig did not get where the procedure sent it.

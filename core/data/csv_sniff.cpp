@@ -5,17 +5,12 @@
 
 #include <algorithm>
 #include <array>
+#include "numeric/text.hpp"
 
 namespace hydrocast {
 namespace {
 
 constexpr size_t kSniffLines = 200;
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-  return s;
-}
 
 /// The first lines of the text (a UTF-8 byte-order mark dropped), with their 1-based numbers.
 std::vector<std::pair<size_t, std::string_view>> first_lines(std::string_view text, size_t max_lines) {
@@ -50,18 +45,18 @@ std::vector<std::string> split(std::string_view line, char delim) {
       } else {
         cur += c;
       }
-    } else if (c == '"' && trim(cur).empty()) {
+    } else if (c == '"' && trim_blanks(cur).empty()) {
       quoted = was_quoted = true;
       cur.clear();
     } else if (c == delim) {
-      cells.push_back(was_quoted ? cur : std::string(trim(cur)));
+      cells.push_back(was_quoted ? cur : std::string(trim_blanks(cur)));
       cur.clear();
       was_quoted = false;
     } else {
       cur += c;
     }
   }
-  cells.push_back(was_quoted ? cur : std::string(trim(cur)));
+  cells.push_back(was_quoted ? cur : std::string(trim_blanks(cur)));
   return cells;
 }
 
@@ -70,7 +65,7 @@ size_t count_cells(std::string_view line, char delim) { return split(line, delim
 }  // namespace
 
 bool looks_numeric(std::string_view s, bool comma) {
-  s = trim(s);
+  s = trim_blanks(s);
   if (s.empty()) return false;
   size_t i = 0;
   if (s[i] == '+' || s[i] == '-') ++i;
@@ -107,7 +102,7 @@ CsvSniff split_csv(std::string_view text, char delimiter, size_t header_line, si
       out.header = split(line, delimiter);
       continue;
     }
-    if (trim(line).empty()) continue;
+    if (trim_blanks(line).empty()) continue;
     if (out.rows.size() >= max_rows) break;
     out.rows.push_back(split(line, delimiter));
     out.row_lines.push_back(no);
@@ -141,7 +136,7 @@ CsvSniff sniff_csv(std::string_view text, size_t max_rows) {
     size_t run = 0, start = 0, prev = 0;
     size_t best_here = 0, start_here = 0;
     for (size_t k = 0; k < lines.size(); ++k) {
-      if (trim(lines[k].second).empty()) continue;
+      if (trim_blanks(lines[k].second).empty()) continue;
       const size_t n = count_cells(lines[k].second, d);
       if (n >= 2 && n == prev) {
         ++run;
@@ -168,7 +163,7 @@ CsvSniff sniff_csv(std::string_view text, size_t max_rows) {
     for (size_t k = 0; k + 1 < lines.size(); ++k) {
       if (count_cells(lines[k].second, best) != n || numbers(lines[k].second)) continue;
       size_t j = k + 1;
-      while (j < lines.size() && trim(lines[j].second).empty()) ++j;
+      while (j < lines.size() && trim_blanks(lines[j].second).empty()) ++j;
       if (j < lines.size() && count_cells(lines[j].second, best) == n && numbers(lines[j].second)) {
         header = lines[k].first;
         break;

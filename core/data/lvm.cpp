@@ -5,23 +5,19 @@
 #include <string>
 
 #include "data/csv.hpp"
+#include "numeric/text.hpp"
 
 namespace hydrocast {
 namespace {
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-  return s;
-}
-
 /// The line's first cell (its tag) and the cell after it, split at `sep`.
 std::pair<std::string_view, std::string_view> tag_value(std::string_view line, char sep) {
   const size_t a = line.find(sep);
-  if (a == std::string_view::npos) return {trim(line), {}};
+  if (a == std::string_view::npos) return {trim_blanks(line), {}};
   std::string_view rest = line.substr(a + 1);
   const size_t b = rest.find(sep);
-  return {trim(line.substr(0, a)), trim(b == std::string_view::npos ? rest : rest.substr(0, b))};
+  return {trim_blanks(line.substr(0, a)),
+          trim_blanks(b == std::string_view::npos ? rest : rest.substr(0, b))};
 }
 
 bool is_segment_tag(std::string_view t) {
@@ -54,7 +50,7 @@ LvmLayout lvm_layout(std::string_view text) {
   LvmLayout out;
   // the separator decides how tags split: find it first (tab by default, as NI writes)
   for (std::string_view l : lines) {
-    if (trim(l).rfind("***End_of_Header***", 0) == 0) break;
+    if (trim_blanks(l).rfind("***End_of_Header***", 0) == 0) break;
     for (char sep : {'\t', ','}) {
       const auto [t, v] = tag_value(l, sep);
       if (t == "Separator") {
@@ -97,7 +93,7 @@ LvmLayout lvm_layout(std::string_view text) {
     }
     if (t.rfind("***Start_Special***", 0) == 0) {
       const size_t from = i;
-      while (i < lines.size() && trim(lines[i]).rfind("***End_Special***", 0) != 0) ++i;
+      while (i < lines.size() && trim_blanks(lines[i]).rfind("***End_Special***", 0) != 0) ++i;
       if (out.header_line) out.skipped.emplace_back(from + 1, i + 1);
       ++i;
       continue;
@@ -109,7 +105,7 @@ LvmLayout lvm_layout(std::string_view text) {
     // a segment header: its tags, ***End_of_Header***, then the column names
     const size_t from = i;
     double dx = 0;
-    while (i < lines.size() && trim(lines[i]).rfind("***End_of_Header***", 0) != 0) {
+    while (i < lines.size() && trim_blanks(lines[i]).rfind("***End_of_Header***", 0) != 0) {
       const auto [tag, v] = tag_value(lines[i], out.delimiter);
       if (tag == "Delta_X") {
         std::string s(v);
@@ -123,17 +119,17 @@ LvmLayout lvm_layout(std::string_view text) {
     if (i >= lines.size())
       throw CsvError(from + 1, "", "a LabVIEW segment header has no ***End_of_Header***");
     ++i;
-    while (i < lines.size() && trim(lines[i]).empty()) ++i;
+    while (i < lines.size() && trim_blanks(lines[i]).empty()) ++i;
     if (i >= lines.size()) throw CsvError(lines.size(), "", "a LabVIEW segment without column names");
     ++out.segments;
     if (!out.header_line) {
       out.header_line = i + 1;
       names = lines[i];
       out.delta_x = dx;
-      const std::string_view n = trim(names);
+      const std::string_view n = trim_blanks(names);
       out.comment_column = n.size() >= 7 && n.substr(n.size() - 7) == "Comment";
     } else {
-      if (trim(lines[i]) != trim(names))
+      if (trim_blanks(lines[i]) != trim_blanks(names))
         throw CsvError(i + 1, "",
                        "segment " + std::to_string(out.segments) +
                            " has other column names than the first: HydroCast reads segments of the same "

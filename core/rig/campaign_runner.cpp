@@ -14,14 +14,14 @@
 
 #include "data/phases.hpp"
 #include "data/stroke_detector.hpp"
+#include "numeric/text.hpp"
+#include "numeric/units.hpp"
 #include "physics/orifice.hpp"
 #include "rig/random.hpp"
 
 namespace hydrocast::rig {
 
 namespace {
-
-constexpr double kMPa = 1e6, kLmin = 1e-3 / 60.0;
 
 Event make_event(double t, const std::string& kind, const std::string& msg, double ambient) {
   Event e;
@@ -31,12 +31,6 @@ Event make_event(double t, const std::string& kind, const std::string& msg, doub
   e.message = msg;
   e.ambient_c = ambient;
   return e;
-}
-
-std::string fmt(const char* f, double v) {
-  char b[96];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
 }
 
 bool all_finite(const Reading& r) {
@@ -120,7 +114,8 @@ std::string validate_stroke(const Stroke& s, const Protocol& p) {
   const double res = 0.5e-3;
   if (xmin > p.record_from + res || xmax < p.record_to - res)
     return "incomplete stroke (did not cover the window)";
-  if (tmax - tmin > v.max_temp_range) return "temperature not stable (" + fmt("%.2f", tmax - tmin) + " degC)";
+  if (tmax - tmin > v.max_temp_range)
+    return "temperature not stable (" + format_printf("%.2f", tmax - tmin) + " degC)";
   // flow over the middle 80 %, or over the steady samples of a disturbed or whole stroke
   double sum = 0, sum2 = 0;
   int n = 0;
@@ -134,9 +129,9 @@ std::string validate_stroke(const Stroke& s, const Protocol& p) {
   if (n < 2) return "no flow readings";
   const double mean = sum / n, sd = std::sqrt(std::max(sum2 / n - mean * mean, 0.0));
   if (mean <= 0.0 || sd / mean > v.max_flow_cv)
-    return "flow not stable (CV " + fmt("%.3f", sd / std::max(mean, 1e-12)) + ")";
+    return "flow not stable (CV " + format_printf("%.3f", sd / std::max(mean, 1e-12)) + ")";
   if (std::abs(mean - s.condition.flow_m3s) > v.max_flow_error * s.condition.flow_m3s)
-    return "flow off set point (" + fmt("%.2f", mean / kLmin) + " L/min)";
+    return "flow off set point (" + format_printf("%.2f", mean / kLmin) + " L/min)";
   return {};
 }
 
@@ -152,7 +147,8 @@ RigInputs retract_and_set_flow(SimulatedRig& rig, const Condition& c, double dt,
   rig.command(u);
   if (events)
     events->push_back(make_event(rig.time(), "setpoint",
-                                 "relief valve 25 set to " + fmt("%.1f MPa", c.load_pa / kMPa), amb));
+                                 "relief valve 25 set to " + format_printf("%.1f MPa", c.load_pa / kMPa),
+                                 amb));
   const double t_ret = rig.time();
   double still_since = -1;
   while (rig.time() - t_ret < 20.0) {
@@ -178,7 +174,7 @@ RigInputs retract_and_set_flow(SimulatedRig& rig, const Condition& c, double dt,
   if (events)
     events->push_back(make_event(rig.time(), "setpoint",
                                  std::string(c.valve8_only ? "speed-control valve 8" : "throttle valve 9") +
-                                     " set to " + fmt("%.1f L/min", c.flow_m3s / kLmin),
+                                     " set to " + format_printf("%.1f L/min", c.flow_m3s / kLmin),
                                  amb));
   return u;
 }
@@ -349,7 +345,8 @@ void run_block(const RigConfig& rig, const Protocol& p, uint64_t seed, uint64_t 
   u.heater_set = b.temp;
   sim.command(u);
   RecordedStroke heat;
-  heat.events.push_back(make_event(sim.time(), "setpoint", "heater set to " + fmt("%.1f degC", b.temp), amb));
+  heat.events.push_back(
+      make_event(sim.time(), "setpoint", "heater set to " + format_printf("%.1f degC", b.temp), amb));
   // heat (cylinders at rest) until the Pt100 reads the set point for 5 s
   double ok_since = -1;
   while (sim.time() < 3600.0) {

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "common/enum_names.hpp"
+#include "numeric/text.hpp"
 #include "rig/random.hpp"
 
 namespace hydrocast::rig {
@@ -33,12 +34,6 @@ double rise(double tau, double width) {
   if (tau <= 0.0) return 0.0;
   if (tau >= width || width <= 0.0) return 1.0;
   return 0.5 * (1.0 - std::cos(kPi * tau / width));
-}
-
-std::string fmt(const char* f, double a, double b = 0, double c = 0) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, f, a, b, c);
-  return buf;
 }
 
 }  // namespace
@@ -127,20 +122,23 @@ double Disturbance::max_step() const {
 }
 
 std::string Disturbance::describe() const {
-  std::string where = std::isfinite(at_position) ? fmt(" at %.1f mm", at_position * 1e3) : " at the command";
+  std::string where =
+      std::isfinite(at_position) ? format_printf(" at %.1f mm", at_position * 1e3) : " at the command";
   const std::string via =
       path == LoadPath::force ? " (external force on load cylinder 16)" : " (relief valve 25 setting)";
   switch (kind) {
     case Kind::load_step:
-      return fmt("load step %+.3f MPa, rise %.1f ms", size / 1e6, rise_time * 1e3) + where + via;
+      return format_printf("load step %+.3f MPa, rise %.1f ms", size / 1e6, rise_time * 1e3) + where + via;
     case Kind::load_ramp:
-      return fmt("load ramp %+.3f MPa at %.1f MPa/s", size / 1e6, rate / 1e6) + where + via;
+      return format_printf("load ramp %+.3f MPa at %.1f MPa/s", size / 1e6, rate / 1e6) + where + via;
     case Kind::load_sinusoid:
-      return fmt("load sinusoid %.3f MPa amplitude at %.2f Hz", amplitude / 1e6, frequency) + where + via;
+      return format_printf("load sinusoid %.3f MPa amplitude at %.2f Hz", amplitude / 1e6, frequency) +
+             where + via;
     case Kind::load_random:
-      return fmt("random load %.3f MPa RMS over %.1f-%.1f Hz", rms / 1e6, band_lo, band_hi) + where + via;
+      return format_printf("random load %.3f MPa RMS over %.1f-%.1f Hz", rms / 1e6, band_lo, band_hi) +
+             where + via;
     case Kind::flow_step:
-      return fmt("flow step %+.3f L/min, rise %.1f ms", size * 6e4, rise_time * 1e3) + where;
+      return format_printf("flow step %+.3f L/min, rise %.1f ms", size * 6e4, rise_time * 1e3) + where;
   }
   return {};
 }

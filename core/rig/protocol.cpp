@@ -5,13 +5,13 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include "numeric/units.hpp"
 
 namespace hydrocast::rig {
 
 using nlohmann::json;
 
 namespace {
-constexpr double kMPa = 1e6, kLmin = 1e-3 / 60.0;
 
 double get_num(const json& o, const std::string& sec, const std::string& key, double lo, double hi) {
   const std::string p = sec.empty() ? key : sec + "." + key;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "numeric/units.hpp"
 #include "physics/flow_balance.hpp"
 #include "physics/friction.hpp"
 #include "physics/oil.hpp"
@@ -13,7 +14,6 @@ namespace hydrocast::rig {
 
 namespace {
 
-constexpr double kMPa = 1e6;
 constexpr double kDpTransition = 2e4;  // laminar/turbulent blend of orifices [Pa]
 
 /// Smooth max(a, 0) with a rounding width w (softplus with unit slope).

@@ -8,12 +8,12 @@
 
 #include "data/phases.hpp"
 #include "io/source.hpp"
+#include "numeric/units.hpp"
 #include "rig/campaign_runner.hpp"
 
 namespace hydrocast::ui {
 
 namespace {
-constexpr double kMPa = 1e6, kLmin = 1e-3 / 60.0;
 constexpr double kRetractedX = 0.5e-3;  // m: cylinder 12 counts as retracted below this
 }  // namespace
 

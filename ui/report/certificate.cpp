@@ -20,7 +20,6 @@ struct Certificate {
   Q_DECLARE_TR_FUNCTIONS(hydrocast::report::Certificate)
 };
 QString tr_word(const char* s) { return QCoreApplication::translate("hydrocast::report::Certificate", s); }
-QString q(const std::string& s) { return QString::fromStdString(s); }
 
 /// A number in the installed language's notation (1,25 in German).
 QString number(double v, int decimals) {
@@ -44,12 +43,12 @@ Cell text(const QString& t, bool strong = false) {
 }  // namespace
 
 QString value_text(double v, const std::string& unit) {
-  const QString u = q(unit);
+  const QString u = to_qstring(unit);
   return std::isfinite(v) ? number(v, decimals_for(u)) + QChar(0x2009) + u : number(v, 0);
 }
 
 QString limit_text(const accept::StepResult& s) {
-  const QString u = q(s.unit), n = number(s.limit, decimals_for(u));
+  const QString u = to_qstring(s.unit), n = number(s.limit, decimals_for(u));
   if (s.limit_type == "max") return QStringLiteral("≤ ") + n + QChar(0x2009) + u;
   if (s.limit_type == "min") return QStringLiteral("≥ ") + n + QChar(0x2009) + u;
   return number(s.nominal, decimals_for(u)) + QStringLiteral(" ± ") + n + QChar(0x2009) + u;
@@ -79,8 +78,8 @@ QString reason_text(const std::string& r) {
     return Certificate::tr("crawling: the speed varies by more than the limit");
   if (r.rfind("not run", 0) == 0) return Certificate::tr("not run: the plan stopped before this step");
   if (r.rfind("pressure alarm", 0) == 0)
-    return Certificate::tr("stopped by the pressure alarm") + QStringLiteral(" (") + q(r) + ')';
-  return q(r);
+    return Certificate::tr("stopped by the pressure alarm") + QStringLiteral(" (") + to_qstring(r) + ')';
+  return to_qstring(r);
 }
 
 namespace {
@@ -142,7 +141,7 @@ struct Trace {
 
 Chart step_chart(const accept::Run& run, StepId id) {
   Chart c;
-  c.id = QStringLiteral("curve_") + q(std::string(accept::to_string(id)));
+  c.id = QStringLiteral("curve_") + to_qstring(std::string(accept::to_string(id)));
   c.title = step_title(id);
   c.x = {Certificate::tr("time"), QStringLiteral("s"), false, {}, {}};
   Trace tr_ = {Channel::x, 1e3};
@@ -192,20 +191,6 @@ Chart step_chart(const accept::Run& run, StepId id) {
   return c;
 }
 
-Block chart_block(Chart c) {
-  Block b;
-  b.kind = Block::Kind::chart;
-  b.chart = std::move(c);
-  b.chart_height = 0.32;
-  return b;
-}
-
-Block para(const QString& t) {
-  Block b;
-  b.text = t;
-  return b;
-}
-
 }  // namespace
 
 QString step_title(StepId id) {
@@ -233,12 +218,12 @@ QString step_title(StepId id) {
 Report build_certificate(const accept::Run& run, const accept::Verdict& v, const rig::RigConfig& rig) {
   Report r;
   r.title = Certificate::tr("Test certificate") + QStringLiteral(" · ") +
-            q(run.info.serial.empty() ? "–" : run.info.serial);
+            to_qstring(run.info.serial.empty() ? "–" : run.info.serial);
   r.created_utc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
   r.version = QStringLiteral(HC_VERSION);
   r.language = QLocale().bcp47Name();
   auto fact = [&](const QString& k, const std::string& val) {
-    r.facts.emplace_back(k, q(val.empty() ? "–" : val));
+    r.facts.emplace_back(k, to_qstring(val.empty() ? "–" : val));
   };
   fact(Certificate::tr("Cylinder serial number"), run.info.serial);
   fact(Certificate::tr("Cylinder type"), run.info.cylinder_type.empty() ? QStringLiteral("%1/%2×%3 mm")
@@ -267,8 +252,9 @@ Report build_certificate(const accept::Run& run, const accept::Verdict& v, const
   t.header = {Certificate::tr("Step"), Certificate::tr("Value"), Certificate::tr("Limit"),
               Certificate::tr("Verdict"), Certificate::tr("Note")};
   for (const auto& s : v.steps) {
-    const QString key = QStringLiteral("/steps/") + q(std::string(accept::to_string(s.id)));
-    t.rows.push_back({text(step_title(s.id)), value_cell(s.value, q(s.unit), key + QStringLiteral("/value")),
+    const QString key = QStringLiteral("/steps/") + to_qstring(std::string(accept::to_string(s.id)));
+    t.rows.push_back({text(step_title(s.id)),
+                      value_cell(s.value, to_qstring(s.unit), key + QStringLiteral("/value")),
                       text(limit_text(s)), text(verdict_word(s.pass), true), text(reason_text(s.reason))});
   }
   t.rows.push_back({text(Certificate::tr("Overall verdict"), true), text({}), text({}),
@@ -281,23 +267,23 @@ Report build_certificate(const accept::Run& run, const accept::Verdict& v, const
 
   for (const auto& s : v.steps) {
     Section sec;
-    sec.id = QStringLiteral("step_") + q(std::string(accept::to_string(s.id)));
+    sec.id = QStringLiteral("step_") + to_qstring(std::string(accept::to_string(s.id)));
     sec.title = step_title(s.id);
-    sec.blocks.push_back(
-        para(Certificate::tr("Value %1, limit %2: %3.")
-                 .arg(value_cell(s.value, q(s.unit), {}).text, limit_text(s), verdict_word(s.pass)) +
-             (s.reason.empty() ? QString() : QStringLiteral(" ") + reason_text(s.reason))));
+    sec.blocks.push_back(Block::paragraph(
+        Certificate::tr("Value %1, limit %2: %3.")
+            .arg(value_cell(s.value, to_qstring(s.unit), {}).text, limit_text(s), verdict_word(s.pass)) +
+        (s.reason.empty() ? QString() : QStringLiteral(" ") + reason_text(s.reason))));
     if (!s.details.empty()) {
       Table d;
-      d.id = QStringLiteral("details_") + q(std::string(accept::to_string(s.id)));
+      d.id = QStringLiteral("details_") + to_qstring(std::string(accept::to_string(s.id)));
       d.caption = Certificate::tr("Figures of the step.");
       d.header = {Certificate::tr("Figure"), Certificate::tr("Value")};
-      const QString base =
-          QStringLiteral("/steps/") + q(std::string(accept::to_string(s.id))) + QStringLiteral("/details/");
+      const QString base = QStringLiteral("/steps/") + to_qstring(std::string(accept::to_string(s.id))) +
+                           QStringLiteral("/details/");
       for (const auto& f : s.details) {
-        Cell c = value_cell(f.value, q(f.unit), base + q(f.key) + QStringLiteral("/value"));
+        Cell c = value_cell(f.value, to_qstring(f.unit), base + to_qstring(f.key) + QStringLiteral("/value"));
         if (f.unit.find("m3/(s") != std::string::npos)
-          c.text = QLocale().toString(f.value, 'g', 4) + QChar(0x2009) + q(f.unit);
+          c.text = QLocale().toString(f.value, 'g', 4) + QChar(0x2009) + to_qstring(f.unit);
         d.rows.push_back({text(figure_label(f.key)), c});
       }
       Block db;
@@ -305,7 +291,7 @@ Report build_certificate(const accept::Run& run, const accept::Verdict& v, const
       db.table = d;
       sec.blocks.push_back(db);
     }
-    if (!run.records_of(s.id).empty()) sec.blocks.push_back(chart_block(step_chart(run, s.id)));
+    if (!run.records_of(s.id).empty()) sec.blocks.push_back(Block::of_chart(step_chart(run, s.id), 0.32));
     r.sections.push_back(sec);
   }
 
@@ -320,18 +306,19 @@ Report build_certificate(const accept::Run& run, const accept::Verdict& v, const
       const auto dot = key.find('.');
       const std::string step = key.substr(0, dot),
                         prompt = dot == std::string::npos ? "" : key.substr(dot + 1);
-      QString question = q(prompt);
+      QString question = to_qstring(prompt);
       for (const auto& sp : run.plan.steps)
         if (accept::to_string(sp.id) == step)
           for (const auto& p : sp.prompts)
             if (p.id == prompt)
-              question = q(p.text) + (p.reading ? QStringLiteral(" [") + q(p.unit) + ']' : QString());
-      QString title = q(step);
+              question = to_qstring(p.text) +
+                         (p.reading ? QStringLiteral(" [") + to_qstring(p.unit) + ']' : QString());
+      QString title = to_qstring(step);
       try {
         title = step_title(accept::step_id_from_string(step));
       } catch (const accept::PlanError&) {
       }
-      e.rows.push_back({text(title), text(question), text(q(answer))});
+      e.rows.push_back({text(title), text(question), text(to_qstring(answer))});
     }
     Block eb;
     eb.kind = Block::Kind::table;
@@ -342,10 +329,10 @@ Report build_certificate(const accept::Run& run, const accept::Verdict& v, const
   Section sign;
   sign.id = QStringLiteral("signature");
   sign.title = Certificate::tr("Signature");
-  sign.blocks.push_back(
-      para(Certificate::tr("Tested by: %1          Signature: ____________________          Date: %2")
-               .arg(q(run.info.operator_name.empty() ? "____________" : run.info.operator_name),
-                    q(run.info.date.empty() ? "__________" : run.info.date))));
+  sign.blocks.push_back(Block::paragraph(
+      Certificate::tr("Tested by: %1          Signature: ____________________          Date: %2")
+          .arg(to_qstring(run.info.operator_name.empty() ? "____________" : run.info.operator_name),
+               to_qstring(run.info.date.empty() ? "__________" : run.info.date))));
   r.sections.push_back(sign);
   return r;
 }

@@ -54,7 +54,30 @@ struct Block {
   Table table;
   Chart chart;
   double chart_height = 0.42;  ///< chart height / width
+
+  static Block paragraph(QString text) {
+    Block b;
+    b.text = std::move(text);
+    return b;
+  }
+  static Block of_table(Table t) {
+    Block b;
+    b.kind = Kind::table;
+    b.table = std::move(t);
+    return b;
+  }
+  /// A chart `height` times as high as it is wide.
+  static Block of_chart(Chart c, double height = 0.42) {
+    Block b;
+    b.kind = Kind::chart;
+    b.chart = std::move(c);
+    b.chart_height = height;
+    return b;
+  }
 };
+
+/// The model's text from the core's UTF-8 strings.
+inline QString to_qstring(const std::string& s) { return QString::fromStdString(s); }
 
 struct Section {
   QString id;

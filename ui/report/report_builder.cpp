@@ -31,8 +31,6 @@ namespace {
 
 using nlohmann::json;
 
-QString q(const std::string& s) { return QString::fromStdString(s); }
-
 QString fmt(double v, const char* f) {
   if (!std::isfinite(v)) return QStringLiteral("–");
   char b[64];
@@ -57,27 +55,7 @@ Cell num_cell(double v, const char* f, const QString& key = {}) {
 Cell eval_cell(const json& ev, const std::string& ptr, const char* f) {
   const json::json_pointer jp(ptr);
   if (!ev.contains(jp) || !ev.at(jp).is_number()) return text_cell(QStringLiteral("–"));
-  return num_cell(ev.at(jp).get<double>(), f, q(ptr));
-}
-
-Block para(const QString& t) {
-  Block b;
-  b.kind = Block::Kind::paragraph;
-  b.text = t;
-  return b;
-}
-Block table_block(Table t) {
-  Block b;
-  b.kind = Block::Kind::table;
-  b.table = std::move(t);
-  return b;
-}
-Block chart_block(Chart c, double aspect = 0.42) {
-  Block b;
-  b.kind = Block::Kind::chart;
-  b.chart = std::move(c);
-  b.chart_height = aspect;
-  return b;
+  return num_cell(ev.at(jp).get<double>(), f, to_qstring(ptr));
 }
 
 const char* model_label(const std::string& n) {
@@ -122,7 +100,7 @@ QString channel_name(Channel c) {
   return {};
 }
 
-QString unit_shown(const std::string& u) { return u == "degC" ? QStringLiteral("°C") : q(u); }
+QString unit_shown(const std::string& u) { return u == "degC" ? QStringLiteral("°C") : to_qstring(u); }
 
 struct Stage {
   const char* key;
@@ -136,14 +114,14 @@ Section rig_section(const eval::CampaignData& data, const std::vector<SensorInfo
   Section s{QStringLiteral("rig"), QStringLiteral("Rig and sensors"), {}};
   const auto& r = data.rig;
   Table t{QStringLiteral("rig-geometry"), QStringLiteral("Test cylinder 12"), {"quantity", "value"}, {}};
-  t.rows.push_back({text_cell("rig id"), text_cell(q(r.id))});
-  if (!r.name.empty()) t.rows.push_back({text_cell("name"), text_cell(q(r.name))});
+  t.rows.push_back({text_cell("rig id"), text_cell(to_qstring(r.id))});
+  if (!r.name.empty()) t.rows.push_back({text_cell("name"), text_cell(to_qstring(r.name))});
   t.rows.push_back({text_cell("bore"), num_cell(r.cylinder.bore * 1e3, "%.1f mm")});
   t.rows.push_back({text_cell("rod"), num_cell(r.cylinder.rod * 1e3, "%.1f mm")});
   t.rows.push_back({text_cell("stroke"), num_cell(r.cylinder.stroke * 1e3, "%.1f mm")});
   t.rows.push_back({text_cell("piston area S0"), num_cell(r.piston_area() * 1e4, "%.3f cm²")});
   t.rows.push_back({text_cell("sample period"), num_cell(data.sample_period * 1e3, "%.1f ms")});
-  s.blocks.push_back(table_block(t));
+  s.blocks.push_back(Block::of_table(t));
 
   Table c{QStringLiteral("sensors"),
           QStringLiteral("Sensors and their calibration (accuracy, noise and linearity as % of full scale)"),
@@ -165,12 +143,13 @@ Section rig_section(const eval::CampaignData& data, const std::vector<SensorInfo
          text_cell(fmt(sc.range_lo, "%g") + " – " + fmt(sc.range_hi, "%g") + " " + u), num_cell(res, "%.4g"),
          num_cell(sc.accuracy_fs * 100, "%.3g"), num_cell(sc.noise_fs * 100, "%.3g"),
          num_cell(sc.linearity_fs * 100, "%.3g"), num_cell(sc.time_constant * 1e3, "%.4g"),
-         text_cell(q(si && !si->serial.empty() ? si->serial : sc.serial)),
-         text_cell(q(si && !si->calibration_date.empty() ? si->calibration_date : sc.calibration_date)),
+         text_cell(to_qstring(si && !si->serial.empty() ? si->serial : sc.serial)),
+         text_cell(
+             to_qstring(si && !si->calibration_date.empty() ? si->calibration_date : sc.calibration_date)),
          si ? num_cell(si->zero, "%.4g") : text_cell("–"), si ? num_cell(si->span, "%.6g") : text_cell("–")});
   }
-  s.blocks.push_back(table_block(c));
-  s.blocks.push_back(para(QStringLiteral(
+  s.blocks.push_back(Block::of_table(c));
+  s.blocks.push_back(Block::paragraph(QStringLiteral(
       "Resolution is in the channel's unit; zero (offset, channel unit) and span (gain) are the calibration "
       "stored with the campaign.")));
   return s;
@@ -198,10 +177,10 @@ Section campaign_section(const std::filesystem::path& path, const std::vector<St
           QStringLiteral("Conditions and strokes"),
           {"quantity", "value"},
           {}};
-  t.rows.push_back({text_cell("file"), text_cell(q(path.filename().string()))});
+  t.rows.push_back({text_cell("file"), text_cell(to_qstring(path.filename().string()))});
   for (const char* k : {"created_utc", "source", "seed"}) {
     auto it = meta.find(k);
-    if (it != meta.end()) t.rows.push_back({text_cell(k), text_cell(q(it->second))});
+    if (it != meta.end()) t.rows.push_back({text_cell(k), text_cell(to_qstring(it->second))});
   }
   t.rows.push_back(
       {text_cell("load pressure (relief valve 25)"), text_cell(range_text(loads, 1e-6, "%.2f", "MPa"))});
@@ -215,7 +194,7 @@ Section campaign_section(const std::filesystem::path& path, const std::vector<St
       {text_cell("samples of complete strokes"), num_cell(static_cast<double>(samples), "%.0f")});
   t.rows.push_back(
       {text_cell("true displacement recorded"), text_cell(data.has_truth ? "yes (simulated)" : "no")});
-  s.blocks.push_back(table_block(t));
+  s.blocks.push_back(Block::of_table(t));
   return s;
 }
 
@@ -239,18 +218,18 @@ Section model_section(const predict::Model& m, const eval::ModelSummary& sum,
   Section s{QStringLiteral("model"), QStringLiteral("Model"), {}};
   Table t{
       QStringLiteral("model-settings"), QStringLiteral("Model file and training"), {"quantity", "value"}, {}};
-  t.rows.push_back({text_cell("file"), text_cell(q(path.filename().string()))});
+  t.rows.push_back({text_cell("file"), text_cell(to_qstring(path.filename().string()))});
   t.rows.push_back({text_cell("prediction horizon t1 − t0"), num_cell(m.horizon * 1e3, "%.0f ms")});
   t.rows.push_back({text_cell("dx feature window"), num_cell(m.window * 1e3, "%.0f ms")});
   t.rows.push_back({text_cell("row stride"), num_cell(m.stride * 1e3, "%.0f ms")});
-  t.rows.push_back({text_cell("trainer"), text_cell(q(m.trainer))});
+  t.rows.push_back({text_cell("trainer"), text_cell(to_qstring(m.trainer))});
   if (!sum.search.empty())
-    t.rows.push_back(
-        {text_cell("node search"), text_cell(q(sum.search) + ", " + QString::number(sum.folds) + " folds")});
+    t.rows.push_back({text_cell("node search"),
+                      text_cell(to_qstring(sum.search) + ", " + QString::number(sum.folds) + " folds")});
   if (sum.rows) {
     const eval::RowsSummary& r = *sum.rows;
     t.rows.push_back({text_cell("stage-1 flow target"),
-                      text_cell(q(eval::to_string(r.settings.flow_target)) + ", lag " +
+                      text_cell(to_qstring(eval::to_string(r.settings.flow_target)) + ", lag " +
                                 fmt(r.settings.lag * r.sample_period * 1e3, "%.0f ms"))});
     t.rows.push_back({text_cell("training rows"), num_cell(static_cast<double>(r.train_rows), "%.0f")});
   }
@@ -260,14 +239,14 @@ Section model_section(const predict::Model& m, const eval::ModelSummary& sum,
                                 QString::number(sum.split->validation.size()) + " / " +
                                 QString::number(sum.split->test.size()))});
   t.rows.push_back(
-      {text_cell("regime rule"), text_cell(q(m.ensemble.rule.variable) + " terciles " +
+      {text_cell("regime rule"), text_cell(to_qstring(m.ensemble.rule.variable) + " terciles " +
                                            fmt(m.ensemble.rule.thresholds[0] * 1e-6, "%.3f") + ", " +
                                            fmt(m.ensemble.rule.thresholds[1] * 1e-6, "%.3f") +
                                            (m.ensemble.rule.variable == "pn" ? " MPa" : ""))});
-  t.rows.push_back({text_cell("best on validation strokes"), text_cell(q(m.best))});
+  t.rows.push_back({text_cell("best on validation strokes"), text_cell(to_qstring(m.best))});
   if (sum.train_seconds > 0)
     t.rows.push_back({text_cell("training time"), num_cell(sum.train_seconds, "%.1f s")});
-  s.blocks.push_back(table_block(t));
+  s.blocks.push_back(Block::of_table(t));
 
   if (!sum.picks.empty()) {
     const auto& pk = sum.picks;
@@ -289,13 +268,13 @@ Section model_section(const predict::Model& m, const eval::ModelSummary& sum,
                         text_cell(nodes_text(it->second.used), true),
                         text_cell(rep == reported.end() ? QStringLiteral("–") : nodes_text(rep->second))});
     }
-    s.blocks.push_back(table_block(p));
+    s.blocks.push_back(Block::of_table(p));
   }
   const auto& sr = sum.search_results;
   const std::vector<int> used2 = sum.picks.count("stage2") ? sum.picks.at("stage2").used : std::vector<int>{};
   {
     if (sr.count("stage1"))
-      s.blocks.push_back(chart_block(
+      s.blocks.push_back(Block::of_chart(
           cv_chart(sr.at("stage1"), {"stage1", "stage 1 (flow Qs)", "Fig. 8"}, "L/min", 6e4), 0.36));
     if (sr.count("stage2")) {
       // CV error over the second layer, one curve per first layer (Fig. 9) and the pair map (Table 1)
@@ -317,7 +296,7 @@ Section model_section(const predict::Model& m, const eval::ModelSummary& sum,
                   [](const QPointF& x, const QPointF& y) { return x.x() < y.x(); });
         c.series.push_back(se);
       }
-      s.blocks.push_back(chart_block(c, 0.36));
+      s.blocks.push_back(Block::of_chart(c, 0.36));
       Chart h;
       h.kind = Chart::Kind::heatmap;
       h.id = "pairs-stage2";
@@ -344,7 +323,7 @@ Section model_section(const predict::Model& m, const eval::ModelSummary& sum,
             h.marked = QPointF(static_cast<double>(k), static_cast<double>(i));
         }
       }
-      s.blocks.push_back(chart_block(h, std::min(0.75, 0.12 + 0.07 * static_cast<double>(v1.size()))));
+      s.blocks.push_back(Block::of_chart(h, std::min(0.75, 0.12 + 0.07 * static_cast<double>(v1.size()))));
       Table tp{QStringLiteral("pairs-stage2-table"),
                QStringLiteral("Stage-2 node pairs: CV RMSE of each output (Table 1)"),
                {"nodes", "pn1 kPa", "pr1 kPa", "Δp1 kPa", "T1 °C", "Qs1 L/min", "mean normalised %"},
@@ -358,10 +337,10 @@ Section model_section(const predict::Model& m, const eval::ModelSummary& sum,
         row.push_back(num_cell(std::sqrt(pt.score) * 100, "%.3f"));
         tp.rows.push_back(row);
       }
-      s.blocks.push_back(table_block(tp));
+      s.blocks.push_back(Block::of_table(tp));
     }
     if (sr.count("stage3"))
-      s.blocks.push_back(chart_block(
+      s.blocks.push_back(Block::of_chart(
           cv_chart(sr.at("stage3"), {"stage3", "stage 3 (displacement x1)", "Fig. 13"}, "µm", 1e6), 0.36));
   }
   return s;
@@ -390,32 +369,32 @@ Section verdict_section(const json& ev) {
                       eval_cell(ev, base + "/measured/rmse_pct_stroke", "%.5f"),
                       eval_cell(ev, base + "/measured/max_um", "%.1f")});
   }
-  s.blocks.push_back(table_block(t));
+  s.blocks.push_back(Block::of_table(t));
   const json::json_pointer bm("/models/" + best + "/measured/rmse_um"),
       km("/models/kinematic/measured/rmse_um");
   const double res = ev["sensor"]["resolution_um"].get<double>();
   if (best == "kinematic" && ev.contains(km))
-    s.blocks.push_back(
-        para(QString("No learned model beats the kinematic extrapolation x0 + v·h on the validation "
-                     "strokes: it predicts the measured displacement one horizon ahead with %1 µm "
-                     "RMSE; the displacement sensor resolves %2 µm. The curves follow; the rig and "
-                     "the data behind them after.")
-                 .arg(fmt(ev.at(km).get<double>(), "%.2f"), fmt(res, "%.1f"))));
+    s.blocks.push_back(Block::paragraph(
+        QString("No learned model beats the kinematic extrapolation x0 + v·h on the validation "
+                "strokes: it predicts the measured displacement one horizon ahead with %1 µm "
+                "RMSE; the displacement sensor resolves %2 µm. The curves follow; the rig and "
+                "the data behind them after.")
+            .arg(fmt(ev.at(km).get<double>(), "%.2f"), fmt(res, "%.1f"))));
   else if (ev.contains(bm) && ev.contains(km) && ev.at(km).get<double>() > 0)
-    s.blocks.push_back(
-        para(QString("%1 predicts the measured displacement one horizon ahead with %2 µm RMSE, %3 × "
-                     "the kinematic extrapolation x0 + v·h (%4 µm); the displacement sensor "
-                     "resolves %5 µm. The curves follow; the rig and the data behind them after.")
-                 .arg(model_label(best), fmt(ev.at(bm).get<double>(), "%.2f"),
-                      fmt(ev.at(bm).get<double>() / ev.at(km).get<double>(), "%.2f"),
-                      fmt(ev.at(km).get<double>(), "%.2f"), fmt(res, "%.1f"))));
+    s.blocks.push_back(Block::paragraph(
+        QString("%1 predicts the measured displacement one horizon ahead with %2 µm RMSE, %3 × "
+                "the kinematic extrapolation x0 + v·h (%4 µm); the displacement sensor "
+                "resolves %5 µm. The curves follow; the rig and the data behind them after.")
+            .arg(model_label(best), fmt(ev.at(bm).get<double>(), "%.2f"),
+                 fmt(ev.at(bm).get<double>() / ev.at(km).get<double>(), "%.2f"),
+                 fmt(ev.at(km).get<double>(), "%.2f"), fmt(res, "%.1f"))));
   return s;
 }
 
 Section metrics_section(const json& ev) {
   Section s{QStringLiteral("metrics"), QStringLiteral("Metrics on the test strokes"), {}};
   const auto& sn = ev["sensor"];
-  s.blocks.push_back(para(
+  s.blocks.push_back(Block::paragraph(
       QString(
           "%1 test strokes, %2 rows. Displacement sensor: resolution %3 µm, linearity ±%4 µm, noise %5 µm "
           "(errors below the resolution are measured against sensor noise).")
@@ -451,26 +430,26 @@ Section metrics_section(const json& ev) {
           num_cell(ev.contains(jp) && ev.at(jp).is_number() ? ev.at(jp).get<double>() / res : NAN, "%.2f"));
       t.rows.push_back(row);
     }
-    s.blocks.push_back(table_block(t));
+    s.blocks.push_back(Block::of_table(t));
   }
-  s.blocks.push_back(para(QString("Best model on the validation strokes (in bold): %1.")
-                              .arg(model_label(ev["best"].get<std::string>()))));
+  s.blocks.push_back(Block::paragraph(QString("Best model on the validation strokes (in bold): %1.")
+                                          .arg(model_label(ev["best"].get<std::string>()))));
   if (ev.contains("left_out") && !ev["left_out"].empty()) {
     QStringList out;
     for (const auto& [n, why] : ev["left_out"].items())
       out << QString("%1 (%2)").arg(model_label(n), QString::fromStdString(why.get<std::string>()));
-    s.blocks.push_back(para("Left out: " + out.join("; ") + "."));
+    s.blocks.push_back(Block::paragraph("Left out: " + out.join("; ") + "."));
   }
   return s;
 }
 
 Section regimes_section(const json& ev, const predict::Model& m) {
   Section s{QStringLiteral("regimes"), QStringLiteral("Errors per operating regime"), {}};
-  s.blocks.push_back(para(
+  s.blocks.push_back(Block::paragraph(
       QString(
           "Regimes by the model's rule: %1 below %2 MPa is low, below %3 MPa mid, else high (terciles of the "
           "training rows; the paper's Table 4).")
-          .arg(q(m.ensemble.rule.variable), fmt(m.ensemble.rule.thresholds[0] * 1e-6, "%.3f"),
+          .arg(to_qstring(m.ensemble.rule.variable), fmt(m.ensemble.rule.thresholds[0] * 1e-6, "%.3f"),
                fmt(m.ensemble.rule.thresholds[1] * 1e-6, "%.3f"))));
   const auto models = models_in(ev);
   Table t{QStringLiteral("regimes-table"),
@@ -501,8 +480,8 @@ Section regimes_section(const json& ev, const predict::Model& m) {
     }
     c.series.push_back(se);
   }
-  s.blocks.push_back(chart_block(c, 0.4));
-  s.blocks.push_back(table_block(t));
+  s.blocks.push_back(Block::of_chart(c, 0.4));
+  s.blocks.push_back(Block::of_table(t));
   return s;
 }
 
@@ -511,7 +490,7 @@ Section phases_section(const json& ev) {
   Section s{QStringLiteral("phases"), QStringLiteral("Errors by phase and scenario"), {}};
   const auto models = models_in(ev);
   const bool truth = ev.value("truth_available", false);
-  s.blocks.push_back(para(
+  s.blocks.push_back(Block::paragraph(
       QStringLiteral("Each test row is grouped by the phase of its sample at t0 (what the predictor is in "
                      "when it predicts: startup from the valve command until the measured speed is within "
                      "5 % of its steady value, disturbed from a disturbance's onset until 200 ms after it "
@@ -540,14 +519,14 @@ Section phases_section(const json& ev) {
       for (const auto& n : models) t.header.push_back(model_label(n));
       for (const auto& k : keys) {
         std::vector<Cell> row = {
-            text_cell(q(k)),
+            text_cell(to_qstring(k)),
             eval_cell(ev, "/" + std::string(group) + "/" + k + "/" + models[0] + sub + "/n", "%.0f")};
         for (const auto& n : models)
           row.push_back(
               eval_cell(ev, "/" + std::string(group) + "/" + k + "/" + n + sub + "/rmse_um", "%.2f"));
         t.rows.push_back(row);
       }
-      s.blocks.push_back(table_block(t));
+      s.blocks.push_back(Block::of_table(t));
     }
     Chart c;
     c.kind = Chart::Kind::bars;
@@ -556,7 +535,7 @@ Section phases_section(const json& ev) {
         QString("RMSE by %1 against the measured displacement").arg(phases ? "phase at t0" : "scenario");
     c.x = {phases ? "phase" : "scenario", "", false, {}, {}};
     c.y = {"RMSE", "µm", false, {}, {}};
-    for (const auto& k : keys) c.categories.push_back(q(k));
+    for (const auto& k : keys) c.categories.push_back(to_qstring(k));
     for (const auto& n : models) {
       Series se{model_label(n), {}, Series::Style::line, {}};
       int g = 0;
@@ -566,7 +545,7 @@ Section phases_section(const json& ev) {
       }
       c.series.push_back(se);
     }
-    s.blocks.push_back(chart_block(c, 0.4));
+    s.blocks.push_back(Block::of_chart(c, 0.4));
   }
   if (ev.contains("transient") && ev["transient"].contains("startup+disturbed")) {
     const auto& tr = ev["transient"]["startup+disturbed"];
@@ -575,7 +554,7 @@ Section phases_section(const json& ev) {
     for (const auto& n : models)
       if (tr.contains(n) && tr[n]["rmse_um"].is_number())
         line += QString(" %1 %2 µm;").arg(model_label(n), fmt(tr[n]["rmse_um"].get<double>(), "%.1f"));
-    s.blocks.push_back(para(line));
+    s.blocks.push_back(Block::paragraph(line));
   }
   return s;
 }
@@ -659,12 +638,13 @@ Section curves_section(const eval::CampaignData& data, const predict::Model& m, 
     if (std::find(pick.begin(), pick.end(), by_load[static_cast<std::size_t>(idx)]) == pick.end())
       pick.push_back(by_load[static_cast<std::size_t>(idx)]);
   }
-  s.blocks.push_back(para(QString("Every sample of %1 test strokes (lowest, middle and highest load) as t0; "
-                                  "the prediction is drawn at "
-                                  "t0 + %2 ms beside the displacement measured then. The error panels show "
-                                  "prediction minus true displacement.")
-                              .arg(pick.size())
-                              .arg(m.horizon * 1e3, 0, 'f', 0)));
+  s.blocks.push_back(
+      Block::paragraph(QString("Every sample of %1 test strokes (lowest, middle and highest load) as t0; "
+                               "the prediction is drawn at "
+                               "t0 + %2 ms beside the displacement measured then. The error panels show "
+                               "prediction minus true displacement.")
+                           .arg(pick.size())
+                           .arg(m.horizon * 1e3, 0, 'f', 0)));
   eval::RowSettings dense = rs;
   dense.stride = data.sample_period;
   dense.skip_nonfinite = true;
@@ -675,8 +655,8 @@ Section curves_section(const eval::CampaignData& data, const predict::Model& m, 
     const int id = data.strokes[static_cast<std::size_t>(idx)].id;
     for (const StrokeCurves& c : all)
       if (c.id == id) {
-        s.blocks.push_back(chart_block(c.curve, 0.34));
-        s.blocks.push_back(chart_block(c.error, 0.34));
+        s.blocks.push_back(Block::of_chart(c.curve, 0.34));
+        s.blocks.push_back(Block::of_chart(c.error, 0.34));
       }
   }
   return s;
@@ -703,13 +683,13 @@ Section scatter_section(const eval::CampaignData& data, const predict::Model& m,
     }
     c.series.push_back(se);
   }
-  s.blocks.push_back(
-      para(QString("%1 rows of %2 test strokes at the model's %3 ms stride%4.")
-               .arg(p.rows.size())
-               .arg(test.size())
-               .arg(m.stride * 1e3, 0, 'f', 0)
-               .arg(data.has_truth ? "" : "; no true displacement: errors against the measured one")));
-  s.blocks.push_back(chart_block(c, 0.5));
+  s.blocks.push_back(Block::paragraph(
+      QString("%1 rows of %2 test strokes at the model's %3 ms stride%4.")
+          .arg(p.rows.size())
+          .arg(test.size())
+          .arg(m.stride * 1e3, 0, 'f', 0)
+          .arg(data.has_truth ? "" : "; no true displacement: errors against the measured one")));
+  s.blocks.push_back(Block::of_chart(c, 0.5));
   return s;
 }
 
@@ -722,12 +702,12 @@ Section characteristics_section(const eval::CampaignData& data) {
   Section s{QStringLiteral("characteristics"), QStringLiteral("Characteristics of the cylinder"), {}};
   const std::vector<StrokeCharacteristic> pts = stroke_characteristics(data);
   s.blocks.push_back(
-      para(QString("From the measured channels of %1 complete strokes; each point is one stroke: "
-                   "speed from a least-squares fit of displacement over the middle 60 % of the "
-                   "stroke, pressures and flow as medians over the same samples. The "
-                   "unaccounted flow is the measured inlet flow minus piston area × speed: the "
-                   "internal and external leakage, plus the flow sensor's error.")
-               .arg(pts.size())));
+      Block::paragraph(QString("From the measured channels of %1 complete strokes; each point is one stroke: "
+                               "speed from a least-squares fit of displacement over the middle 60 % of the "
+                               "stroke, pressures and flow as medians over the same samples. The "
+                               "unaccounted flow is the measured inlet flow minus piston area × speed: the "
+                               "internal and external leakage, plus the flow sensor's error.")
+                           .arg(pts.size())));
   // groups: flow set point and temperature (to 5 degC), at most 8 series
   std::map<std::pair<long, long>, std::vector<const StrokeCharacteristic*>> groups;
   for (const StrokeCharacteristic& p : pts)
@@ -758,9 +738,9 @@ Section characteristics_section(const eval::CampaignData& data) {
     lk.series.push_back(std::move(b));
   }
   if (groups.size() > 8)
-    s.blocks.push_back(
-        para(QString("The first 8 of %1 flow and temperature groups are drawn.").arg(groups.size())));
-  s.blocks.push_back(chart_block(std::move(sp)));
+    s.blocks.push_back(Block::paragraph(
+        QString("The first 8 of %1 flow and temperature groups are drawn.").arg(groups.size())));
+  s.blocks.push_back(Block::of_chart(std::move(sp)));
   // pressures against displacement for the strokes of lowest, middle and highest load
   std::vector<const eval::StrokeSeries*> by_load;
   for (const auto& st : data.strokes) by_load.push_back(&st);
@@ -789,14 +769,14 @@ Section characteristics_section(const eval::CampaignData& data) {
       if (by_load.size() < 3) break;
     }
   }
-  s.blocks.push_back(chart_block(std::move(px)));
-  s.blocks.push_back(chart_block(std::move(lk)));
+  s.blocks.push_back(Block::of_chart(std::move(px)));
+  s.blocks.push_back(Block::of_chart(std::move(lk)));
   return s;
 }
 
 Section robustness_section(const json& ev) {
   Section s{QStringLiteral("robustness"), QStringLiteral("Robustness"), {}};
-  s.blocks.push_back(para(
+  s.blocks.push_back(Block::paragraph(
       QString(
           "Uniform noise of ± level (normalised units) added to the inputs of stages 2 and 3 that come from "
           "earlier "
@@ -818,7 +798,7 @@ Section robustness_section(const json& ev) {
   for (const auto& [k, v] : ev["robustness"].items()) levels.emplace_back(std::stod(k), k);
   std::sort(levels.begin(), levels.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
   for (const auto& [lv, k] : levels) {
-    t.rows.push_back({text_cell("±" + q(k)), eval_cell(ev, "/robustness/" + k, "%.4g"),
+    t.rows.push_back({text_cell("±" + to_qstring(k)), eval_cell(ev, "/robustness/" + k, "%.4g"),
                       eval_cell(ev, "/robustness_with_shared_inputs/" + k, "%.4g")});
     a.points.emplace_back(lv, ev["robustness"][k].get<double>());
     if (ev.contains("robustness_with_shared_inputs") && ev["robustness_with_shared_inputs"].contains(k))
@@ -827,15 +807,15 @@ Section robustness_section(const json& ev) {
   t.rows.push_back({text_cell("log-log slope"), eval_cell(ev, "/robustness_slope", "%.3f"),
                     eval_cell(ev, "/robustness_with_shared_inputs_slope", "%.3f")});
   c.series = {a, b};
-  s.blocks.push_back(table_block(t));
-  s.blocks.push_back(chart_block(c, 0.4));
+  s.blocks.push_back(Block::of_table(t));
+  s.blocks.push_back(Block::of_chart(c, 0.4));
   return s;
 }
 
 Section runtime_section(const eval::CampaignData& data, const predict::Model& m) {
   Section s{QStringLiteral("runtime"), QStringLiteral("Runtime and lead time"), {}};
   const json rt = eval::runtime_tables_json(data, m);
-  s.blocks.push_back(para(
+  s.blocks.push_back(Block::paragraph(
       QString(
           "Every sample of every test stroke predicted once by the real-time predictor (%1 exp), the test "
           "strokes "
@@ -843,7 +823,7 @@ Section runtime_section(const eval::CampaignData& data, const predict::Model& m)
           "evaluate "
           "does (the paper's Tables 3 and 5). Lead time left for valve switching and oil buffering = horizon "
           "− maximum time of one prediction.")
-          .arg(q(rt.value("mode", std::string("fast"))))));
+          .arg(to_qstring(rt.value("mode", std::string("fast"))))));
   for (const char* which : {"cascade", "ensemble"}) {
     if (!rt.contains(which)) continue;
     const json& t = rt[which];
@@ -855,7 +835,7 @@ Section runtime_section(const eval::CampaignData& data, const predict::Model& m)
         {"group of test strokes", "predictions", "max µs", "median µs", "lead time ms"},
         {}};
     for (const auto& r : t["rows"])
-      tb.rows.push_back({text_cell(q(r["group"].get<std::string>())),
+      tb.rows.push_back({text_cell(to_qstring(r["group"].get<std::string>())),
                          num_cell(r["predictions"].get<double>(), "%.0f"),
                          num_cell(r["max_ns"].get<double>() * 1e-3, "%.3f"),
                          num_cell(r["median_ns"].get<double>() * 1e-3, "%.3f"),
@@ -867,7 +847,7 @@ Section runtime_section(const eval::CampaignData& data, const predict::Model& m)
                        num_cell(t["lead_safe_ms"].get<double>(), "%.4f")});
     tb.rows.push_back({text_cell("lead time, the paper's calculation (smallest maximum)"), text_cell(""),
                        text_cell(""), text_cell(""), num_cell(t["lead_paper_ms"].get<double>(), "%.4f")});
-    s.blocks.push_back(table_block(tb));
+    s.blocks.push_back(Block::of_table(tb));
   }
   return s;
 }
@@ -900,12 +880,12 @@ Section positioning_section(const json& pj) {
   }
   if (pj.contains("experiment") && pj["experiment"].contains("conditions"))
     intro += QString(" %1 conditions of the test strokes.").arg(pj["experiment"]["conditions"].get<int>());
-  s.blocks.push_back(para(intro));
+  s.blocks.push_back(Block::paragraph(intro));
   if (pj.contains("model") && pj["model"].contains("horizon_note") &&
       pj["model"]["horizon_note"].is_string()) {
-    QString note = q(pj["model"]["horizon_note"].get<std::string>());
+    QString note = to_qstring(pj["model"]["horizon_note"].get<std::string>());
     if (!note.isEmpty()) note[0] = note[0].toUpper();
-    s.blocks.push_back(para(note + "."));
+    s.blocks.push_back(Block::paragraph(note + "."));
   }
   auto stats = [&](const std::string& base, const QString& id, const QString& caption) {
     Table t{id, caption, {"strategy", "runs", "mean |error| mm", "p95 |error| mm", "max |error| mm"}, {}};
@@ -923,11 +903,11 @@ Section positioning_section(const json& pj) {
     }
     return t;
   };
-  s.blocks.push_back(
-      table_block(stats("/strategies", "positioning-measured", "Stop error against the measured position")));
+  s.blocks.push_back(Block::of_table(
+      stats("/strategies", "positioning-measured", "Stop error against the measured position")));
   if (pj.contains("true") && pj["true"].contains("strategies"))
-    s.blocks.push_back(
-        table_block(stats("/true/strategies", "positioning-true", "Stop error against the true position")));
+    s.blocks.push_back(Block::of_table(
+        stats("/true/strategies", "positioning-true", "Stop error against the true position")));
   if (pj.contains("regimes")) {
     Chart c;
     c.kind = Chart::Kind::bars;
@@ -950,7 +930,7 @@ Section positioning_section(const json& pj) {
                       [](const QPointF& p) { return std::isfinite(p.y()); }))
         c.series.push_back(se);
     }
-    if (!c.categories.empty() && !c.series.empty()) s.blocks.push_back(chart_block(c, 0.36));
+    if (!c.categories.empty() && !c.series.empty()) s.blocks.push_back(Block::of_chart(c, 0.36));
   }
   // stop error against the condition: mean over the conditions at each load and at each flow
   if (pj.contains("conditions") && pj["conditions"].is_array() && !pj["conditions"].empty()) {
@@ -976,7 +956,7 @@ Section positioning_section(const json& pj) {
         for (const auto& [x, a] : acc) se.points.emplace_back(x, a.first / a.second);
         c.series.push_back(se);
       }
-      if (!c.series.empty()) s.blocks.push_back(chart_block(c, 0.36));
+      if (!c.series.empty()) s.blocks.push_back(Block::of_chart(c, 0.36));
     };
     against("load_mpa", QStringLiteral("positioning-load"), QStringLiteral("load"), QStringLiteral("MPa"));
     against("flow_lmin", QStringLiteral("positioning-flow"), QStringLiteral("flow"), QStringLiteral("L/min"));
@@ -1002,12 +982,12 @@ Report build_report(const ReportInputs& in) {
   r.version = QStringLiteral(HC_VERSION);
   r.facts = {{"date", r.created_utc},
              {"HydroCast version", r.version},
-             {"campaign", q(in.campaign.filename().string())},
-             {"model", q(in.model.filename().string())},
-             {"rig", q(data.rig.id) + QString(", bore %1 mm, rod %2 mm, stroke %3 mm")
-                                          .arg(data.rig.cylinder.bore * 1e3, 0, 'f', 1)
-                                          .arg(data.rig.cylinder.rod * 1e3, 0, 'f', 1)
-                                          .arg(data.rig.cylinder.stroke * 1e3, 0, 'f', 1)},
+             {"campaign", to_qstring(in.campaign.filename().string())},
+             {"model", to_qstring(in.model.filename().string())},
+             {"rig", to_qstring(data.rig.id) + QString(", bore %1 mm, rod %2 mm, stroke %3 mm")
+                                                   .arg(data.rig.cylinder.bore * 1e3, 0, 'f', 1)
+                                                   .arg(data.rig.cylinder.rod * 1e3, 0, 'f', 1)
+                                                   .arg(data.rig.cylinder.stroke * 1e3, 0, 'f', 1)},
              {"horizon", QString("%1 ms").arg(m.horizon * 1e3, 0, 'f', 0)}};
   // what matters first: the verdict and the predicted-against-measured curves; the rig, the data
   // and the model's training after the results

@@ -14,6 +14,7 @@
 #include <QVBoxLayout>
 #include <cmath>
 
+#include "numeric/units.hpp"
 #include "presenters/campaign.hpp"
 #include "presenters/experiment_run.hpp"
 #include "presenters/matrix_text.hpp"
@@ -23,7 +24,6 @@
 namespace hydrocast::ui {
 
 namespace {
-constexpr double kLmin = 1e-3 / 60.0;
 
 QString step_text(const rig::Protocol& p, int n) {
   for (const auto& s : p.steps)
