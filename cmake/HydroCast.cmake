@@ -38,6 +38,16 @@ function(hc_unity)
   endforeach()
 endfunction()
 
+# hc_test_defaults(<target>): a test program's own code is compiled at -O1 in
+# the release build: the libraries it tests keep their -O3, and the test
+# bodies (GoogleTest's and QtTest's macros, expanded thousands of times) took
+# a third of the test programs' compile time for optimisations that do not
+# change what they compute (no -ffast-math: IEEE results are the same at every
+# level). Benchmarks are not tests: they keep the release flags.
+function(hc_test_defaults tgt)
+  target_compile_options(${tgt} PRIVATE $<$<CONFIG:Release>:-O1>)
+endfunction()
+
 # hc_core_library(<name> SOURCES ... [DEPS ...]): a core/ module library.
 function(hc_core_library name)
   cmake_parse_arguments(A "" "" "SOURCES;DEPS" ${ARGN})
@@ -72,6 +82,7 @@ function(hc_pch_holder name)
   target_link_libraries(${name} PRIVATE ${A_DEPS})
   target_compile_definitions(${name} PRIVATE HC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   hc_target_defaults(${name})
+  hc_test_defaults(${name})
   target_precompile_headers(${name} PRIVATE ${A_HEADERS})
 endfunction()
 # hc_use_pch(<target> <holder>): the target's sources include the holder's precompiled header first.
@@ -94,9 +105,14 @@ function(hc_gtest name)
   target_link_libraries(${name} PRIVATE ${A_DEPS} GTest::gtest GTest::gtest_main Threads::Threads)
   target_compile_definitions(${name} PRIVATE HC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   hc_target_defaults(${name})
-  # the family's shared header: core tests, and the core/io tests (Qt Core, position-independent)
+  # the family's shared header: core tests, and the core/io tests (Qt Core, position-independent);
+  # a benchmark is built as released, without the tests' -O1 and so without their header
   set(gtest_pch_deps GTest::gtest Threads::Threads Eigen3::Eigen nlohmann_json::nlohmann_json)
-  if("hc_io" IN_LIST A_DEPS)
+  if(NOT "bench" IN_LIST A_LABELS)
+    hc_test_defaults(${name})
+  endif()
+  if("bench" IN_LIST A_LABELS)
+  elseif("hc_io" IN_LIST A_DEPS)
     hc_pch_holder(hc_pch_gtest_io HEADERS ${HC_PCH_STD_HEADERS} <gtest/gtest.h> <nlohmann/json.hpp> <QCoreApplication>
       <QObject> <QString> <QTimer> DEPS ${gtest_pch_deps} hc_io hc_daq hc_data)
     target_link_libraries(${name} PRIVATE hc_io hc_daq hc_data Eigen3::Eigen nlohmann_json::nlohmann_json)

@@ -20,8 +20,10 @@ scripts/install-deps.sh
 JOBS=$(nproc)
 LAUNCHER=()
 if command -v ccache >/dev/null 2>&1; then
-  # relative paths and no working directory in the hash: a fresh clone elsewhere hits the cache
+  # relative paths and no working directory in the hash: a fresh clone elsewhere hits the cache;
+  # the sloppiness lets ccache cache the tests' precompiled headers and the sources that use them
   export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1 CCACHE_MAXSIZE="${CCACHE_MAXSIZE:-5G}"
+  export CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
   LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 fi
 start=$(date +%s)

@@ -10,10 +10,13 @@ function(hc_qtest name)
   target_link_libraries(${name} PRIVATE hc_ui Qt6::Test)
   target_compile_definitions(${name} PRIVATE HC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   hc_target_defaults(${name})
-  hc_pch_holder(hc_pch_qtest HEADERS ${HC_PCH_STD_HEADERS} <QtTest> <QApplication> <QComboBox> <QLabel> <QLineEdit>
-    <QPushButton> <QTableWidget> <QTemporaryDir> <QVBoxLayout> <QtCharts/QChartView> <nlohmann/json.hpp>
-    DEPS hc_ui Qt6::Test)
-  hc_use_pch(${name} hc_pch_qtest)
+  if(NOT "bench" IN_LIST A_LABELS)
+    hc_test_defaults(${name})
+    hc_pch_holder(hc_pch_qtest HEADERS ${HC_PCH_STD_HEADERS} <QtTest> <QApplication> <QComboBox> <QLabel> <QLineEdit>
+      <QPushButton> <QTableWidget> <QTemporaryDir> <QVBoxLayout> <QtCharts/QChartView> <nlohmann/json.hpp>
+      DEPS hc_ui Qt6::Test)
+    hc_use_pch(${name} hc_pch_qtest)
+  endif()
   if(A_XVFB)
     add_test(NAME ${name} COMMAND xvfb-run -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:${name}>)
     set(platform "QT_QPA_PLATFORM=xcb")
