@@ -85,7 +85,8 @@ function(hc_pch_holder name)
   hc_test_defaults(${name})
   target_precompile_headers(${name} PRIVATE ${A_HEADERS})
 endfunction()
-# hc_use_pch(<target> <holder>): the target's sources include the holder's precompiled header first.
+# hc_use_pch(<target> <holder>): the target's sources include the holder's precompiled header first
+# (a source with other -march or -O flags sets SKIP_PRECOMPILE_HEADERS).
 function(hc_use_pch tgt holder)
   if(HC_PCH AND TARGET ${holder})
     target_precompile_headers(${tgt} REUSE_FROM ${holder})

@@ -19,5 +19,6 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   separate_arguments(_hc_march_flags UNIX_COMMAND "${HC_MARCH_TEST_FLAGS}")
   set_source_files_properties(march_controller.cpp PROPERTIES
     COMPILE_OPTIONS "${_hc_march_flags}"
+    SKIP_PRECOMPILE_HEADERS ON
     COMPILE_DEFINITIONS "HC_MARCH_FLAGS=\"${HC_MARCH_TEST_FLAGS}\"")
 endif()
