@@ -3,6 +3,7 @@ hc_core_library(hc_nn
   SOURCES
     mlp.cpp
     loss.cpp
+    batch_pass.cpp
     weight_schedule.cpp
     training.cpp
     backprop.cpp

@@ -6,4 +6,5 @@ hc_gtest(test_nn LABELS core
     test_min_max_scaler.cpp
     test_model_json.cpp
     test_training.cpp
+    test_batch_pass.cpp
   DEPS hc_nn)
