@@ -10,11 +10,16 @@
 
 namespace hydrocast::nn {
 
-BackpropStep::BackpropStep(Mlp& net, const Dataset& data) : net_(net), data_(data) {
+BackpropStep::BackpropStep(Mlp& net, const Dataset& data, int threads) : net_(net), data_(data) {
   grad_.setZero(net.parameter_count());
+  if (!net.has_dropout())
+    pass_ = std::make_unique<BatchPass>(net, data.inputs, data.targets, data.weights, threads);
 }
 
+double BackpropStep::mse() { return pass_ ? pass_->mse(net_) : nn::mse(net_, data_, ws_); }
+
 double BackpropStep::evaluate(Rng* dropout_rng) {
+  if (pass_ && (dropout_rng == nullptr || !net_.has_dropout())) return pass_->mse_gradient(net_, grad_);
   return mse_gradient(net_, data_.inputs, data_.targets, ws_, grad_, dropout_rng, data_.weights);
 }
 
@@ -59,8 +64,15 @@ TrainResult train_backprop(Mlp& net, const Dataset& train, const Dataset* valida
   const bool dropout = net.has_dropout();
   const double span = config.schedule_span > 0 ? config.schedule_span : std::max(1, config.max_iterations);
 
-  BackpropStep step(net, train);
+  BackpropStep step(net, train, config.threads);
   Workspace eval_ws;
+  // the validation MSE every iteration only where something reads it
+  const bool track_val =
+      validation != nullptr && (config.validation_history || config.early_stopping || progress);
+  std::unique_ptr<BatchPass> val_pass;
+  if (validation != nullptr)
+    val_pass = std::make_unique<BatchPass>(net, validation->inputs, validation->targets, validation->weights,
+                                           config.threads);
   TrainResult res;
   Eigen::VectorXd best = net.parameters();
   double best_val = std::numeric_limits<double>::infinity();
@@ -70,12 +82,12 @@ TrainResult train_backprop(Mlp& net, const Dataset& train, const Dataset* valida
   for (int it = 0;; ++it) {
     const double pass_mse = step.evaluate(dropout ? &rng : nullptr);
     const double train_mse = dropout ? mse(net, train, eval_ws) : pass_mse;
-    const double val_mse = validation ? mse(net, *validation, eval_ws) : nan;
+    const double val_mse = track_val ? val_pass->mse(net) : nan;
     res.train_history.push_back(train_mse);
-    if (validation) res.val_history.push_back(val_mse);
+    if (track_val) res.val_history.push_back(val_mse);
     res.iterations = it;
     const double w = omega(config.schedule, it, span, config.omega_max, config.omega_min);
-    if (validation) {
+    if (track_val) {
       if (val_mse < best_val) {
         best_val = val_mse;
         best = net.parameters();
@@ -93,7 +105,7 @@ TrainResult train_backprop(Mlp& net, const Dataset& train, const Dataset* valida
         break;
       }
     }
-    if (!std::isfinite(train_mse) || (validation && !std::isfinite(val_mse))) {
+    if (!std::isfinite(train_mse) || (track_val && !std::isfinite(val_mse))) {
       res.stop = StopReason::NonFinite;
       break;
     }
@@ -114,6 +126,9 @@ TrainResult train_backprop(Mlp& net, const Dataset& train, const Dataset* valida
 
   finish_training(net, res, config.early_stopping && config.restore_best, best, train, validation, eval_ws,
                   std::chrono::duration<double>(Clock::now() - t0).count());
+  // the returned MSEs from the same passes as the histories
+  res.train_mse = step.mse();
+  if (val_pass) res.val_mse = val_pass->mse(net);
   return res;
 }
 

@@ -20,7 +20,9 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 
+#include "nn/batch_pass.hpp"
 #include "nn/dataset.hpp"
 #include "nn/loss.hpp"
 #include "nn/mlp.hpp"
@@ -48,6 +50,13 @@ struct BackpropConfig {
   bool early_stopping = false;  ///< needs validation data
   int patience = 6;             ///< validation checks without improvement before stopping
   bool restore_best = true;     ///< with early stopping, return the best validation weights
+  /// false: the validation MSE is computed at the returned weights only (no
+  /// val_history, no best weights), unless early stopping or a progress
+  /// callback needs it every iteration. The weights do not change.
+  bool validation_history = true;
+  /// Threads of each full-batch pass (0: all cores). The sums run in the same
+  /// order for any count (nn/batch_pass.hpp), so the weights do not depend on it.
+  int threads = 1;
 };
 
 /// Trains `net` in place. `validation` may be null. The seed drives the
@@ -57,13 +66,17 @@ TrainResult train_backprop(Mlp& net, const Dataset& train, const Dataset* valida
                            const BackpropConfig& config, std::uint64_t seed, const ProgressFn& progress = {});
 
 /// One full-batch pass on fixed data with buffers kept between passes: the
-/// building block of train_backprop, also used by the benchmark.
+/// building block of train_backprop, also used by the benchmark. Without
+/// dropout the passes are those of nn/batch_pass.hpp on `threads` threads
+/// (0: all cores); with dropout those of nn/loss.hpp.
 class BackpropStep {
  public:
-  BackpropStep(Mlp& net, const Dataset& data);
+  BackpropStep(Mlp& net, const Dataset& data, int threads = 1);
   /// Forward and backward pass at the current weights; returns their MSE
   /// (of the thinned network when dropout_rng is given).
   double evaluate(Rng* dropout_rng = nullptr);
+  /// E at the current weights, inference mode (no dropout).
+  double mse();
   /// p += v, v = momentum * v - step * gradient (gradient of the last evaluate()).
   void apply(double step, double momentum = 0.0);
   /// evaluate() then apply(): one epoch. Returns the MSE before the update.
@@ -77,6 +90,7 @@ class BackpropStep {
  private:
   Mlp& net_;
   const Dataset& data_;
+  std::unique_ptr<BatchPass> pass_;  ///< null with dropout
   Workspace ws_;
   Eigen::VectorXd grad_;
   Eigen::VectorXd velocity_;
