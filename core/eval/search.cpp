@@ -148,6 +148,7 @@ FitResult fit_stage(const StageData& train, const StageData* stop, const std::ve
   } else if (spec.trainer == "paper") {
     nn::BackpropConfig c = spec.bp;
     c.early_stopping = c.early_stopping && has_stop;
+    c.validation_history = false;  // only the result's validation MSE is read
     // the displacement networks learn x1 - x0 (residual_input >= 0)
     c.goal_mse = paper_goal_mse(residual_input >= 0, y.row(0).maxCoeff() - y.row(0).minCoeff());
     f.goal_mse = c.goal_mse;
@@ -247,6 +248,15 @@ StageSearch node_search(const std::string& stage, const StageData& data, const s
   std::vector<int> mine;
   for (int t = 0; t < nt; ++t)
     if (t % s.ranks == s.rank) mine.push_back(t);
+  // the largest networks first, so that the threads finish together (each
+  // task has its own seed: the order does not change its result)
+  const auto cost = [&](int t) {
+    const std::vector<int>& h = candidates[static_cast<std::size_t>(t / s.folds)];
+    long units = data.x.rows(), c = 0;
+    for (int n : h) c += units * n, units = n;
+    return c + units * data.y.rows();
+  };
+  std::stable_sort(mine.begin(), mine.end(), [&](int a, int b) { return cost(a) > cost(b); });
   const int nmine = static_cast<int>(mine.size());
   std::vector<std::vector<double>> res(static_cast<std::size_t>(nt));
   std::atomic<int> done{0};
