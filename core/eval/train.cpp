@@ -56,6 +56,14 @@ FitResult fit_final(const StageData& d, const std::vector<Row>& rows, const std:
   return fit_stage(a, &b, hidden, residual, spec, derive_seed(seed, 12), progress);
 }
 
+/// The trainer with each full-batch pass of the paper preset on `threads`
+/// threads (0: all cores): for a fit that runs alone. The weights do not
+/// depend on the count (nn/batch_pass.hpp).
+TrainerSpec threaded(TrainerSpec spec, int threads) {
+  spec.bp.threads = threads;
+  return spec;
+}
+
 /// Stage 3's inputs from the cascade itself (stage 1 -> stage 2), as cascade_batch feeds them.
 void chain_stage3_inputs(StageSet& S, const predict::ScaledNet& s1, const predict::ScaledNet& s2) {
   chain_stage3(s1, s2, S.s1, S.s2, S.s3);
@@ -260,13 +268,14 @@ NodeSearches search_nodes(Prepared& p, const TrainOptions& opt,
     if (j.name == "stage1" && (p.chained || p.chain3)) {
       // the paper's wiring: stage 2 is searched and trained on stage 1's flow, as it is fed at prediction
       out.stage1_final = fit_final(p.fit_sets.s1, p.rows_fit, p.split.train, out.used["stage1"], -1,
-                                   p.search.trainer, derive_seed(opt.seed, 100, 0));
+                                   threaded(p.search.trainer, opt.threads), derive_seed(opt.seed, 100, 0));
       if (p.chained) chain_stage2_flow(p.search_sets, out.stage1_final->net);
     }
     if (j.name == "stage2" && p.chain3) {
       if (p.chained) chain_stage2_flow(p.fit_sets, out.stage1_final->net);
-      out.stage2_final = fit_final(p.fit_sets.s2, p.rows_fit, p.split.train, out.used["stage2"],
-                                   p.stage2_residual, p.search.trainer, derive_seed(opt.seed, 100, 1));
+      out.stage2_final =
+          fit_final(p.fit_sets.s2, p.rows_fit, p.split.train, out.used["stage2"], p.stage2_residual,
+                    threaded(p.search.trainer, opt.threads), derive_seed(opt.seed, 100, 1));
       chain_stage3_inputs(p.search_sets, out.stage1_final->net, out.stage2_final->net);
     }
     if (j.name == "stage3") out.three_stage_seconds = since(t_search);
@@ -307,7 +316,7 @@ FinalFits fit_finals(Prepared& p, const NodeSearches& s, const TrainOptions& opt
   // own is fitted after its search when chained), then stage 2 on stage 1's
   // flow (chained) or the stage-1 target (teacher forcing), with stage 3 and single BP.
   auto& fits = out.fits;
-  auto fit_k = [&](int k) {
+  auto fit_k = [&](int k, const TrainerSpec& trainer) {
     const std::uint64_t sd = derive_seed(opt.seed, 100, static_cast<std::uint64_t>(k));
     const std::size_t g = static_cast<std::size_t>((k - 4) / 3);
     const StageSet& S = k < 4 ? p.fit_sets : reg_sets[g];
@@ -317,16 +326,16 @@ FinalFits fit_finals(Prepared& p, const NodeSearches& s, const TrainOptions& opt
     FitResult& f = fits[static_cast<std::size_t>(k)];
     switch (stage) {
       case 0:
-        f = fit_final(S.s1, R, St, h1, -1, spec, sd);
+        f = fit_final(S.s1, R, St, h1, -1, trainer, sd);
         break;
       case 1:
-        f = fit_final(S.s2, R, St, h2, p.stage2_residual, spec, sd);
+        f = fit_final(S.s2, R, St, h2, p.stage2_residual, trainer, sd);
         break;
       case 2:
-        f = fit_final(S.s3, R, St, h3, 6, spec, sd);
+        f = fit_final(S.s3, R, St, h3, 6, trainer, sd);
         break;
       default:
-        f = fit_final(S.single, R, St, hs, 6, spec, sd);
+        f = fit_final(S.single, R, St, hs, 6, trainer, sd);
     }
   };
   // waves: stage 1 (and single BP), then stage 2 on stage 1's flow, then stage 3 on stage 2's
@@ -338,8 +347,15 @@ FinalFits fit_finals(Prepared& p, const NodeSearches& s, const TrainOptions& opt
     std::vector<int> todo;
     for (int k : ks)
       if (!done[static_cast<std::size_t>(k)]) todo.push_back(k);
-    parallel_for(static_cast<int>(todo.size()), opt.threads,
-                 [&](int i) { fit_k(todo[static_cast<std::size_t>(i)]); });
+    if (spec.trainer == "paper") {
+      // one fit after the other, each pass on every thread: no thread idles
+      // while the last, largest fits run
+      const TrainerSpec all = threaded(spec, opt.threads);
+      for (int k : todo) fit_k(k, all);
+    } else {
+      parallel_for(static_cast<int>(todo.size()), opt.threads,
+                   [&](int i) { fit_k(todo[static_cast<std::size_t>(i)], spec); });
+    }
     for (int k : todo) done[static_cast<std::size_t>(k)] = true;
   };
   if (p.chained || p.chain3) {
