@@ -36,9 +36,8 @@ HC_KERNEL_INLINE v4d splat(double s) { return v4d{s, s, s, s}; }
 HC_KERNEL_INLINE v4d exp4(v4d x) {
   using namespace exp_detail;
   const v4d lo = splat(kExpLo), hi = splat(kExpHi);
-  const v4u below = reinterpret_cast<v4u>(x < lo), above = reinterpret_cast<v4u>(x > hi);
-  x = reinterpret_cast<v4d>((reinterpret_cast<v4u>(x) & ~below) | (reinterpret_cast<v4u>(lo) & below));
-  x = reinterpret_cast<v4d>((reinterpret_cast<v4u>(x) & ~above) | (reinterpret_cast<v4u>(hi) & above));
+  x = x < lo ? lo : x;  // NaN compares false and stays NaN
+  x = x > hi ? hi : x;
   const v4d shift = splat(kShift);
   const v4d t = x * splat(kLog2e) + shift;
   const v4d n = t - shift;
@@ -118,6 +117,77 @@ struct Scratch {
   VecBuf sacc;        // one per output
 };
 
+// Layer outputs i .. i + U - 1 of a block: bias + sum_j W(i, j) in[j], the
+// sum in the order of j. U units at a time share the loads of the inputs.
+template <int U>
+HC_KERNEL_INLINE void forward_units(const double* W, const double* B, const v4d* in, v4d* out, int i, int ni,
+                                    int no) {
+  v4d z[U][kVecs];
+  for (int u = 0; u < U; ++u) {
+    const v4d w = splat(W[i + u]);
+    for (int r = 0; r < kVecs; ++r) z[u][r] = w * in[r];
+  }
+  for (int j = 1; j < ni; ++j) {
+    const v4d* a = in + j * kVecs;
+    const v4d a0 = a[0], a1 = a[1], a2 = a[2], a3 = a[3];
+    for (int u = 0; u < U; ++u) {
+      const v4d w = splat(W[i + u + j * no]);
+      z[u][0] = z[u][0] + w * a0;
+      z[u][1] = z[u][1] + w * a1;
+      z[u][2] = z[u][2] + w * a2;
+      z[u][3] = z[u][3] + w * a3;
+    }
+  }
+  for (int u = 0; u < U; ++u) {
+    const v4d bi = splat(B[i + u]);
+    for (int r = 0; r < kVecs; ++r) out[(i + u) * kVecs + r] = z[u][r] + bi;
+  }
+}
+
+// Gradient of W(i, j) for every i and inputs j .. j + J - 1: the block's
+// products added to the four-lane sums. J inputs at a time share the loads of D.
+template <int J>
+HC_KERNEL_INLINE void grad_weights(const v4d* D, const v4d* A, v4d* gw, int j, int no) {
+  v4d a[J][kVecs];
+  for (int u = 0; u < J; ++u)
+    for (int r = 0; r < kVecs; ++r) a[u][r] = A[(j + u) * kVecs + r];
+  for (int i = 0; i < no; ++i) {
+    const v4d* di = D + i * kVecs;
+    const v4d d0 = di[0], d1 = di[1], d2 = di[2], d3 = di[3];
+    for (int u = 0; u < J; ++u) {
+      v4d* g = gw + (j + u) * no + i;
+      *g = *g + ((d0 * a[u][0] + d1 * a[u][1]) + (d2 * a[u][2] + d3 * a[u][3]));
+    }
+  }
+}
+
+// dE/dz of the previous layer's units j .. j + J - 1: (sum_i W(i, j) D_i) a (1 - a),
+// the sum in the order of i.
+template <int J>
+HC_KERNEL_INLINE void delta_inputs(const double* W, const v4d* D, const v4d* Ap, v4d* Dp, int j, int no) {
+  v4d s[J][kVecs];
+  for (int u = 0; u < J; ++u) {
+    const v4d w = splat(W[(j + u) * no]);
+    for (int r = 0; r < kVecs; ++r) s[u][r] = w * D[r];
+  }
+  for (int i = 1; i < no; ++i) {
+    const v4d* di = D + i * kVecs;
+    const v4d d0 = di[0], d1 = di[1], d2 = di[2], d3 = di[3];
+    for (int u = 0; u < J; ++u) {
+      const v4d w = splat(W[i + (j + u) * no]);
+      s[u][0] = s[u][0] + w * d0;
+      s[u][1] = s[u][1] + w * d1;
+      s[u][2] = s[u][2] + w * d2;
+      s[u][3] = s[u][3] + w * d3;
+    }
+  }
+  for (int u = 0; u < J; ++u)
+    for (int r = 0; r < kVecs; ++r) {
+      const v4d a = Ap[(j + u) * kVecs + r];
+      Dp[(j + u) * kVecs + r] = s[u][r] * (a * (splat(1.0) - a));
+    }
+}
+
 template <bool Grad>
 HC_KERNEL_INLINE void chunk_impl(const Ctx& c, int chunk, Scratch& s, double* cgrad, double* csse) {
   const int b0 = chunk * BatchPass::kChunkBlocks, b1 = std::min(c.blocks, b0 + BatchPass::kChunkBlocks);
@@ -140,24 +210,9 @@ HC_KERNEL_INLINE void chunk_impl(const Ctx& c, int chunk, Scratch& s, double* cg
       const double* B = c.p + c.boff[l];
       const v4d* in = l == 0 ? xb : act + c.aoff[l - 1] * kVecs;
       v4d* out = act + c.aoff[l] * kVecs;
-      for (int i = 0; i < no; ++i) {
-        v4d w = splat(W[i]);
-        v4d z0 = w * in[0], z1 = w * in[1], z2 = w * in[2], z3 = w * in[3];
-        for (int j = 1; j < ni; ++j) {
-          w = splat(W[i + j * no]);
-          const v4d* a = in + j * kVecs;
-          z0 = z0 + w * a[0];
-          z1 = z1 + w * a[1];
-          z2 = z2 + w * a[2];
-          z3 = z3 + w * a[3];
-        }
-        const v4d bi = splat(B[i]);
-        v4d* o = out + i * kVecs;
-        o[0] = z0 + bi;
-        o[1] = z1 + bi;
-        o[2] = z2 + bi;
-        o[3] = z3 + bi;
-      }
+      int i = 0;
+      for (; i + 2 <= no; i += 2) forward_units<2>(W, B, in, out, i, ni, no);
+      if (i < no) forward_units<1>(W, B, in, out, i, ni, no);
       if (l < L - 1 || c.sigmoid_out)
         for (int q = 0; q < no * kVecs; ++q) out[q] = logistic4(out[q]);
     }
@@ -187,14 +242,9 @@ HC_KERNEL_INLINE void chunk_impl(const Ctx& c, int chunk, Scratch& s, double* cg
       const v4d* A = l == 0 ? xb : act + c.aoff[l - 1] * kVecs;
       v4d* gw = gacc + c.woff[l];
       v4d* gb = gacc + c.boff[l];
-      for (int j = 0; j < ni; ++j) {
-        const v4d a0 = A[j * kVecs], a1 = A[j * kVecs + 1], a2 = A[j * kVecs + 2], a3 = A[j * kVecs + 3];
-        v4d* g = gw + j * no;
-        for (int i = 0; i < no; ++i) {
-          const v4d* di = D + i * kVecs;
-          g[i] = g[i] + ((di[0] * a0 + di[1] * a1) + (di[2] * a2 + di[3] * a3));
-        }
-      }
+      int j = 0;
+      for (; j + 2 <= ni; j += 2) grad_weights<2>(D, A, gw, j, no);
+      if (j < ni) grad_weights<1>(D, A, gw, j, no);
       for (int i = 0; i < no; ++i) {
         const v4d* di = D + i * kVecs;
         gb[i] = gb[i] + ((di[0] + di[1]) + (di[2] + di[3]));
@@ -203,24 +253,8 @@ HC_KERNEL_INLINE void chunk_impl(const Ctx& c, int chunk, Scratch& s, double* cg
       const double* W = c.p + c.woff[l];
       v4d* Dp = delta + c.aoff[l - 1] * kVecs;
       const v4d* Ap = act + c.aoff[l - 1] * kVecs;
-      for (int j = 0; j < ni; ++j) {
-        v4d w = splat(W[j * no]);
-        v4d s0 = w * D[0], s1 = w * D[1], s2 = w * D[2], s3 = w * D[3];
-        for (int i = 1; i < no; ++i) {
-          w = splat(W[i + j * no]);
-          const v4d* di = D + i * kVecs;
-          s0 = s0 + w * di[0];
-          s1 = s1 + w * di[1];
-          s2 = s2 + w * di[2];
-          s3 = s3 + w * di[3];
-        }
-        const v4d* a = Ap + j * kVecs;
-        v4d* o = Dp + j * kVecs;
-        o[0] = s0 * (a[0] * (splat(1.0) - a[0]));
-        o[1] = s1 * (a[1] * (splat(1.0) - a[1]));
-        o[2] = s2 * (a[2] * (splat(1.0) - a[2]));
-        o[3] = s3 * (a[3] * (splat(1.0) - a[3]));
-      }
+      for (j = 0; j + 2 <= ni; j += 2) delta_inputs<2>(W, D, Ap, Dp, j, no);
+      if (j < ni) delta_inputs<1>(W, D, Ap, Dp, j, no);
     }
   }
   if constexpr (Grad)
