@@ -44,13 +44,14 @@ endfunction()
 # a third of the test programs' compile time for optimisations that do not
 # change what they compute (no -ffast-math: IEEE results are the same at every
 # level). Benchmarks are not tests: they keep the release flags.
-# g++ 12 at -O1 reports -Warray-bounds falsely inside std::string's copy when
-# a test appends to a path string (in char_traits::copy, at -O3 it is not
-# reported); off for the tests' own code with g++ < 13.
+# g++ 12 at -O1 reports -Warray-bounds and -Wstringop-overflow falsely inside
+# std::string's copy (char_traits::copy) when a test builds a path string
+# from HC_SOURCE_DIR, depending on that path's length; both are off for the
+# tests' own code with g++ < 13 (the libraries keep them).
 function(hc_test_defaults tgt)
   target_compile_options(${tgt} PRIVATE $<$<CONFIG:Release>:-O1>)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-    target_compile_options(${tgt} PRIVATE $<$<CONFIG:Release>:-Wno-array-bounds>)
+    target_compile_options(${tgt} PRIVATE $<$<CONFIG:Release>:-Wno-array-bounds -Wno-stringop-overflow>)
   endif()
 endfunction()
 
