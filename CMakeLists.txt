@@ -45,6 +45,14 @@ add_subdirectory(firmware)
 if(HC_WITH_QT AND NOT HC_FUZZ)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts SerialPort SerialBus Test Concurrent PrintSupport Svg)
   set(CMAKE_AUTOMOC ON)
+  # Qt's test module compiles the test's source and build folders into every
+  # QtTest program (for QFINDTESTDATA, which HydroCast's tests do not use:
+  # they read HC_SOURCE_DIR at run time). Those absolute paths made each test
+  # object, and the shared precompiled header, differ from one clone to the
+  # next, so a compiler cache could not reuse them.
+  get_target_property(hc_qttest_defs Qt6::Test INTERFACE_COMPILE_DEFINITIONS)
+  list(FILTER hc_qttest_defs EXCLUDE REGEX "^QT_TESTCASE_")
+  set_target_properties(Qt6::Test PROPERTIES INTERFACE_COMPILE_DEFINITIONS "${hc_qttest_defs}")
   foreach(d ui)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
       add_subdirectory(${d})

@@ -46,7 +46,7 @@ endfunction()
 # level). Benchmarks are not tests: they keep the release flags.
 # g++ 12 at -O1 reports -Warray-bounds and -Wstringop-overflow falsely inside
 # std::string's copy (char_traits::copy) when a test builds a path string
-# from HC_SOURCE_DIR, depending on that path's length; both are off for the
+# from the source tree's path, depending on that path's length; both are off for the
 # tests' own code with g++ < 13 (the libraries keep them).
 function(hc_test_defaults tgt)
   target_compile_options(${tgt} PRIVATE $<$<CONFIG:Release>:-O1>)
@@ -86,8 +86,8 @@ function(hc_pch_holder name)
     file(WRITE ${src} "// The holder of the ${name} precompiled header (generated).\n")
   endif()
   add_library(${name} OBJECT ${src})
+  set_target_properties(${name} PROPERTIES AUTOMOC OFF)
   target_link_libraries(${name} PRIVATE ${A_DEPS})
-  target_compile_definitions(${name} PRIVATE HC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   hc_target_defaults(${name})
   hc_test_defaults(${name})
   target_precompile_headers(${name} PRIVATE ${A_HEADERS})
@@ -104,14 +104,18 @@ set(HC_PCH_STD_HEADERS <algorithm> <array> <cmath> <cstdint> <cstdio> <cstdlib> 
 
 # hc_gtest(<name> LABELS ... SOURCES ... DEPS ...): a GoogleTest executable
 # registered with ctest under the given labels (core, io, ...).
+# No absolute path is compiled into a test: a test finds the source tree from
+# HC_SOURCE_DIR in its environment (tests/support/source_dir.hpp), so its
+# object files are the same in every clone and ccache reuses them.
 function(hc_gtest name)
   cmake_parse_arguments(A "" "TIMEOUT" "LABELS;SOURCES;DEPS" ${ARGN})
   if(HC_FUZZ)
     return()
   endif()
   add_executable(${name} ${A_SOURCES})
+  # no GoogleTest test declares a QObject: no moc scan, no empty mocs_compilation.cpp to compile
+  set_target_properties(${name} PROPERTIES AUTOMOC OFF)
   target_link_libraries(${name} PRIVATE ${A_DEPS} GTest::gtest GTest::gtest_main Threads::Threads)
-  target_compile_definitions(${name} PRIVATE HC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   hc_target_defaults(${name})
   # the family's shared header: core tests, and the core/io tests (Qt Core, position-independent);
   # a benchmark is built as released, without the tests' -O1 and so without their header
@@ -157,6 +161,7 @@ function(hc_fuzz_target name)
     set_tests_properties(${name} PROPERTIES LABELS fuzz TIMEOUT 7200)
   else()
     add_executable(${name}_replay ${A_SOURCE} ${PROJECT_SOURCE_DIR}/tests/support/fuzz_replay_main.cpp)
+    set_target_properties(${name}_replay PROPERTIES AUTOMOC OFF)
     target_link_libraries(${name}_replay PRIVATE ${A_DEPS})
     hc_target_defaults(${name}_replay)
     add_test(NAME ${name}_replay COMMAND ${name}_replay ${A_CORPUS})
@@ -180,6 +185,7 @@ function(hc_benchmark name)
     endif()
   endif()
   add_executable(${name} ${A_SOURCES})
+  set_target_properties(${name} PROPERTIES AUTOMOC OFF)
   if(A_INCLUDES)
     target_include_directories(${name} PRIVATE ${A_INCLUDES})
   endif()

@@ -20,6 +20,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "../support/source_dir.hpp"
 #include "daq/crc16.hpp"
 #include "daq/frame.hpp"
 #include "daq/framer.hpp"
@@ -136,7 +137,7 @@ std::string line(std::string_view body) {
 
 /// The lines of the code block after `<!-- examples: NAME -->` in docs/daq-protocol.md.
 std::vector<std::string> doc_examples(const std::string& name) {
-  std::ifstream in(std::string(HC_SOURCE_DIR) + "/docs/daq-protocol.md");
+  std::ifstream in(hctest::source_dir() + "/docs/daq-protocol.md");
   const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   std::vector<std::string> out;
   const std::size_t marker = doc.find("<!-- examples: " + name + " -->");

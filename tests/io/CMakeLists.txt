@@ -11,7 +11,6 @@ if(UNIX AND TARGET hydrocast-rig AND TARGET hydrocast-cli)
   hc_gtest(test_io_link LABELS io SOURCES test_io_link.cpp link_harness.cpp DEPS hc_io hc_daq hc_data Qt6::Core TIMEOUT 300)
   # a text-stream device (hydrocast-rig --wire text) read through a profile
   hc_gtest(test_io_text_link LABELS io SOURCES test_io_text_link.cpp link_harness.cpp DEPS hc_io hc_daq hc_data Qt6::Core TIMEOUT 180)
-  target_compile_definitions(test_io_text_link PRIVATE HC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   hc_gtest(test_io_soak LABELS soak SOURCES test_io_soak.cpp link_harness.cpp DEPS hc_io hc_daq hc_data Qt6::Core TIMEOUT 1200)
 endif()
 # Modbus RTU against independent peers: mbpoll, a libmodbus slave (tests/io/modbus_test_slave.c)

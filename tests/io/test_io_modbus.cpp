@@ -24,6 +24,7 @@
 #include <set>
 
 #include "../support/core_app.hpp"
+#include "../support/source_dir.hpp"
 #include "daq/modbus_rtu.hpp"
 #include "io/link.hpp"
 #include "io/modbus_map.hpp"
@@ -47,10 +48,7 @@ io::RegisterField field(io::RegisterType type, io::WordOrder order = io::WordOrd
 
 QCoreApplication& app() { return hydrocast::test::core_app(); }
 
-std::string source_dir() {
-  const char* d = std::getenv("HC_SOURCE_DIR");
-  return d ? d : HC_SOURCE_DIR;
-}
+using hctest::source_dir;
 
 int32_t s32(uint32_t hi, uint32_t lo) { return static_cast<int32_t>((hi << 16) | lo); }
 

@@ -17,6 +17,7 @@
 #include <map>
 #include <set>
 
+#include "../support/source_dir.hpp"
 #include "data/campaign_store.hpp"
 #include "io/text_profile.hpp"
 #include "link_harness.hpp"
@@ -26,7 +27,7 @@ using namespace hctest;
 namespace {
 
 std::string profile(bool with_seq) {
-  const std::string path = std::string(HC_SOURCE_DIR) + "/resources/text-profiles/hydrocast-rig.json";
+  const std::string path = hctest::source_dir() + "/resources/text-profiles/hydrocast-rig.json";
   if (with_seq) return path;
   hydrocast::io::TextProfile p = hydrocast::io::load_text_profile(path);
   p.columns[0].channel = "skip";

@@ -6,6 +6,7 @@
 #include <QCoreApplication>
 #include <filesystem>
 
+#include "../support/source_dir.hpp"
 #include "data/campaign_store.hpp"
 #include "data/stroke_detector.hpp"
 #include "io/acquisition_session.hpp"
@@ -229,8 +230,7 @@ TEST(StrokeDetector, RunnerWizardAndAcquisitionCutTheSameStroke) {
   // of rest before its extend command; the wizard's path (every sample fed,
   // expect_motion at the command) and the acquisition (armed by stillness,
   // through a mock source) cut the same samples from that recording
-  rig::Protocol p =
-      rig::load_protocol_file(std::string(HC_SOURCE_DIR) + "/resources/protocols/disturbed.json");
+  rig::Protocol p = rig::load_protocol_file(hctest::source_dir() + "/resources/protocols/disturbed.json");
   ASSERT_TRUE(p.whole_stroke);
   p.pre_command = 0.5;
   rig::SimulatedRig twin(rig::default_rig(), 11, 30.0, 4e6);

@@ -18,6 +18,7 @@
 #include <QtTest>
 #include <cmath>
 
+#include "../support/source_dir.hpp"
 #include "io/modbus_map.hpp"
 #include "io/modbus_rtu_source.hpp"
 #include "io/serial_line_transport.hpp"
@@ -153,8 +154,8 @@ class TestIoSource : public QObject {
     const QString link = dir_.filePath("rig-t"), log = dir_.filePath("rig-t.log");
     RigProcess rigp(link, log, {"--wire", "text", "--rate", "200", "--garbage-every", "0.1"});
     QVERIFY(wait_for_file(link, 5000));
-    io::TextProfile prof = io::load_text_profile(
-        QStringLiteral(HC_SOURCE_DIR "/resources/text-profiles/hydrocast-rig.json").toStdString());
+    io::TextProfile prof =
+        io::load_text_profile(hctest::source_dir() + "/resources/text-profiles/hydrocast-rig.json");
     prof.columns[0].channel = "skip";
     prof.columns[0].unit.clear();
     const QString pf = dir_.filePath("no-seq.json");

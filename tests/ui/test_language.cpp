@@ -9,6 +9,7 @@
 #include <QTabWidget>
 #include <QtTest>
 
+#include "../support/source_dir.hpp"
 #include "plot/plot_panel.hpp"
 #include "settings/language.hpp"
 #include "test_support.hpp"
@@ -48,8 +49,9 @@ class TestLanguage : public QObject {
   }
   void switchingShowsTranslatedTitles() {
     QFETCH(QString, lang);
-    const test::TsFile ts =
-        test::read_ts(QStringLiteral(HC_SOURCE_DIR "/translations/hydrocast_%1.ts").arg(lang));
+    const test::TsFile ts = test::read_ts(
+        (QString::fromStdString(hctest::source_dir()) + QStringLiteral("/translations/hydrocast_%1.ts"))
+            .arg(lang));
     QVERIFY2(ts.error.isEmpty(), qPrintable(ts.error));
     QVERIFY(install_language(lang));
     QCOMPARE(installed_language(), lang);

@@ -18,6 +18,7 @@
 #include <QtTest>
 #include <nlohmann/json.hpp>
 
+#include "../support/source_dir.hpp"
 #include "plot/chart_view.hpp"
 #include "plot/plot_panel.hpp"
 #include "predict/model_file.hpp"
@@ -452,7 +453,8 @@ class TestTrainingView : public QObject {
     QProcess p;
     p.setProcessChannelMode(QProcess::ForwardedErrorChannel);
     p.start(qEnvironmentVariable("HC_BIN_DIR") + "/hydrocast-cli",
-            {"simulate", "--strokes", "10", "--protocol", HC_SOURCE_DIR "/resources/protocols/disturbed.json",
+            {"simulate", "--strokes", "10", "--protocol",
+             QString::fromStdString(hctest::source_dir()) + "/resources/protocols/disturbed.json",
              "--campaign", disturbed});
     QVERIFY(p.waitForFinished(240000));
     QCOMPARE(p.exitCode(), 0);

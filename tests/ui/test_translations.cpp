@@ -12,6 +12,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "../support/source_dir.hpp"
 #include "ts_file.hpp"
 
 using hydrocast::ui::test::read_ts;
@@ -23,7 +24,8 @@ namespace {
 const QStringList kLanguages = {QStringLiteral("de"), QStringLiteral("zh_CN")};
 
 QString ts_path(const QString& lang) {
-  return QStringLiteral(HC_SOURCE_DIR "/translations/hydrocast_%1.ts").arg(lang);
+  return (QString::fromStdString(hctest::source_dir()) + QStringLiteral("/translations/hydrocast_%1.ts"))
+      .arg(lang);
 }
 
 // %1..%99, %n, %v, %m (QProgressBar), sorted
@@ -57,7 +59,7 @@ QString words_left(QString s) {
 
 QSet<QString> identical_ok(const QString& lang) {
   QSet<QString> ok;
-  QFile f(QStringLiteral(HC_SOURCE_DIR "/translations/identical-ok.txt"));
+  QFile f(QString::fromStdString(hctest::source_dir()) + QStringLiteral("/translations/identical-ok.txt"));
   if (!f.open(QIODevice::ReadOnly | QIODevice::Text)) return ok;
   while (!f.atEnd()) {
     const QString line = QString::fromUtf8(f.readLine()).trimmed();
@@ -129,8 +131,9 @@ class TestTranslations : public QObject {
     // the options of the update_translations target (ui/CMakeLists.txt)
     p.start(QStringLiteral(HC_LUPDATE),
             {QStringLiteral("-locations"), QStringLiteral("none"), QStringLiteral("-recursive"),
-             QStringLiteral(HC_SOURCE_DIR "/ui"), QStringLiteral(HC_SOURCE_DIR "/app/gui"),
-             QStringLiteral("-ts"), tmp});
+             QString::fromStdString(hctest::source_dir()) + QStringLiteral("/ui"),
+             QString::fromStdString(hctest::source_dir()) + QStringLiteral("/app/gui"), QStringLiteral("-ts"),
+             tmp});
     QVERIFY2(p.waitForFinished(120000), "lupdate did not finish");
     QVERIFY2(p.exitStatus() == QProcess::NormalExit && p.exitCode() == 0, p.readAll().constData());
     const TsFile committed = read_ts(ts_path(lang));

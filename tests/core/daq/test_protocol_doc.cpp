@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "../../support/source_dir.hpp"
 #include "daq/crc16.hpp"
 #include "daq/frame.hpp"
 #include "daq/link_budget.hpp"
@@ -20,7 +21,7 @@ namespace hydrocast::daq {
 namespace {
 
 std::string read_doc() {
-  const std::string path = std::string(HC_SOURCE_DIR) + "/docs/daq-protocol.md";
+  const std::string path = hctest::source_dir() + "/docs/daq-protocol.md";
   std::ifstream in(path);
   EXPECT_TRUE(in) << "cannot open " << path;
   std::stringstream ss;

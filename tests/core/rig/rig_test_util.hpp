@@ -5,14 +5,9 @@
 #include <sstream>
 #include <string>
 
+#include "../../support/source_dir.hpp"
+
 namespace hctest {
-inline std::string source_dir() {
-#ifdef HC_SOURCE_DIR
-  return HC_SOURCE_DIR;
-#else
-  return ".";
-#endif
-}
 inline std::string read_file(const std::string& p) {
   std::ifstream in(p, std::ios::binary);
   std::stringstream ss;
