@@ -7,7 +7,7 @@ set -euo pipefail
 
 PACKAGES=(
   # toolchain
-  build-essential cmake ninja-build pkg-config git ccache
+  build-essential cmake ninja-build pkg-config git ccache lld
   clang-14 libclang-rt-14-dev clang-format
   # firmware cross-build (ATmega328P)
   gcc-avr avr-libc binutils-avr
