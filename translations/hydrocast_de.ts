@@ -2706,8 +2706,8 @@
         <translation>die der Kaskade (ohne den gemessenen Volumenstrom)</translation>
     </message>
     <message>
-        <source>Single BP learns:</source>
-        <translation>Das Einzelnetz lernt:</translation>
+        <source>Single BP and stage 3 learn:</source>
+        <translation>Einzelnetz und Stufe 3 lernen:</translation>
     </message>
     <message>
         <source>the change x1 − x0 (paper)</source>

@@ -2706,8 +2706,8 @@
         <translation>级联的输入（不含实测流量）</translation>
     </message>
     <message>
-        <source>Single BP learns:</source>
-        <translation>单网络学习：</translation>
+        <source>Single BP and stage 3 learn:</source>
+        <translation>单网络与第 3 级学习：</translation>
     </message>
     <message>
         <source>the change x1 − x0 (paper)</source>

@@ -61,8 +61,8 @@ int cmd_train(const std::vector<std::string>& args) {
              "inputs the cascade sees: the same without the measured flow)",
              "paper")
       .value("residual", "NAME",
-             "the single BP network's target: x0 (x1 - x0) or kinematic (x1 - (x0 + dx h / window), what "
-             "the kinematic extrapolation misses; use with --history)",
+             "the single BP network's and stage 3's target: x0 (x1 - x0) or kinematic (x1 - (x0 + dx h / "
+             "window), what the kinematic extrapolation misses; use with --history)",
              "x0")
       .value("regime", "VAR", "ensemble gating variable: pn, T, qs (terciles on the training set)", "pn")
       .value("seed", "S", "random seed (split, folds, initial weights)", "1")

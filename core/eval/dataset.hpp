@@ -132,6 +132,10 @@ struct StageData {
   /// predict::ScaledNet::slope_input).
   int slope_input = -1;
   double slope_gain = 0.0;
+  /// Per row, a part of output 0's target that is no input of the network
+  /// (empty: none): stage 3's kinematic base, predict::Cascade::stage3_dx_gain
+  /// x dx. Training learns y(0) - base; whoever predicts adds it back.
+  Eigen::RowVectorXd base;
 };
 StageData stage1_data(const std::vector<Row>& rows, const RowSettings& rs);
 StageData stage2_data(const std::vector<Row>& rows, const RowSettings& rs);

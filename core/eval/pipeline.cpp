@@ -27,11 +27,21 @@ Eigen::MatrixXd chain_stage3(const predict::ScaledNet& s1, const predict::Scaled
   return st;
 }
 
+namespace {
+/// Stage 3's kinematic base (predict::Cascade::stage3_dx_gain x dx), added after its x0.
+void add_stage3_base(const predict::Cascade& c, const std::vector<Row>& rows, Eigen::MatrixXd& x1) {
+  if (c.stage3_dx_gain == 0.0) return;
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    x1(0, static_cast<Eigen::Index>(k)) += c.stage3_dx_gain * rows[k].f.dx;
+}
+}  // namespace
+
 std::vector<double> cascade_batch(const predict::Cascade& c, const std::vector<Row>& rows,
                                   const RowSettings& rs) {
   StageData d3 = stage3_data(rows, rs);
   chain_stage3(c.stage1, c.stage2, stage1_data(rows, rs), stage2_data(rows, rs), d3);
-  const Eigen::MatrixXd x1 = predict_batch(c.stage3, d3.x);
+  Eigen::MatrixXd x1 = predict_batch(c.stage3, d3.x);
+  add_stage3_base(c, rows, x1);
   return std::vector<double>(x1.data(), x1.data() + x1.size());
 }
 
@@ -90,6 +100,7 @@ std::vector<double> robustness(const predict::Cascade& c, const std::vector<Row>
         for (Eigen::Index k = 0; k < n; ++k) p3(r, k) += nn::uniform(rng, -lvl, lvl);
       Eigen::MatrixXd y = c.stage3.out.inverse_transform(c.stage3.net.forward(p3));
       if (c.stage3.residual_input >= 0) y.row(0) += x3.row(c.stage3.residual_input);
+      add_stage3_base(c, rows, y);
       for (Eigen::Index k = 0; k < n; ++k) sum += std::abs(y(0, k) - base[static_cast<std::size_t>(k)]);
     }
     out.push_back(sum / (static_cast<double>(n) * o.repetitions));

@@ -70,11 +70,13 @@ StageData select_strokes(const StageData& d, const std::vector<Row>& rows, const
   out.target_noise = d.target_noise;
   out.slope_input = d.slope_input;
   out.slope_gain = d.slope_gain;
+  if (d.base.size() > 0) out.base.resize(static_cast<Eigen::Index>(cols.size()));
   out.x.resize(d.x.rows(), static_cast<Eigen::Index>(cols.size()));
   out.y.resize(d.y.rows(), static_cast<Eigen::Index>(cols.size()));
   for (std::size_t k = 0; k < cols.size(); ++k) {
     out.x.col(static_cast<Eigen::Index>(k)) = d.x.col(cols[k]);
     out.y.col(static_cast<Eigen::Index>(k)) = d.y.col(cols[k]);
+    if (d.base.size() > 0) out.base(static_cast<Eigen::Index>(k)) = d.base(cols[k]);
   }
   return out;
 }
@@ -84,6 +86,7 @@ Eigen::MatrixXd targets_of(const StageData& d, int residual_input) {
   Eigen::MatrixXd y = d.y;
   if (residual_input >= 0) y.row(0) -= d.x.row(residual_input);
   if (residual_input >= 0 && d.slope_input >= 0) y.row(0) -= d.slope_gain * d.x.row(d.slope_input);
+  if (d.base.size() > 0) y.row(0) -= d.base;
   if (residual_input == kResidualAll) y -= d.x.topRows(y.rows());
   return y;
 }
@@ -227,7 +230,8 @@ std::vector<double> cv_task(const StageData& data, const std::vector<Row>& rows,
   const StageData dstop = select_strokes(data, rows, stop);
   const StageData dheld = select_strokes(data, rows, held);
   const FitResult f = fit_stage(dfit, &dstop, hidden, residual_input, s.trainer, derive_seed(task_seed, 2));
-  const Eigen::MatrixXd p = predict_batch(f.net, dheld.x);
+  Eigen::MatrixXd p = predict_batch(f.net, dheld.x);
+  if (dheld.base.size() > 0) p.row(0) += dheld.base;
   std::vector<double> out;
   for (Eigen::Index o = 0; o < dheld.y.rows(); ++o) out.push_back((p.row(o) - dheld.y.row(o)).squaredNorm());
   out.push_back(static_cast<double>(dheld.y.cols()));

@@ -98,6 +98,11 @@ StageSet stages_of(const std::vector<Row>& rows, const RowSettings& rs, const Ei
   StageSet s{stage1_data(rows, rs), stage2_data(rows, rs), stage3_data(rows, rs),
              single_data(rows, rs, single_flow, single_kinematic)};
   s.s2.target_noise = stage2_noise;
+  if (single_kinematic) {
+    s.s3.base.resize(static_cast<Eigen::Index>(rows.size()));
+    for (std::size_t k = 0; k < rows.size(); ++k)
+      s.s3.base(static_cast<Eigen::Index>(k)) = rs.horizon / rs.window * rows[k].f.dx;
+  }
   return s;
 }
 
@@ -125,6 +130,7 @@ Prepared prepare_training(const CampaignData& data, const TrainOptions& opt) {
   if (opt.residual != "x0" && opt.residual != "kinematic")
     throw EvalError("unknown residual '" + opt.residual + "' (x0, kinematic)");
   p.single_kinematic = opt.residual == "kinematic";
+  p.stage3_dx_gain = p.single_kinematic ? opt.rows.horizon / opt.rows.window : 0.0;
   if (!has_flow_readings(data)) {
     // a rig without a flow meter: what needs the measured flow, said plainly
     std::vector<std::string> needs;
@@ -551,12 +557,12 @@ TrainOutput train_model(const CampaignData& data, const TrainOptions& opt) {
   m.trainer = opt.preset;
   const FinalFits ff = fit_finals(p, s, opt);
   const auto& fits = ff.fits;
-  m.cascade = {fits[0].net, fits[1].net, fits[2].net};
+  m.cascade = {fits[0].net, fits[1].net, fits[2].net, p.stage3_dx_gain};
   m.single_bp = fits[3].net;
   m.has_single_bp = true;
   m.ensemble.rule = ff.rule;
   for (std::size_t g = 0; g < 3; ++g)
-    m.ensemble.members[g] = {fits[4 + 3 * g].net, fits[5 + 3 * g].net, fits[6 + 3 * g].net};
+    m.ensemble.members[g] = {fits[4 + 3 * g].net, fits[5 + 3 * g].net, fits[6 + 3 * g].net, p.stage3_dx_gain};
   m.has_ensemble = true;
   for (std::size_t k = 0; k < FinalFits::kCount; ++k)
     sum.final_fits[FinalFits::names()[k]] = fit_summary(fits[k]);

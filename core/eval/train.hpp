@@ -74,9 +74,10 @@ struct TrainOptions {
   /// sees: the same without the measured flow qs), so that single network
   /// and cascade differ in architecture only. docs/training.md "A fair contest".
   std::string single_inputs = "paper";
-  /// The single network's target: "x0" (x1 - x0, default) or "kinematic"
-  /// (x1 - (x0 + dx h / window): what the kinematic extrapolation misses).
-  /// Stage 3 has no displacement-history input, so it keeps x1 - x0.
+  /// The displacement networks' target: "x0" (x1 - x0, default) or
+  /// "kinematic" (x1 - (x0 + dx h / window): what the kinematic extrapolation
+  /// misses), for the single network and for stage 3, whose base reads the
+  /// cascade's own dx input (predict::Cascade::stage3_dx_gain).
   std::string residual = "x0";
   /// The dx feature from the least-squares slope over the last N samples,
   /// as the kinematic baseline fits it (0: the paper's two-point change;
@@ -107,7 +108,8 @@ struct StageSet {
 };
 /// `stage2_noise`: stage 2's target noise (StageData::target_noise; empty: equal weights).
 /// `single_flow`: the single network's inputs include the measured flow;
-/// `single_kinematic`: its target is over the kinematic extrapolation.
+/// `single_kinematic`: the single network's and stage 3's targets are over the
+/// kinematic extrapolation (stage 3's through StageData::base).
 StageSet stages_of(const std::vector<Row>& rows, const RowSettings& rs,
                    const Eigen::VectorXd& stage2_noise = {}, bool single_flow = true,
                    bool single_kinematic = false);
@@ -130,7 +132,8 @@ struct Prepared {
   bool chained = true;   ///< stage 2 trained on stage 1's flow
   bool chain3 = false;   ///< stage 3 trained on the cascade's stage-2 outputs (theoretical flow target)
   int stage2_residual = kResidualAll;
-  bool single_kinematic = false;  ///< the single network learns over the kinematic extrapolation
+  bool single_kinematic = false;  ///< single BP and stage 3 learn over the kinematic extrapolation
+  double stage3_dx_gain = 0.0;    ///< predict::Cascade::stage3_dx_gain of the trained cascades
   bool single_flow = true;        ///< the single network sees the measured flow (single_inputs "paper")
   Eigen::VectorXd stage2_noise;   ///< stage 2's target noise [SI] (empty with stage2_weights "equal")
   SearchSettings search;          ///< folds, seed, trainer, rules, distribution

@@ -30,6 +30,7 @@ void write_file(const fs::path& p, const std::string& text) {
 struct NamedNet {
   std::string name;
   const ScaledNet* net;
+  const Cascade* cascade = nullptr;  ///< the cascade whose stage 3 this is (its kinematic base)
 };
 
 std::vector<NamedNet> all_nets(const Model& m) {
@@ -37,7 +38,7 @@ std::vector<NamedNet> all_nets(const Model& m) {
   auto add_cascade = [&](const std::string& prefix, const Cascade& c) {
     v.push_back({prefix + "stage1", &c.stage1});
     v.push_back({prefix + "stage2", &c.stage2});
-    v.push_back({prefix + "stage3", &c.stage3});
+    v.push_back({prefix + "stage3", &c.stage3, &c});
   };
   add_cascade("cascade.", m.cascade);
   if (m.has_ensemble) {
@@ -104,6 +105,8 @@ std::vector<fs::path> export_csv(const Model& m, const fs::path& dir) {
     if (n.net->slope_input >= 0)
       meta << n.name << ".residual_slope_input," << n.net->slope_input << '\n'
            << n.name << ".residual_slope_gain," << num(n.net->slope_gain) << '\n';
+    if (n.cascade && n.cascade->stage3_dx_gain != 0.0)
+      meta << n.name << ".residual_dx_gain," << num(n.cascade->stage3_dx_gain) << '\n';
   }
   if (m.has_ensemble) {
     meta << "gating_variable," << m.ensemble.rule.variable << '\n';
@@ -270,8 +273,8 @@ std::vector<fs::path> export_c(const Model& m, const fs::path& dir, const std::s
     << "  if (n->residual_all)\n    for (i = 0; i < n->sizes[n->layers]; ++i) y[i] += x[i];\n"
     << "}\n\n";
   c << "static void run_cascade(const struct " << p << "_net* s1, const struct " << p
-    << "_net* s2, const struct " << p << "_net* s3,\n                        const struct " << p
-    << "_features* f, struct " << p << "_prediction* out) {\n"
+    << "_net* s2, const struct " << p << "_net* s3,\n                        double dx_gain, const struct "
+    << p << "_features* f, struct " << p << "_prediction* out) {\n"
     << "  const double dp = f->pn - f->pr;\n"
     << "  double in1[5], in2[6], in3[8], s[5], qs, x1;\n  int k;\n"
     << "  in1[0] = f->pn; in1[1] = f->temp; in1[2] = dp; in1[3] = f->dx; in1[4] = " << P << "_WINDOW_S;\n"
@@ -282,6 +285,7 @@ std::vector<fs::path> export_c(const Model& m, const fs::path& dir, const std::s
     << "  for (k = 0; k < 5; ++k) in3[k] = s[k];\n"
     << "  in3[5] = s[0] - f->pn; in3[6] = f->x; in3[7] = " << P << "_HORIZON_S;\n"
     << "  run_net(s3, in3, &x1);\n"
+    << "  if (dx_gain != 0.0) x1 += dx_gain * f->dx; /* stage 3 over the kinematic extrapolation */\n"
     << "  out->qs = qs;\n  for (k = 0; k < 5; ++k) out->state[k] = s[k];\n  out->x1 = x1;\n"
     << "}\n\n";
   c << "void " << p << "_predict(const struct " << p << "_features* f, struct " << p
@@ -301,11 +305,15 @@ std::vector<fs::path> export_c(const Model& m, const fs::path& dir, const std::s
       << "    const double g = v[" << fi << "];\n"
       << "    out->regime = g < " << num(m.ensemble.rule.thresholds[0]) << " ? 0 : (g < "
       << num(m.ensemble.rule.thresholds[1]) << " ? 1 : 2);\n  }\n"
-      << "  if (out->regime == 0) run_cascade(&member0_s1, &member0_s2, &member0_s3, f, out);\n"
-      << "  else if (out->regime == 1) run_cascade(&member1_s1, &member1_s2, &member1_s3, f, out);\n"
-      << "  else run_cascade(&member2_s1, &member2_s2, &member2_s3, f, out);\n";
+      << "  if (out->regime == 0) run_cascade(&member0_s1, &member0_s2, &member0_s3, "
+      << num(m.ensemble.members[0].stage3_dx_gain) << ", f, out);\n"
+      << "  else if (out->regime == 1) run_cascade(&member1_s1, &member1_s2, &member1_s3, "
+      << num(m.ensemble.members[1].stage3_dx_gain) << ", f, out);\n"
+      << "  else run_cascade(&member2_s1, &member2_s2, &member2_s3, "
+      << num(m.ensemble.members[2].stage3_dx_gain) << ", f, out);\n";
   } else {
-    c << "  out->regime = -1;\n  run_cascade(&cascade_s1, &cascade_s2, &cascade_s3, f, out);\n";
+    c << "  out->regime = -1;\n  run_cascade(&cascade_s1, &cascade_s2, &cascade_s3, "
+      << num(m.cascade.stage3_dx_gain) << ", f, out);\n";
   }
   c << "}\n";
   const fs::path ph = dir / (p + ".h"), pc = dir / (p + ".c");

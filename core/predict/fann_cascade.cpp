@@ -96,6 +96,7 @@ struct FannNet {
 
 struct FannCascadeNets {
   FannNet s1, s2, s3;
+  double dx_gain = 0.0;  ///< Cascade::stage3_dx_gain
 };
 
 }  // namespace
@@ -117,6 +118,7 @@ FannCascade::FannCascade(const Model& m) : impl_(std::make_unique<Impl>()) {
     n.s1.build(c.stage1);
     n.s2.build(c.stage2);
     n.s3.build(c.stage3);
+    n.dx_gain = c.stage3_dx_gain;
   };
   build(d.nets[0], m.cascade);
   if (d.ensemble) {
@@ -149,6 +151,7 @@ double FannCascade::predict(const Features& f) {
   const double in3[8] = {s[0], s[1], s[2], s[3], s[4], s[0] - f.pn, f.x, d.horizon};
   double x1 = 0;
   n.s3.run(in3, &x1);
+  if (n.dx_gain != 0.0) x1 += n.dx_gain * f.dx;
   return x1;
 }
 

@@ -55,6 +55,13 @@ inline constexpr int kStage3Inputs = 8, kStage3Outputs = 1;
 
 struct Cascade {
   ScaledNet stage1, stage2, stage3;
+  /// 0: stage 3 predicts x1 - x0 (the paper's). > 0 (`train --residual
+  /// kinematic`): stage 3 learns x1 - (x0 + stage3_dx_gain x dx), what the
+  /// kinematic extrapolation misses, with dx the cascade's window feature
+  /// (stage 1's input) and the gain horizon / window; the prediction adds
+  /// stage3_dx_gain x dx after stage 3's x0 (docs/training.md "Displacement
+  /// target").
+  double stage3_dx_gain = 0.0;
 };
 
 /// One set of raw sensor readings at t0 plus the window feature: what every

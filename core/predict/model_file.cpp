@@ -81,9 +81,11 @@ json scaled_to_json(const ScaledNet& s, const std::string& path) {
 }
 
 json cascade_to_json(const Cascade& c, const std::string& path) {
-  return {{"stage1", scaled_to_json(c.stage1, path + ".stage1")},
-          {"stage2", scaled_to_json(c.stage2, path + ".stage2")},
-          {"stage3", scaled_to_json(c.stage3, path + ".stage3")}};
+  json j = {{"stage1", scaled_to_json(c.stage1, path + ".stage1")},
+            {"stage2", scaled_to_json(c.stage2, path + ".stage2")},
+            {"stage3", scaled_to_json(c.stage3, path + ".stage3")}};
+  if (c.stage3_dx_gain != 0.0) j["stage3_residual_dx_gain"] = c.stage3_dx_gain;
+  return j;
 }
 
 json to_document(const Model& m) {
@@ -237,8 +239,17 @@ Cascade cascade_from_json(const json& j, const std::string& path, double horizon
     throw ModelFileError(path + ".stage3.residual_all", "only stage 2 learns the changes over its inputs");
   for (const auto& [s, n] : {std::pair{&c.stage1, "stage1"}, {&c.stage2, "stage2"}, {&c.stage3, "stage3"}})
     if (s->slope_input >= 0)
-      throw ModelFileError(path + "." + n + ".residual_slope_input",
-                           "only the single network learns over the kinematic extrapolation");
+      throw ModelFileError(
+          path + "." + n + ".residual_slope_input",
+          "a stage has no slope input (stage 3's kinematic base is stage3_residual_dx_gain)");
+  if (const auto it = j.find("stage3_residual_dx_gain"); it != j.end()) {
+    c.stage3_dx_gain = finite(*it, path + ".stage3_residual_dx_gain");
+    if (!(c.stage3_dx_gain > 0.0))
+      throw ModelFileError(path + ".stage3_residual_dx_gain", "expected a number > 0 (horizon / window)");
+    if (c.stage3.residual_input < 0)
+      throw ModelFileError(path + ".stage3_residual_dx_gain",
+                           "needs stage 3's residual_input (the displacement x0)");
+  }
   return c;
 }
 

@@ -856,7 +856,7 @@ RealtimePredictor::CompiledCascade compile_cascade(const Cascade& c, double hori
   }
   return {compile_net(c.stage1, window, fold, params, "stage1"),
           compile_net(c.stage2, horizon, fold, params, "stage2"),
-          compile_net(c.stage3, horizon, fold, params, "stage3")};
+          compile_net(c.stage3, horizon, fold, params, "stage3"), c.stage3_dx_gain};
 }
 
 }  // namespace
@@ -973,7 +973,9 @@ Prediction RealtimePredictor::predict(const Features& f) const noexcept {
     p.regime = r;
     idx = static_cast<std::size_t>(r) + 1;
   }
-  kernel_(cascades_[idx], params_.data(), f, horizon_, window_, p);
+  const CompiledCascade& c = cascades_[idx];
+  kernel_(c, params_.data(), f, horizon_, window_, p);
+  if (c.dx_gain != 0.0) p.x1 += c.dx_gain * f.dx;  // the order of predict::trace_cascade
   return p;
 }
 

@@ -169,6 +169,7 @@ class RealtimePredictor {
   };
   struct CompiledCascade {
     Net s1, s2, s3;
+    double dx_gain = 0.0;  ///< Cascade::stage3_dx_gain, added to x1 after the kernel
   };
   using Kernel = void (*)(const CompiledCascade&, const double* params, const Features&, double horizon,
                           double window, Prediction&) noexcept;

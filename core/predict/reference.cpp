@@ -48,6 +48,7 @@ CascadeTrace trace_cascade(const Cascade& c, const Features& f, double horizon, 
   const Eigen::VectorXd s = predict_scaled(c.stage2, stage2_inputs(f, t.qs0, horizon));
   for (int k = 0; k < 5; ++k) t.state1[static_cast<std::size_t>(k)] = s(k);
   t.x1 = predict_scaled(c.stage3, stage3_inputs(f, t.state1, horizon))(0);
+  if (c.stage3_dx_gain != 0.0) t.x1 += c.stage3_dx_gain * f.dx;
   return t;
 }
 

@@ -171,8 +171,9 @@ TrainingView::TrainingView(QWidget* parent) : QWidget(parent) {
   single_inputs_ =
       combo(tr("Single BP inputs:"), {{tr("the paper's (with the measured flow)"), "paper"},
                                       {tr("the cascade's (without the measured flow)"), "cascade"}});
-  residual_ = combo(tr("Single BP learns:"), {{tr("the change x1 \u2212 x0 (paper)"), "x0"},
-                                              {tr("x1 over the kinematic extrapolation"), "kinematic"}});
+  residual_ =
+      combo(tr("Single BP and stage 3 learn:"), {{tr("the change x1 \u2212 x0 (paper)"), "x0"},
+                                                 {tr("x1 over the kinematic extrapolation"), "kinematic"}});
   form->addWidget(contest);
 
   auto* buttons = new QHBoxLayout();

@@ -19,6 +19,7 @@
 #include "nn/random.hpp"
 #include "physics/flow_balance.hpp"
 #include "predict/model_file.hpp"
+#include "predict/realtime.hpp"
 #include "predict/reference.hpp"
 
 using namespace hydrocast;
@@ -1080,6 +1081,52 @@ TEST(Model, SingleNetworkOverTheKinematicExtrapolation) {
                 rows[k].f.x + rows[k].f.dx * rs.horizon / rs.window, 1e-12);
   }
   EXPECT_EQ(out.summary.choices->residual, "kinematic");
+}
+
+TEST(Model, Stage3OverTheKinematicExtrapolation) {
+  // --residual kinematic also makes stage 3 learn x1 - (x0 + dx h / window),
+  // dx being the cascade's own window input: every cascade records the gain,
+  // stage 3's output scaler spans less than it does over x0 alone, a stage 3
+  // of zero change predicts exactly the kinematic extrapolation, and the
+  // batch, the one-sample reference, the real-time predictor (exact mode: bit
+  // for bit) and the saved file agree.
+  const CampaignData d = make_campaign(synthetic_strokes(12, 16), rig::default_rig());
+  TrainOptions t = tiny_options();
+  const auto plain = train_model(d, t);
+  EXPECT_EQ(plain.model.cascade.stage3_dx_gain, 0.0);
+  t.residual = "kinematic";
+  const auto out = train_model(d, t);
+  const RowSettings rs = row_settings_of(out.model);
+  const predict::Cascade& c = out.model.cascade;
+  EXPECT_DOUBLE_EQ(c.stage3_dx_gain, rs.horizon / rs.window);
+  for (const auto& member : out.model.ensemble.members) EXPECT_EQ(member.stage3_dx_gain, c.stage3_dx_gain);
+  const auto& p3 = plain.model.cascade.stage3;
+  EXPECT_LT(c.stage3.out.max(0) - c.stage3.out.min(0), 0.5 * (p3.out.max(0) - p3.out.min(0)));
+  const auto rows = build_rows(d, {0, 1}, rs);
+  const auto batch = cascade_batch(c, rows, rs);
+  predict::Cascade zero = c;
+  const int last = zero.stage3.net.layer_count() - 1;
+  zero.stage3.net.weights(last).setZero();
+  zero.stage3.net.bias(last).setConstant(zero.stage3.out.transform_value(0, 0.0));
+  const auto zero_batch = cascade_batch(zero, rows, rs);
+  const auto path = std::filesystem::temp_directory_path() / "hc-stage3-kinematic.json";
+  predict::save_model(out.model, path.string());
+  const predict::Model back = predict::load_model(path.string());
+  std::filesystem::remove(path);
+  EXPECT_EQ(back.cascade.stage3_dx_gain, c.stage3_dx_gain);
+  predict::Model only = out.model;
+  only.has_ensemble = false;
+  const predict::RealtimePredictor rt(only, predict::ExpMode::Exact);
+  for (std::size_t k = 0; k < rows.size(); k += 5) {
+    const predict::Features& f = rows[k].f;
+    const double one = predict::predict_cascade(c, f, rs.horizon, rs.window);
+    EXPECT_NEAR(one, batch[k], 1e-12);
+    EXPECT_EQ(predict::predict_cascade(back.cascade, f, rs.horizon, rs.window), one);
+    EXPECT_EQ(rt.predict(f).x1, one);
+    const double kinematic = f.x + f.dx * rs.horizon / rs.window;
+    EXPECT_NEAR(predict::predict_cascade(zero, f, rs.horizon, rs.window), kinematic, 1e-12);
+    EXPECT_NEAR(zero_batch[k], kinematic, 1e-12);
+  }
 }
 
 TEST(Model, HistoryOptionGivesTheSlopeSpanOfItsSamples) {

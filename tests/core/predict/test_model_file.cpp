@@ -40,6 +40,7 @@ void expect_same_cascade(const Cascade& a, const Cascade& b) {
   expect_same_net(a.stage1, b.stage1);
   expect_same_net(a.stage2, b.stage2);
   expect_same_net(a.stage3, b.stage3);
+  EXPECT_TRUE(same_bits(a.stage3_dx_gain, b.stage3_dx_gain));
 }
 
 void expect_same_model(const Model& a, const Model& b) {
@@ -99,6 +100,8 @@ TEST(ModelFile, RoundTripIsBitExact) {
     m.slope_span = seed == 1 ? 0.0 : 0.19;  // written only when set (older files have none)
     const std::string text = model_to_json_text(m);
     EXPECT_EQ(text.find("slope_span") != std::string::npos, seed != 1);
+    // stage 3's kinematic base: written only when set (seed 2, random_model)
+    EXPECT_EQ(text.find("stage3_residual_dx_gain") != std::string::npos, seed == 2);
     const Model back = model_from_json_text(text, {});
     expect_same_model(m, back);
     EXPECT_TRUE(std::signbit(back.cascade.stage1.net.parameters()[2]));
@@ -261,6 +264,22 @@ TEST(ModelFile, EveryCorruptionNamesTheField) {
        "cascade.stage3.residual_input"},
       {"residual not integer", [](json& j) { j["cascade"]["stage1"]["residual_input"] = 0.5; },
        "cascade.stage1.residual_input"},
+      {"stage 3 dx gain negative", [](json& j) { j["cascade"]["stage3_residual_dx_gain"] = -2.0; },
+       "cascade.stage3_residual_dx_gain"},
+      {"stage 3 dx gain text", [](json& j) { j["cascade"]["stage3_residual_dx_gain"] = "2"; },
+       "cascade.stage3_residual_dx_gain"},
+      {"stage 3 dx gain without x0",
+       [](json& j) {
+         j["ensemble"]["members"][0]["stage3"]["residual_input"] = -1;
+         j["ensemble"]["members"][0]["stage3_residual_dx_gain"] = 2.0;
+       },
+       "ensemble.members[0].stage3_residual_dx_gain"},
+      {"slope input on stage 3",
+       [](json& j) {
+         j["cascade"]["stage3"]["residual_slope_input"] = 0;
+         j["cascade"]["stage3"]["residual_slope_gain"] = 1.0;
+       },
+       "cascade.stage3.residual_slope_input"},
       {"baselines n", [](json& j) { j["baselines"]["kinematic_n"] = 1; }, "baselines.kinematic_n"},
       {"baselines k1", [&](json& j) { j["baselines"]["eq17_k1"] = nan; }, "baselines.eq17_k1"},
       {"envelope lo short", [](json& j) { j["envelope"]["lo"].erase(0); }, "envelope.lo"},

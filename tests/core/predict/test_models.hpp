@@ -84,7 +84,9 @@ inline Model random_model(std::uint64_t seed, bool ensemble = true, bool single 
   m.sample_period = 0.01;
   m.rig = {"rig-A", 0.063, 0.036, 0.25};
   m.cascade = random_cascade(rng, m.horizon, m.window, {12}, {9, 10}, {8}, init);
-  m.cascade.stage3.residual_input = 6;            // predicts x1 - x0
+  m.cascade.stage3.residual_input = 6;  // predicts x1 - x0
+  // seeds 2, 6, 10, ...: stage 3 over the kinematic extrapolation (train --residual kinematic)
+  m.cascade.stage3_dx_gain = seed % 4 == 2 ? m.horizon / m.window : 0.0;
   m.cascade.stage2.residual_all = seed % 2 == 1;  // odd seeds: stage 2 predicts the changes over its inputs
   m.has_ensemble = ensemble;
   if (ensemble) {
@@ -92,6 +94,7 @@ inline Model random_model(std::uint64_t seed, bool ensemble = true, bool single 
     m.ensemble.rule.thresholds = {6e6, 13e6};
     for (auto& c : m.ensemble.members) c = random_cascade(rng, m.horizon, m.window, {12}, {9, 10}, {8}, init);
     m.ensemble.members[1].stage3.residual_input = 6;
+    m.ensemble.members[1].stage3_dx_gain = seed % 2 == 0 ? m.horizon / m.window : 0.0;
     m.ensemble.members[2].stage2.residual_all = true;
   }
   m.has_single_bp = single;

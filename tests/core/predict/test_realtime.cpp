@@ -45,7 +45,9 @@ RefOut ref_cascade(const Cascade& c, const Features& f, double horizon, double w
   i2 << f.pn, f.pr, f.pn - f.pr, f.temp, qs, horizon;
   const Eigen::VectorXd s = ref_net(c.stage2, i2);
   i3 << s[0], s[1], s[2], s[3], s[4], s[0] - f.pn, f.x, horizon;
-  return {qs, ref_net(c.stage3, i3)[0], s};
+  double x1 = ref_net(c.stage3, i3)[0];
+  if (c.stage3_dx_gain != 0.0) x1 += c.stage3_dx_gain * f.dx;  // stage 3 over the kinematic extrapolation
+  return {qs, x1, s};
 }
 
 RefOut ref_model(const Model& m, const Features& f) {
