@@ -55,7 +55,8 @@ class TestAcceptanceLink : public QObject {
     MainWindow w;
     w.show();
     qint64 live = 0;
-    connect(w.source(), &SampleSource::samplesReady, this, [&](const SampleBatch& b) { live += b.size(); });
+    connect(w.source(), &SampleSource::samplesReady, this,
+            [&](const SampleBatch& b) { live += static_cast<qint64>(b.samples.size()); });
     QTRY_VERIFY_WITH_TIMEOUT(live > 100, 10000);  // the live view streams from the port
 
     QAction* open = action_named(w, QStringLiteral("Acceptance test\u2026"));

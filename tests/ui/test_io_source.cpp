@@ -60,8 +60,8 @@ class TestIoSource : public QObject {
 
   void track(IoSource& src) {
     connect(&src, &SampleSource::samplesReady, this, [this](const SampleBatch& b) {
-      samples_ += b.size();
-      if (!b.isEmpty()) last_x_ = b.back().measured[Channel::x];
+      samples_ += static_cast<qint64>(b.samples.size());
+      if (!b.samples.empty()) last_x_ = b.samples.back().measured[Channel::x];
     });
   }
 

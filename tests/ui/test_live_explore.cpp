@@ -29,7 +29,7 @@ namespace {
 /// n samples at 1 kHz from device time t0 on: pn = 1 + t/100 MPa, x = t mm.
 SampleBatch batch(double t0, int n) {
   SampleBatch b;
-  b.reserve(n);
+  b.samples.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     Sample s;
     s.t = t0 + i * 1e-3;
@@ -39,7 +39,7 @@ SampleBatch batch(double t0, int n) {
     s.measured.qs = 5.0 / 60000.0;
     s.measured.temp = 40.0;
     s.measured.x = s.t * 1e-3;
-    b.push_back(s);
+    b.samples.push_back(s);
   }
   return b;
 }

@@ -223,7 +223,7 @@ class TestMainWindow : public QObject {
     int back_steps = 0;
     qint64 n = 0;
     connect(w.source(), &SampleSource::samplesReady, &w, [&](const SampleBatch& b) {
-      for (const Sample& smp : b) {
+      for (const Sample& smp : b.samples) {
         if (smp.t <= t_last) ++back_steps;
         t_last = smp.t;
         x_max = std::max(x_max, smp.measured[Channel::x]);

@@ -158,7 +158,7 @@ class TestSettings : public QObject {
       s.measured.qs = 1e-4;
       s.measured.temp = 40.0;
       s.measured.x = 0.1234;
-      b.append(s);
+      b.samples.push_back(s);
     }
     v.onSamples(b);
     v.setUnits(Units(PressureUnit::bar));

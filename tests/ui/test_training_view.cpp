@@ -197,10 +197,10 @@ class TestTrainingView : public QObject {
       Sample s;
       s.t = k * 1e-3;
       s.measured = {mid(0), mid(1), mid(2), mid(3), 0.02 + speed * s.t};
-      b.push_back(s);
-      if (b.size() == 50) {
+      b.samples.push_back(s);
+      if (b.samples.size() == 50) {
         v.onSamples(b);
-        b.clear();
+        b.samples.clear();
       }
     }
     QCOMPARE(v.predictions().size(), std::size_t(3000 - 50));  // every sample past the dx window
@@ -260,10 +260,10 @@ class TestTrainingView : public QObject {
     v.setTarget(std::nullopt);
     QVERIFY(!v.closeNow());
     // a reading far outside the training range is flagged, by input
-    Sample s = b.isEmpty() ? Sample{} : b.back();
+    Sample s = b.samples.empty() ? Sample{} : b.samples.back();
     s.t = 3.0;
     s.measured = {m->envelope.hi[0] + 5e6, mid(1), mid(2), mid(3), 0.02 + speed * 3.0};
-    v.onSamples({s});
+    v.onSamples({{s}});
     QVERIFY(v.lastPrediction().out_of_envelope & 1u);
     QTest::qWait(200);
     QVERIFY2(v.envelopeLabel()->text().contains("outside") && v.envelopeLabel()->text().contains("pn"),

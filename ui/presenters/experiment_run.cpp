@@ -295,9 +295,9 @@ void ExperimentRun::onEmergencyStop(const QString& why) {
 }
 
 void ExperimentRun::onSamples(const SampleBatch& batch) {
-  if (batch.isEmpty()) return;
-  t_now_ = batch.back().t;
-  const Sample& last = batch.back();
+  if (batch.samples.empty()) return;
+  t_now_ = batch.samples.back().t;
+  const Sample& last = batch.samples.back();
   const auto c = current();
   // the live value of the phase
   switch (phase_) {
@@ -331,7 +331,7 @@ void ExperimentRun::onSamples(const SampleBatch& batch) {
     emit changed();
     return;
   }
-  for (const Sample& s : batch) {
+  for (const Sample& s : batch.samples) {
     if (t_phase_ < 0) t_phase_ = s.t;
     // the detector sees every sample, so that its rest position is the protocol runner's
     const StrokeDetector::Step step = detector_.feed(s);

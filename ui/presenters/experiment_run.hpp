@@ -88,7 +88,7 @@ class ExperimentRun : public QObject {
   void runFinished();
 
  public slots:
-  void onSamples(const hydrocast::ui::SampleBatch& batch);
+  void onSamples(const hydrocast::io::SampleBatch& batch);
   void onLinkChanged(bool up, const QString& reason);
   /// The rig was put into its safe state (emergency stop or alarm): pause, no auto-resume.
   void onEmergencyStop(const QString& why);

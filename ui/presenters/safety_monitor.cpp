@@ -28,7 +28,7 @@ void SafetyMonitor::log(const QString& kind, const QString& msg, double t) {
 void SafetyMonitor::onSamples(const SampleBatch& batch) {
   Level worst = Level::normal;
   QString msg;
-  for (const Sample& s : batch) {
+  for (const Sample& s : batch.samples) {
     t_ = s.t;
     const double p = std::max(std::isfinite(s.measured.pn) ? s.measured.pn : 0.0,
                               std::isfinite(s.measured.pr) ? s.measured.pr : 0.0);

@@ -35,7 +35,7 @@ class SafetyMonitor : public QObject {
   bool stopped() const { return stopped_; }
 
  public slots:
-  void onSamples(const hydrocast::ui::SampleBatch& batch);
+  void onSamples(const hydrocast::io::SampleBatch& batch);
   /// Puts the rig into its safe state and latches the stop until reset.
   void emergencyStop(const QString& why);
   /// The operator acknowledges the stop (the rig stays as it is).

@@ -124,11 +124,8 @@ void IoSource::start() { src_->start(); }
 void IoSource::stop() { src_->stop(); }
 
 void IoSource::onBatch(const io::SampleBatch& b) {
-  SampleBatch out;
-  out.reserve(static_cast<qsizetype>(b.samples.size()));
-  for (const Sample& s : b.samples) out.push_back(s);
   health_.frames += static_cast<qint64>(b.samples.size());
-  emit samplesReady(out);
+  emit samplesReady(b);
 }
 
 void IoSource::onStats(const io::LinkStats& s) {

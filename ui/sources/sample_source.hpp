@@ -17,7 +17,8 @@
 
 namespace hydrocast::ui {
 
-using SampleBatch = QList<hydrocast::Sample>;
+/// A batch of samples is io::SampleBatch, the one batch type of every source (core/io/source.hpp).
+using io::SampleBatch;
 
 /// Health of the link to the DAQ, as counted at the driver boundary.
 struct LinkHealth {
@@ -63,7 +64,7 @@ class SampleSource : public QObject {
   virtual void clearEmergency() {}
 
  signals:
-  void samplesReady(const hydrocast::ui::SampleBatch& batch);
+  void samplesReady(const hydrocast::io::SampleBatch& batch);
   /// The link went down (up == false, with a reason) or came back.
   void linkChanged(bool up, const QString& reason);
   void healthChanged(const hydrocast::ui::LinkHealth& health);

@@ -60,7 +60,7 @@ class SimRigWorker : public QObject {
     budget_ = std::min(budget_, std::max(1.0, 2.0 * wall * speed_));
     SampleBatch batch;
     const int n = static_cast<int>(std::floor(budget_ / dt));
-    if (plugged_) batch.reserve(n);
+    if (plugged_) batch.samples.reserve(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) {
       Sample s = rig_.next_sample(dt);
       s.seq = seq_++;
@@ -71,11 +71,11 @@ class SimRigWorker : public QObject {
       }
       have_seq_ = true;
       expected_ = s.seq + 1;
-      batch.push_back(s);
+      batch.samples.push_back(s);
     }
     budget_ -= n * dt;
-    health_.frames += batch.size();
-    window_frames_ += batch.size();
+    health_.frames += static_cast<qint64>(batch.samples.size());
+    window_frames_ += static_cast<qint64>(batch.samples.size());
     if (now - window_ms_ >= 500) {
       health_.frames_per_s =
           1000.0 * static_cast<double>(window_frames_) / static_cast<double>(now - window_ms_);
@@ -107,7 +107,7 @@ class SimRigWorker : public QObject {
 
 SimRigSource::SimRigSource(Options options, QObject* parent)
     : SampleSource(parent), opt_(std::move(options)) {
-  qRegisterMetaType<hydrocast::ui::SampleBatch>("hydrocast::ui::SampleBatch");
+  qRegisterMetaType<hydrocast::io::SampleBatch>();
   qRegisterMetaType<hydrocast::ui::LinkHealth>("hydrocast::ui::LinkHealth");
   thread_.setObjectName(QStringLiteral("sim-rig"));
   worker_ = new SimRigWorker(this, opt_);
@@ -189,7 +189,7 @@ void SimRigSource::publish(SampleBatch batch, const LinkHealth& h, const Snapsho
   QMetaObject::invokeMethod(
       this,
       [this, b = std::move(batch), h] {
-        if (!b.isEmpty()) emit samplesReady(b);
+        if (!b.samples.empty()) emit samplesReady(b);
         emit healthChanged(h);
       },
       Qt::QueuedConnection);

@@ -468,10 +468,10 @@ void LiveView::setUnits(const Units& u) {
 }
 
 void LiveView::onSamples(const SampleBatch& batch) {
-  ring_.push(std::span<const Sample>(batch.constData(), static_cast<size_t>(batch.size())));
-  if (predictor_ && ring_.size() >= 2 && !batch.isEmpty()) {
+  ring_.push(std::span<const Sample>(batch.samples));
+  if (predictor_ && ring_.size() >= 2 && !batch.samples.empty()) {
     // every sample through the real-time predictor (about 0.15 us each)
-    const std::size_t n = std::min(ring_.size(), static_cast<std::size_t>(batch.size()));
+    const std::size_t n = std::min(ring_.size(), batch.samples.size());
     const double dt = ring_.back().t - ring_.at(ring_.size() - 2).t;
     const std::size_t w =
         dt > 0 ? predict::dx_samples_back(dt, model_->window, model_->slope_span) : ring_.size();

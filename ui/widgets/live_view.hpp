@@ -125,7 +125,7 @@ class LiveView : public QWidget {
   void pausedChanged(bool paused);
 
  public slots:
-  void onSamples(const hydrocast::ui::SampleBatch& batch);
+  void onSamples(const hydrocast::io::SampleBatch& batch);
   void clear();
 
  protected:

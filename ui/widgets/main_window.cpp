@@ -573,8 +573,8 @@ void MainWindow::toggleManualRecording(bool on) {
   refreshStrokes();
 }
 
-void MainWindow::onSamplesForRecording(const SampleBatch& b) {
-  if (manual_stroke_) manual_samples_.insert(manual_samples_.end(), b.begin(), b.end());
+void MainWindow::onSamplesForRecording(const io::SampleBatch& b) {
+  if (manual_stroke_) manual_samples_.insert(manual_samples_.end(), b.samples.begin(), b.samples.end());
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {

@@ -95,7 +95,7 @@ class MainWindow : public QMainWindow {
   void onPortClaimed(bool held, const QString& port);
   void onHealth(const LinkHealth& h);
   void toggleManualRecording(bool on);
-  void onSamplesForRecording(const SampleBatch& b);
+  void onSamplesForRecording(const io::SampleBatch& b);
 
   AppSettings settings_;
   std::unique_ptr<Campaign> campaign_;
