@@ -11,6 +11,7 @@ const int kRegistered = [] {
   qRegisterMetaType<SampleBatch>();
   qRegisterMetaType<LinkState>();
   qRegisterMetaType<LinkStats>();
+  qRegisterMetaType<LinkHealth>();
   qRegisterMetaType<Event>();
   return 0;
 }();

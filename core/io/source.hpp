@@ -60,6 +60,14 @@ struct LinkStats {
   bool counts_losses = true;
 };
 
+/// A link at a glance, as the app's status bar shows it: up or down (with
+/// the reason), and the link's counters.
+struct LinkHealth {
+  bool up = false;
+  QString reason;  ///< why the link is down (empty when up)
+  LinkStats stats;
+};
+
 /// An event for the campaign log stamped with the device time t [s] and the
 /// wall time now (UTC, ISO 8601 with milliseconds).
 Event make_event(double t, const std::string& kind, const std::string& message);
@@ -190,4 +198,5 @@ class ThreadedSource : public Source {
 Q_DECLARE_METATYPE(hydrocast::io::SampleBatch)
 Q_DECLARE_METATYPE(hydrocast::io::LinkState)
 Q_DECLARE_METATYPE(hydrocast::io::LinkStats)
+Q_DECLARE_METATYPE(hydrocast::io::LinkHealth)
 Q_DECLARE_METATYPE(hydrocast::Event)

@@ -56,7 +56,7 @@ Figures measure(LiveView& view, SimRigSource& src, int ms, const std::function<b
     last = now;
   });
   const qint64 p0 = view.repaints();
-  const qint64 f0 = src.health().frames;
+  const auto f0 = src.health().stats.frames;
   beat.start(2);
   if (done) {
     run_loop(1000);
@@ -68,7 +68,7 @@ Figures measure(LiveView& view, SimRigSource& src, int ms, const std::function<b
   Figures f;
   const double secs = static_cast<double>(clock.elapsed()) / 1000.0;
   f.redraws = static_cast<double>(view.repaints() - p0) / secs;
-  f.rate = static_cast<double>(src.health().frames - f0) / secs;
+  f.rate = static_cast<double>(src.health().stats.frames - f0) / secs;
   std::sort(gaps.begin(), gaps.end());
   f.p99 = gaps.empty() ? 0.0 : gaps[static_cast<size_t>(0.99 * static_cast<double>(gaps.size() - 1))];
   f.max = gaps.empty() ? 0.0 : gaps.back();

@@ -186,8 +186,8 @@ class TestExperimentRun : public QObject {
       }
     QCOMPARE(aborted, 1);
     const LinkHealth h = src.health();
-    QCOMPARE(h.reconnects, 1);
-    QVERIFY(h.gaps >= 1 && h.lost > 0);
+    QCOMPARE(h.stats.reconnects, std::uint64_t{1});
+    QVERIFY(h.stats.gaps >= 1 && h.stats.missing > 0);
     bool logged = false;
     for (const Event& e : store.events()) logged |= e.kind == "link";
     QVERIFY(logged);

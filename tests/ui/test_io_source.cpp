@@ -252,7 +252,7 @@ class TestIoSource : public QObject {
     const qint64 before = samples_;
     QTRY_VERIFY_WITH_TIMEOUT(states.size() >= 3 && samples_ > before + 200, 8000);
     QCOMPARE(states[2], true);  // back, and streaming
-    QTRY_VERIFY_WITH_TIMEOUT(src->health().reconnects >= 1, 2000);
+    QTRY_VERIFY_WITH_TIMEOUT(src->health().stats.reconnects >= 1, 2000);
     src->stop();
   }
 };

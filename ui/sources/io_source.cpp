@@ -123,17 +123,10 @@ IoSource::~IoSource() {
 void IoSource::start() { src_->start(); }
 void IoSource::stop() { src_->stop(); }
 
-void IoSource::onBatch(const io::SampleBatch& b) {
-  health_.frames += static_cast<qint64>(b.samples.size());
-  emit samplesReady(b);
-}
+void IoSource::onBatch(const io::SampleBatch& b) { emit samplesReady(b); }
 
 void IoSource::onStats(const io::LinkStats& s) {
-  health_.frames_per_s = s.frames_per_s;
-  health_.gaps = static_cast<qint64>(s.gaps);
-  health_.lost = static_cast<qint64>(s.missing);
-  health_.reconnects = static_cast<int>(s.reconnects);
-  health_.counts_losses = s.counts_losses;
+  health_.stats = s;
   emit healthChanged(health_);
 }
 

@@ -20,17 +20,8 @@ namespace hydrocast::ui {
 /// A batch of samples is io::SampleBatch, the one batch type of every source (core/io/source.hpp).
 using io::SampleBatch;
 
-/// Health of the link to the DAQ, as counted at the driver boundary.
-struct LinkHealth {
-  bool up = false;
-  double frames_per_s = 0.0;
-  qint64 frames = 0;          ///< samples delivered since start
-  qint64 gaps = 0;            ///< sequence-number discontinuities seen
-  qint64 lost = 0;            ///< frames missing in those gaps
-  int reconnects = 0;         ///< link restored after a loss
-  bool counts_losses = true;  ///< false: no sequence numbers on the link, lost samples cannot be counted
-  QString reason;             ///< why the link is down (empty when up)
-};
+/// The link's health is io::LinkHealth: up or down with the reason, and io::LinkStats.
+using io::LinkHealth;
 
 class SampleSource : public QObject {
   Q_OBJECT
@@ -67,10 +58,9 @@ class SampleSource : public QObject {
   void samplesReady(const hydrocast::io::SampleBatch& batch);
   /// The link went down (up == false, with a reason) or came back.
   void linkChanged(bool up, const QString& reason);
-  void healthChanged(const hydrocast::ui::LinkHealth& health);
+  void healthChanged(const hydrocast::io::LinkHealth& health);
 };
 
 }  // namespace hydrocast::ui
 
 Q_DECLARE_METATYPE(hydrocast::Sample)
-Q_DECLARE_METATYPE(hydrocast::ui::LinkHealth)

@@ -44,7 +44,7 @@ class SimRigWorker : public QObject {
     } else {
       health_.up = true;
       health_.reason.clear();
-      ++health_.reconnects;
+      ++health_.stats.reconnects;
       owner_->publishLink(true, {});
     }
   }
@@ -66,18 +66,18 @@ class SimRigWorker : public QObject {
       s.seq = seq_++;
       if (!plugged_) continue;  // the rig runs on; its frames are lost on the wire
       if (have_seq_ && s.seq != expected_) {
-        ++health_.gaps;
-        health_.lost += static_cast<qint64>(s.seq - expected_);
+        ++health_.stats.gaps;
+        health_.stats.missing += s.seq - expected_;
       }
       have_seq_ = true;
       expected_ = s.seq + 1;
       batch.samples.push_back(s);
     }
     budget_ -= n * dt;
-    health_.frames += static_cast<qint64>(batch.samples.size());
+    health_.stats.frames += batch.samples.size();
     window_frames_ += static_cast<qint64>(batch.samples.size());
     if (now - window_ms_ >= 500) {
-      health_.frames_per_s =
+      health_.stats.frames_per_s =
           1000.0 * static_cast<double>(window_frames_) / static_cast<double>(now - window_ms_);
       window_frames_ = 0;
       window_ms_ = now;
@@ -108,7 +108,7 @@ class SimRigWorker : public QObject {
 SimRigSource::SimRigSource(Options options, QObject* parent)
     : SampleSource(parent), opt_(std::move(options)) {
   qRegisterMetaType<hydrocast::io::SampleBatch>();
-  qRegisterMetaType<hydrocast::ui::LinkHealth>("hydrocast::ui::LinkHealth");
+  qRegisterMetaType<hydrocast::io::LinkHealth>();
   thread_.setObjectName(QStringLiteral("sim-rig"));
   worker_ = new SimRigWorker(this, opt_);
   worker_->moveToThread(&thread_);

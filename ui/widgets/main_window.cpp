@@ -460,15 +460,15 @@ void MainWindow::applySource(const SourceSettings& s) {
 
 void MainWindow::onHealth(const LinkHealth& h) {
   const QString up =
-      h.counts_losses
+      h.stats.counts_losses
           ? tr("Link up \u2013 %1 frames/s, %2 gaps (%3 lost), %4 reconnects")
-                .arg(h.frames_per_s, 0, 'f', 0)
-                .arg(h.gaps)
-                .arg(h.lost)
-                .arg(h.reconnects)
+                .arg(h.stats.frames_per_s, 0, 'f', 0)
+                .arg(h.stats.gaps)
+                .arg(h.stats.missing)
+                .arg(h.stats.reconnects)
           : tr("Link up \u2013 %1 lines/s, lost lines not counted (no sequence column), %2 reconnects")
-                .arg(h.frames_per_s, 0, 'f', 0)
-                .arg(h.reconnects);
+                .arg(h.stats.frames_per_s, 0, 'f', 0)
+                .arg(h.stats.reconnects);
   link_label_->setText(h.up ? up : tr("LINK DOWN: %1").arg(h.reason));
   link_label_->setStyleSheet(h.up ? QString() : QStringLiteral("color: white; background: #b01010;"));
 }
