@@ -303,7 +303,7 @@ StageData single_data(const std::vector<Row>& rows, const RowSettings& rs, bool 
   }
   if (kinematic) {
     d.slope_input = with_flow ? 5 : 4;  // dx
-    d.slope_gain = rs.horizon / rs.window;
+    d.slope_gain = kinematic_gain(rs);
   }
   return d;
 }

@@ -75,6 +75,11 @@ struct RowSettings {
   /// the flow (the eq. 17 and oracle baselines, the paper's single-network inputs)
   bool measured_flow = true;
 };
+/// The kinematic extrapolation's gain on the dx feature, x_kin = x0 + gain x dx
+/// (dx is the displacement change over the window): horizon / window. The
+/// base the single network (StageData::slope_gain) and stage 3
+/// (predict::Cascade::stage3_dx_gain) learn over with `--residual kinematic`.
+inline double kinematic_gain(const RowSettings& rs) { return rs.horizon / rs.window; }
 
 /// Whether any sample of the campaign has a flow reading (a rig with a flow meter).
 bool has_flow_readings(const CampaignData& data);

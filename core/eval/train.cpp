@@ -94,14 +94,14 @@ nlohmann::json train_result_json(const nn::TrainResult& r) {
 }  // namespace
 
 StageSet stages_of(const std::vector<Row>& rows, const RowSettings& rs, const Eigen::VectorXd& stage2_noise,
-                   bool single_flow, bool single_kinematic) {
+                   bool single_flow, bool kinematic_residual) {
   StageSet s{stage1_data(rows, rs), stage2_data(rows, rs), stage3_data(rows, rs),
-             single_data(rows, rs, single_flow, single_kinematic)};
+             single_data(rows, rs, single_flow, kinematic_residual)};
   s.s2.target_noise = stage2_noise;
-  if (single_kinematic) {
+  if (kinematic_residual) {
     s.s3.base.resize(static_cast<Eigen::Index>(rows.size()));
     for (std::size_t k = 0; k < rows.size(); ++k)
-      s.s3.base(static_cast<Eigen::Index>(k)) = rs.horizon / rs.window * rows[k].f.dx;
+      s.s3.base(static_cast<Eigen::Index>(k)) = kinematic_gain(rs) * rows[k].f.dx;
   }
   return s;
 }
@@ -129,8 +129,7 @@ Prepared prepare_training(const CampaignData& data, const TrainOptions& opt) {
   p.single_flow = opt.single_inputs == "paper";
   if (opt.residual != "x0" && opt.residual != "kinematic")
     throw EvalError("unknown residual '" + opt.residual + "' (x0, kinematic)");
-  p.single_kinematic = opt.residual == "kinematic";
-  p.stage3_dx_gain = p.single_kinematic ? opt.rows.horizon / opt.rows.window : 0.0;
+  p.kinematic_residual = opt.residual == "kinematic";
   if (!has_flow_readings(data)) {
     // a rig without a flow meter: what needs the measured flow, said plainly
     std::vector<std::string> needs;
@@ -198,12 +197,12 @@ Prepared prepare_training(const CampaignData& data, const TrainOptions& opt) {
   p.rows_search = cap_rows(build_rows(data, p.trainval, p.rs_search), p.search_cap);
   // stage 2's target noise from the training strokes only
   if (opt.stage2_weights == "noise") p.stage2_noise = stage2_target_noise(data, p.split.train, p.rs);
-  p.search_sets = stages_of(p.rows_search, p.rs, p.stage2_noise, p.single_flow, p.single_kinematic);
+  p.search_sets = stages_of(p.rows_search, p.rs, p.stage2_noise, p.single_flow, p.kinematic_residual);
   // final fits: a row budget of the training rows (baselines, regime
   // thresholds and the envelope use every training row)
   p.fit_cap = p.quick ? opt.quick_fit_max_rows : opt.fit_max_rows;
   p.rows_fit = cap_rows(p.rows_train, p.fit_cap);
-  p.fit_sets = stages_of(p.rows_fit, p.rs, p.stage2_noise, p.single_flow, p.single_kinematic);
+  p.fit_sets = stages_of(p.rows_fit, p.rs, p.stage2_noise, p.single_flow, p.kinematic_residual);
   p.chained = opt.stage2_flow == "predicted";
   // stage 2 learns each state's change over the horizon (every output k over input k)
   p.stage2_residual = opt.stage2_target == "change" ? kResidualAll : -1;
@@ -310,7 +309,7 @@ FinalFits fit_finals(Prepared& p, const NodeSearches& s, const TrainOptions& opt
   for (std::size_t g = 0; g < 3; ++g) {
     if (reg_rows[g].size() < 10)
       throw EvalError("ensemble: too few training rows in regime " + std::to_string(g));
-    reg_sets[g] = stages_of(reg_rows[g], p.rs, p.stage2_noise, p.single_flow, p.single_kinematic);
+    reg_sets[g] = stages_of(reg_rows[g], p.rs, p.stage2_noise, p.single_flow, p.kinematic_residual);
     std::set<int> st;
     for (const Row& r : reg_rows[g]) st.insert(r.stroke);
     reg_strokes[g].assign(st.begin(), st.end());
@@ -557,12 +556,13 @@ TrainOutput train_model(const CampaignData& data, const TrainOptions& opt) {
   m.trainer = opt.preset;
   const FinalFits ff = fit_finals(p, s, opt);
   const auto& fits = ff.fits;
-  m.cascade = {fits[0].net, fits[1].net, fits[2].net, p.stage3_dx_gain};
+  const double stage3_dx_gain = p.kinematic_residual ? kinematic_gain(p.rs) : 0.0;  // as stages_of's base
+  m.cascade = {fits[0].net, fits[1].net, fits[2].net, stage3_dx_gain};
   m.single_bp = fits[3].net;
   m.has_single_bp = true;
   m.ensemble.rule = ff.rule;
   for (std::size_t g = 0; g < 3; ++g)
-    m.ensemble.members[g] = {fits[4 + 3 * g].net, fits[5 + 3 * g].net, fits[6 + 3 * g].net, p.stage3_dx_gain};
+    m.ensemble.members[g] = {fits[4 + 3 * g].net, fits[5 + 3 * g].net, fits[6 + 3 * g].net, stage3_dx_gain};
   m.has_ensemble = true;
   for (std::size_t k = 0; k < FinalFits::kCount; ++k)
     sum.final_fits[FinalFits::names()[k]] = fit_summary(fits[k]);

@@ -108,11 +108,11 @@ struct StageSet {
 };
 /// `stage2_noise`: stage 2's target noise (StageData::target_noise; empty: equal weights).
 /// `single_flow`: the single network's inputs include the measured flow;
-/// `single_kinematic`: the single network's and stage 3's targets are over the
-/// kinematic extrapolation (stage 3's through StageData::base).
+/// `kinematic_residual`: the single network's and stage 3's targets are over
+/// the kinematic extrapolation (stage 3's through StageData::base).
 StageSet stages_of(const std::vector<Row>& rows, const RowSettings& rs,
                    const Eigen::VectorXd& stage2_noise = {}, bool single_flow = true,
-                   bool single_kinematic = false);
+                   bool kinematic_residual = false);
 
 /// prepare_training's result: the split, the rows and how the stages are wired.
 struct Prepared {
@@ -132,11 +132,10 @@ struct Prepared {
   bool chained = true;   ///< stage 2 trained on stage 1's flow
   bool chain3 = false;   ///< stage 3 trained on the cascade's stage-2 outputs (theoretical flow target)
   int stage2_residual = kResidualAll;
-  bool single_kinematic = false;  ///< single BP and stage 3 learn over the kinematic extrapolation
-  double stage3_dx_gain = 0.0;    ///< predict::Cascade::stage3_dx_gain of the trained cascades
-  bool single_flow = true;        ///< the single network sees the measured flow (single_inputs "paper")
-  Eigen::VectorXd stage2_noise;   ///< stage 2's target noise [SI] (empty with stage2_weights "equal")
-  SearchSettings search;          ///< folds, seed, trainer, rules, distribution
+  bool kinematic_residual = false;  ///< single BP and stage 3 learn over the kinematic extrapolation
+  bool single_flow = true;          ///< the single network sees the measured flow (single_inputs "paper")
+  Eigen::VectorXd stage2_noise;     ///< stage 2's target noise [SI] (empty with stage2_weights "equal")
+  SearchSettings search;            ///< folds, seed, trainer, rules, distribution
 };
 Prepared prepare_training(const CampaignData& data, const TrainOptions& opt);
 
