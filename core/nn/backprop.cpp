@@ -124,11 +124,12 @@ TrainResult train_backprop(Mlp& net, const Dataset& train, const Dataset* valida
     step.apply(config.learning_rate * w, config.momentum);
   }
 
-  finish_training(net, res, config.early_stopping && config.restore_best, best, train, validation, eval_ws,
-                  std::chrono::duration<double>(Clock::now() - t0).count());
   // the returned MSEs from the same passes as the histories
-  res.train_mse = step.mse();
-  if (val_pass) res.val_mse = val_pass->mse(net);
+  std::function<double()> val;
+  if (val_pass) val = [&] { return val_pass->mse(net); };
+  finish_training(
+      net, res, config.early_stopping && config.restore_best, best, [&] { return step.mse(); }, val,
+      std::chrono::duration<double>(Clock::now() - t0).count());
   return res;
 }
 

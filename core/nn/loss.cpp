@@ -204,14 +204,23 @@ double normal_equations(const Mlp& net, const Eigen::Ref<const Eigen::MatrixXd>&
 }
 
 void finish_training(Mlp& net, TrainResult& res, bool restore, const Eigen::VectorXd& best,
-                     const Dataset& train, const Dataset* validation, Workspace& ws, double wall_seconds) {
+                     const std::function<double()>& train_mse, const std::function<double()>& val_mse,
+                     double wall_seconds) {
   if (restore)
     net.set_parameters(best);
   else
     res.best_iteration = res.iterations;
-  res.train_mse = mse(net, train, ws);
-  res.val_mse = validation ? mse(net, *validation, ws) : std::numeric_limits<double>::quiet_NaN();
+  res.train_mse = train_mse();
+  res.val_mse = val_mse ? val_mse() : std::numeric_limits<double>::quiet_NaN();
   res.wall_seconds = wall_seconds;
+}
+
+void finish_training(Mlp& net, TrainResult& res, bool restore, const Eigen::VectorXd& best,
+                     const Dataset& train, const Dataset* validation, Workspace& ws, double wall_seconds) {
+  std::function<double()> val;
+  if (validation) val = [&] { return mse(net, *validation, ws); };
+  finish_training(
+      net, res, restore, best, [&] { return mse(net, train, ws); }, val, wall_seconds);
 }
 
 }  // namespace hydrocast::nn

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <vector>
 
 #include "nn/dataset.hpp"
@@ -67,5 +68,10 @@ double normal_equations(const Mlp& net, const Eigen::Ref<const Eigen::MatrixXd>&
 /// weights (validation NaN without data) and its wall time.
 void finish_training(Mlp& net, TrainResult& res, bool restore, const Eigen::VectorXd& best,
                      const Dataset& train, const Dataset* validation, Workspace& ws, double wall_seconds);
+/// The same with the MSEs at the returned weights measured by the trainer's
+/// own passes: train_mse(), and val_mse() where given (else NaN).
+void finish_training(Mlp& net, TrainResult& res, bool restore, const Eigen::VectorXd& best,
+                     const std::function<double()>& train_mse, const std::function<double()>& val_mse,
+                     double wall_seconds);
 
 }  // namespace hydrocast::nn
