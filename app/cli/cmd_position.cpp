@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include "cli.hpp"
 #include "eval/dataset.hpp"
@@ -129,6 +130,11 @@ int cmd_position(const std::vector<std::string>& args) {
              "model")
       .value("stop-approaches", "N", "training approaches per calibration condition for --stop-model learned",
              "8")
+      .value("stop-oracle", "MODE",
+             "analysis only: the learned stop also reads the twin's disturbance schedule, which no rig "
+             "signal carries: none, now (each begun disturbance's value and rate at the decision) or future "
+             "(its change over the next 20, 40, 60 ms)",
+             "none")
       .value("runs-csv", "FILE",
              "also write every run (condition, target, strategy, scenario, close, rest, error) as CSV")
       .flag("calibrate", "measure the stopping delay only")
@@ -241,6 +247,15 @@ int cmd_position(const std::vector<std::string>& args) {
     const std::string stop_base = o.str("stop-base");
     if (stop_base != "model" && stop_base != "kinematic")
       throw UsageError("--stop-base: '" + stop_base + "' is neither model nor kinematic");
+    eval::StopOracle oracle = eval::StopOracle::none;
+    try {
+      oracle = eval::parse_stop_oracle(o.str("stop-oracle"));
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--stop-oracle: ") + e.what());
+    }
+    if (oracle != eval::StopOracle::none && (stop_mode != "learned" || !disturbed))
+      throw UsageError(
+          "--stop-oracle needs --stop-model learned on a disturbed campaign (a schedule to read)");
     if (stop_mode == "learned") {
       if (!use_map) throw UsageError("--stop-model learned needs the delay map (--delay map)");
       eval::StrategySpec& ms = strategies.back();
@@ -251,20 +266,24 @@ int cmd_position(const std::vector<std::string>& args) {
       cs.threads = static_cast<int>(o.integer("threads"));
       cs.approaches_per_condition = static_cast<int>(o.integer("stop-approaches"));
       if (cs.approaches_per_condition < 1) throw UsageError("--stop-approaches: at least 1");
+      cs.oracle = oracle;
       if (disturbed)
         cs.disturbance =
             eval::approach_disturbances(*proto->scenarios, scenarios_of(train), data.rig.piston_area());
       const std::vector<Condition> sc =
           conditions_at(data, train, static_cast<int>(o.integer("calibrate-conditions")));
       const auto pts = eval::collect_stop_points(make_plant, sc, base, map, ls.speed_samples, cs);
-      const eval::StopFit fit = eval::fit_stop_model(pts, {3, 6, 10}, seed);
+      const eval::StopFit fit = eval::fit_stop_model(pts, {3, 6, 10}, seed, cs.oracle);
       stop_json = eval::stop_fit_json(fit);
       stop_json["base"] = stop_base;
       stop_json["conditions"] = sc.size();
       stop_json["approaches_per_condition"] = cs.approaches_per_condition;
       stop_json["disturbed"] = disturbed;
-      ms.predict = eval::with_stop_model(base, std::make_shared<const eval::StopModel>(fit.model), map,
-                                         ls.speed_samples);
+      const auto stop = std::make_shared<const eval::StopModel>(fit.model);
+      if (cs.oracle == eval::StopOracle::none)
+        ms.predict = eval::with_stop_model(base, stop, map, ls.speed_samples);
+      else
+        ms.predict_with_schedule = eval::with_stop_model_schedule(base, stop, map, ls.speed_samples);
     }
     out["model"] = {{"file", o.str("model")}, {"predictor", which}, {"horizon_ms", model->horizon * 1e3}};
     const double diff = model->horizon - delay;
@@ -373,9 +392,10 @@ int cmd_position(const std::vector<std::string>& args) {
                               .c_str());
   if (sum.contains("stop_model"))
     std::printf(
-        "learned stop (%s base, %zu + %zu decisions): %s, validation rms %.4f mm against %.4f mm without "
-        "it\n",
+        "learned stop (%s base, oracle %s, %zu + %zu decisions): %s, validation rms %.4f mm against %.4f "
+        "mm without it\n",
         sum["stop_model"]["base"].get<std::string>().c_str(),
+        sum["stop_model"].value("oracle", std::string("none")).c_str(),
         sum["stop_model"]["train_points"].get<std::size_t>(),
         sum["stop_model"]["validation_points"].get<std::size_t>(),
         sum["stop_model"]["fitted"].get<bool>()

@@ -490,6 +490,10 @@ PositioningRun run_positioning(PositioningPlant& plant, const Condition& c, std:
   run.linearity_at_target = plant.linearity_error(target);
   plant.command_valve7(1);
   const double t0 = plant.time();
+  const PositionPredictor scheduled =
+      s.predict_with_schedule ? s.predict_with_schedule(disturbance ? *disturbance : rig::Scenario{})
+                              : PositionPredictor{};
+  const PositionPredictor& predict = scheduled ? scheduled : s.predict;
   History h;
   h.period = ls.period;
   long long k = 0;
@@ -503,10 +507,10 @@ PositioningRun run_positioning(PositioningPlant& plant, const Condition& c, std:
     double p;
     if (s.measure_runtime) {
       const auto a = std::chrono::steady_clock::now();
-      p = s.predict(h);
+      p = predict(h);
       latency = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
     } else {
-      p = s.predict(h);
+      p = predict(h);
     }
     run.latency_max = std::max(run.latency_max, latency);
     const double crit = p - target;

@@ -193,6 +193,10 @@ struct StrategySpec {
   /// naive and kinematic strategies unless set here.
   bool measure_runtime = false;
   double fixed_latency = 0.0;
+  /// Analysis only (`position --stop-oracle`): when set, each run's predictor
+  /// is built from the run's disturbance schedule, which no rig signal
+  /// carries, and replaces predict for that run.
+  std::function<PositionPredictor(const rig::Scenario&)> predict_with_schedule;
 };
 
 /// Naive: the measured position.

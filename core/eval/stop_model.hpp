@@ -40,6 +40,48 @@ struct StopFeatures {
   static const std::array<const char*, kCount>& names();
 };
 
+/// What the stop model reads beyond the sensors (`position --stop-oracle`).
+/// Analysis only: both read the twin's disturbance schedule, which no rig
+/// signal carries, to measure how much of the stop error the five sensors
+/// leave unseen. A disturbance that has not begun at the decision is never
+/// read.
+enum class StopOracle : int {
+  none,    ///< the sensors only: the strategy a rig can run
+  now,     ///< plus each begun disturbance's value and rate at the decision (a noise- and lag-free sensor
+           ///< on relief valve 25's setting and on the flow set point)
+  future,  ///< plus its change over the next 20, 40 and 60 ms (knowing how it goes on)
+};
+const char* to_string(StopOracle o);
+/// Throws std::invalid_argument naming the accepted names.
+StopOracle parse_stop_oracle(const std::string& s);
+
+/// The oracle's features at a decision: for the load disturbances [MPa, or
+/// MPa/s] and the flow disturbances [L/min, or L/min/s], three each: with
+/// `now` the value, the rate over the last 5 ms and 0; with `future` the
+/// change over the next 20, 40 and 60 ms. All 0 with `none` and before the
+/// onset.
+struct ScheduleFeatures {
+  static constexpr int kCount = 6;
+  std::array<double, kCount> z{};
+  static const std::array<const char*, kCount>& names(StopOracle o);
+};
+
+/// Follows one run's history and finds each disturbance's onset time (the
+/// first sample whose measured displacement reaches its onset position, as
+/// the twin arms it); cheap per call, as the samples are scanned once.
+class ScheduleTracker {
+ public:
+  ScheduleTracker(const rig::Scenario& s, StopOracle o);
+  /// The features at the history's last sample (h grows between calls).
+  ScheduleFeatures at(const History& h);
+
+ private:
+  rig::Scenario scenario_;
+  StopOracle oracle_;
+  std::vector<double> onset_;  ///< s, NaN until found
+  std::size_t seen_ = 0;
+};
+
 /// The features at the history's last sample. base_position: the base
 /// predictor's output there; map and n: the delay map and its state window
 /// (the kinematic speed's samples).
@@ -57,6 +99,7 @@ struct StopPoint {
   /// s from the disturbance's onset to the decision (negative: the onset
   /// comes after it, unknowable at the decision; NaN: steady)
   double onset_lead = std::numeric_limits<double>::quiet_NaN();
+  ScheduleFeatures schedule;  ///< 0 unless collected with an oracle
   double residual() const { return travel - features.base_travel; }
 };
 
@@ -66,6 +109,7 @@ struct StopCollectSettings {
   LoopSettings loop;
   std::uint64_t seed = 1;
   int threads = 2;
+  StopOracle oracle = StopOracle::none;  ///< what the points' schedule features hold
   /// The approach's disturbance (as ExperimentSettings::disturbance); none when not set.
   std::function<rig::Scenario(const Condition&, double target, std::uint64_t seed)> disturbance;
 };
@@ -82,7 +126,12 @@ struct StopModel {
   nn::Mlp net;
   nn::MinMaxScaler in, out;
   bool fitted = false;  ///< false: the correction is 0 (the network did not beat none on validation)
-  double correction(const StopFeatures& f) const;
+  StopOracle oracle = StopOracle::none;  ///< with another: the schedule features are inputs too
+  static int inputs_for(StopOracle o) {
+    return StopFeatures::kCount + (o == StopOracle::none ? 0 : ScheduleFeatures::kCount);
+  }
+  int inputs() const { return inputs_for(oracle); }
+  double correction(const StopFeatures& f, const ScheduleFeatures& s = {}) const;
 };
 
 struct StopFit {
@@ -98,12 +147,18 @@ struct StopFit {
 /// Fits one hidden layer of each candidate size by Levenberg–Marquardt with
 /// early stopping on the validation conditions (every fifth condition), and
 /// keeps the one with the smallest validation RMS, if it beats no correction.
+/// With an oracle the points' schedule features are inputs too.
 StopFit fit_stop_model(const std::vector<StopPoint>& points, const std::vector<int>& hidden_candidates,
-                       std::uint64_t seed);
+                       std::uint64_t seed, StopOracle oracle = StopOracle::none);
 
 /// base's position plus the stop model's correction at the last sample.
 PositionPredictor with_stop_model(PositionPredictor base, std::shared_ptr<const StopModel> model,
                                   const DelayMap& map, int n);
+
+/// The same for a model fitted with an oracle: a predictor per run, built
+/// from the run's disturbance schedule (StrategySpec::predict_with_schedule).
+std::function<PositionPredictor(const rig::Scenario&)> with_stop_model_schedule(
+    PositionPredictor base, std::shared_ptr<const StopModel> model, const DelayMap& map, int n);
 
 /// The fit as `position --json` gives it under stop_model.
 nlohmann::json stop_fit_json(const StopFit& f);

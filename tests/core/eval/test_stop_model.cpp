@@ -9,7 +9,9 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -142,6 +144,156 @@ TEST(StopModel, DecisionsBeforeTheirDisturbanceAreLeftOutOfTheFit) {
     if (!(p.onset_lead < 0)) {
       EXPECT_NEAR(fit.model.correction(p.features), p.residual(), 0.2e-3);
     }
+}
+
+// --- the disturbance-schedule oracle (position --stop-oracle) ---
+
+constexpr double kPi = 3.14159265358979323846;
+
+// x = 0.1 m/s * t, sampled at 1 kHz up to t_end
+History ramp_history(double t_end) {
+  History h;
+  h.period = 0.001;
+  for (int k = 1; k * 0.001 <= t_end + 1e-12; ++k) {
+    Reading r;
+    r.pn = r.pr = r.qs = r.temp = 0.0;
+    r.x = 0.1 * (k * 0.001);
+    h.push(k * 0.001, r);
+  }
+  return h;
+}
+
+rig::Scenario load_then_flow() {
+  rig::Scenario s;
+  s.kind = rig::ScenarioKind::load_step_up;
+  rig::Disturbance load;  // 2 MPa, raised-cosine rise over 10 ms, from x = 100.05 mm (t = 1.001 s)
+  load.kind = rig::Disturbance::Kind::load_step;
+  load.size = 2e6;
+  load.rise_time = 0.010;
+  load.at_position = 0.10005;
+  rig::Disturbance flow;  // 1 L/min, rise 50 ms, from x = 120.05 mm (t = 1.201 s)
+  flow.kind = rig::Disturbance::Kind::flow_step;
+  flow.size = 1.0 / 6e4;
+  flow.rise_time = 0.050;
+  flow.at_position = 0.12005;
+  s.disturbances = {load, flow};
+  return s;
+}
+
+// the raised-cosine rise, written out: size * (1 - cos(pi tau / rise)) / 2, then size
+double raised(double size, double rise, double tau) {
+  if (tau <= 0) return 0.0;
+  return tau >= rise ? size : size * 0.5 * (1.0 - std::cos(kPi * tau / rise));
+}
+
+TEST(StopOracle, ReadsEachBegunDisturbanceAsWrittenAndNothingBeforeItsOnset) {
+  const rig::Scenario s = load_then_flow();
+  {  // 5 ms after the load's onset, before the flow's
+    const History h = ramp_history(1.006);
+    const ScheduleFeatures now = ScheduleTracker(s, StopOracle::now).at(h);
+    EXPECT_NEAR(now.z[0], raised(2.0, 0.010, 0.005), 1e-9);  // 1 MPa, half way up
+    EXPECT_NEAR(now.z[1], (raised(2.0, 0.010, 0.005) - 0.0) / 0.005, 1e-6);
+    for (int k : {2, 3, 4, 5}) EXPECT_EQ(now.z[static_cast<std::size_t>(k)], 0.0) << k;
+    const ScheduleFeatures fut = ScheduleTracker(s, StopOracle::future).at(h);
+    for (int k : {0, 1, 2}) EXPECT_NEAR(fut.z[static_cast<std::size_t>(k)], 1.0, 1e-9) << k;  // settled at 2
+    for (int k : {3, 4, 5}) EXPECT_EQ(fut.z[static_cast<std::size_t>(k)], 0.0) << k;
+    const ScheduleFeatures none = ScheduleTracker(s, StopOracle::none).at(h);
+    for (double z : none.z) EXPECT_EQ(z, 0.0);
+  }
+  {  // 20 ms after the flow's onset: the load has settled (rate 0), the flow is rising
+    const History h = ramp_history(1.221);
+    const ScheduleFeatures now = ScheduleTracker(s, StopOracle::now).at(h);
+    EXPECT_NEAR(now.z[0], 2.0, 1e-9);
+    EXPECT_NEAR(now.z[1], 0.0, 1e-9);
+    EXPECT_NEAR(now.z[3], raised(1.0, 0.050, 0.020), 1e-9);
+    EXPECT_NEAR(now.z[4], (raised(1.0, 0.050, 0.020) - raised(1.0, 0.050, 0.015)) / 0.005, 1e-6);
+    const ScheduleFeatures fut = ScheduleTracker(s, StopOracle::future).at(h);
+    for (int q = 0; q < 3; ++q) {
+      EXPECT_NEAR(fut.z[static_cast<std::size_t>(q)], 0.0, 1e-12);
+      EXPECT_NEAR(fut.z[static_cast<std::size_t>(3 + q)],
+                  raised(1.0, 0.050, 0.020 + 0.020 * (q + 1)) - raised(1.0, 0.050, 0.020), 1e-9)
+          << q;
+    }
+  }
+}
+
+TEST(StopOracle, ATrackerFedSampleBySampleAgreesWithOneFedTheWholeHistory) {
+  const rig::Scenario s = load_then_flow();
+  const History full = ramp_history(1.3);
+  ScheduleTracker inc(s, StopOracle::now);
+  History h;
+  h.period = full.period;
+  for (std::size_t i = 0; i < full.size(); ++i) {
+    Reading r;
+    r.pn = r.pr = r.qs = r.temp = 0.0;
+    r.x = full.x[i];
+    h.push(full.t[i], r);
+    const ScheduleFeatures a = inc.at(h);
+    if (i % 97 == 0 || i + 1 == full.size()) {
+      const ScheduleFeatures b = ScheduleTracker(s, StopOracle::now).at(h);
+      for (int k = 0; k < ScheduleFeatures::kCount; ++k)
+        EXPECT_EQ(a.z[static_cast<std::size_t>(k)], b.z[static_cast<std::size_t>(k)]) << i << " " << k;
+    }
+  }
+}
+
+TEST(StopOracle, ParsesItsNamesAndRejectsOthers) {
+  for (StopOracle o : {StopOracle::none, StopOracle::now, StopOracle::future})
+    EXPECT_EQ(parse_stop_oracle(to_string(o)), o);
+  try {
+    parse_stop_oracle("later");
+    FAIL() << "accepted 'later'";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("none, now, future"), std::string::npos) << e.what();
+  }
+}
+
+TEST(StopOracle, EachRunGetsAPredictorBuiltFromItsOwnSchedule) {
+  // the factory sees the run's disturbances; its predictor (naive) closes as the naive strategy does
+  std::vector<double> seen;
+  StrategySpec s = naive_strategy();
+  s.predict_with_schedule = [&seen](const rig::Scenario& sc) -> PositionPredictor {
+    seen.push_back(sc.disturbances.empty() ? -1.0 : sc.disturbances[0].at_position);
+    return [](const History& h) { return h.x.back(); };
+  };
+  s.predict = [](const History&) { return NAN; };  // never called while the factory is set
+  rig::Scenario sc = load_then_flow();
+  auto p = plant();
+  const PositioningRun a = run_positioning(*p, cond(4.0, 5.0), 3, 0.150, s, loop(), &sc);
+  const PositioningRun b = run_positioning(*p, cond(4.0, 5.0), 3, 0.150, naive_strategy(), loop(), &sc);
+  const PositioningRun c = run_positioning(*p, cond(4.0, 5.0), 3, 0.150, s, loop());
+  ASSERT_EQ(seen.size(), 2u);
+  EXPECT_EQ(seen[0], 0.10005);
+  EXPECT_EQ(seen[1], -1.0);  // no disturbance: an empty schedule
+  ASSERT_TRUE(a.reached && b.reached && c.reached);
+  EXPECT_EQ(a.t_close, b.t_close);
+  EXPECT_EQ(a.error, b.error);
+}
+
+TEST(StopOracle, AFitThatReadsTheScheduleLearnsWhatTheSensorsDoNotCarry) {
+  // the residual is 0.4 mm x (the schedule's first feature - 2), independent of every sensor feature
+  std::mt19937_64 rng(11);
+  auto uniform = [&rng] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  std::vector<StopPoint> pts;
+  for (int i = 0; i < 300; ++i) {
+    StopPoint p;
+    for (int k = 0; k < StopFeatures::kCount; ++k)
+      p.features.z[static_cast<std::size_t>(k)] = 17.0 * uniform();
+    p.schedule.z[0] = 4.0 * uniform();  // 0 to 4 MPa, drawn apart from the features above
+    p.condition = i % 30;
+    p.onset_lead = 0.01;
+    p.travel = 0.4e-3 * (p.schedule.z[0] - 2.0);  // mean 0: no constant to learn blind
+    pts.push_back(p);
+  }
+  const StopFit blind = fit_stop_model(pts, {4}, 1);
+  const StopFit sees = fit_stop_model(pts, {4}, 1, StopOracle::now);
+  EXPECT_EQ(sees.model.inputs(), StopFeatures::kCount + ScheduleFeatures::kCount);
+  ASSERT_TRUE(sees.model.fitted);
+  EXPECT_LT(sees.validation_rms, 0.1 * sees.base_validation_rms);
+  EXPECT_GT(blind.validation_rms, 0.8 * blind.base_validation_rms);
+  const nlohmann::json j = stop_fit_json(sees);
+  EXPECT_EQ(j["oracle"], "now");
+  EXPECT_EQ(j["features"].size(), static_cast<std::size_t>(sees.model.inputs()));
 }
 
 PositioningRun run(Strategy s, double target, double onset, double x_close, double error) {
