@@ -35,10 +35,6 @@
         <translation>%1: %2 %3 (Soll %4 ± %5 %3)</translation>
     </message>
     <message>
-        <source>No frames from the DAQ: the link is down (cable pulled?)</source>
-        <translation>Keine Frames von der Messdatenerfassung: Verbindung unterbrochen (Kabel gezogen?)</translation>
-    </message>
-    <message>
         <source>unknown</source>
         <translation>unbekannt</translation>
     </message>
@@ -1274,6 +1270,10 @@
         <source>Text stream %1, %2 Bd</source>
         <translation>Textstrom %1, %2 Bd</translation>
     </message>
+    <message>
+        <source>Simulated rig (%1, %2 Hz, %3x)</source>
+        <translation>Simulierter Prüfstand (%1, %2 Hz, %3×)</translation>
+    </message>
 </context>
 <context>
     <name>hydrocast::ui::LiveView</name>
@@ -2245,13 +2245,6 @@
     <message>
         <source>emergency stop acknowledged</source>
         <translation>NOT-HALT quittiert</translation>
-    </message>
-</context>
-<context>
-    <name>hydrocast::ui::SimRigSource</name>
-    <message>
-        <source>Simulated rig (%1, %2 Hz, %3x)</source>
-        <translation>Simulierter Prüfstand (%1, %2 Hz, %3×)</translation>
     </message>
 </context>
 <context>

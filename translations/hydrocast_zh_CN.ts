@@ -35,10 +35,6 @@
         <translation>%1：%2 %3（设定值 %4 ± %5 %3）</translation>
     </message>
     <message>
-        <source>No frames from the DAQ: the link is down (cable pulled?)</source>
-        <translation>未收到数据采集器的数据帧：连接中断（电缆是否已拔出？）</translation>
-    </message>
-    <message>
         <source>unknown</source>
         <translation>未知</translation>
     </message>
@@ -1274,6 +1270,10 @@
         <source>Text stream %1, %2 Bd</source>
         <translation>文本流 %1，%2 Bd</translation>
     </message>
+    <message>
+        <source>Simulated rig (%1, %2 Hz, %3x)</source>
+        <translation>仿真试验台（%1，%2 Hz，%3 倍速）</translation>
+    </message>
 </context>
 <context>
     <name>hydrocast::ui::LiveView</name>
@@ -2245,13 +2245,6 @@
     <message>
         <source>emergency stop acknowledged</source>
         <translation>急停已确认</translation>
-    </message>
-</context>
-<context>
-    <name>hydrocast::ui::SimRigSource</name>
-    <message>
-        <source>Simulated rig (%1, %2 Hz, %3x)</source>
-        <translation>仿真试验台（%1，%2 Hz，%3 倍速）</translation>
     </message>
 </context>
 <context>

@@ -8,7 +8,6 @@ qt_add_resources(HC_UI_RESOURCES ${PROJECT_SOURCE_DIR}/resources/hydrocast.qrc)
 add_library(hc_ui STATIC
   settings/app_settings.cpp
   sources/sample_source.hpp
-  sources/sim_rig_source.cpp
   sources/io_source.cpp
   presenters/experiment_run.cpp
   presenters/safety_monitor.cpp

@@ -4,118 +4,204 @@
 #include <QElapsedTimer>
 #include <QTimer>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <mutex>
 
-#include "rig/campaign_runner.hpp"
-#include "rig/setpoints.hpp"
 #include "rig/simulated_rig.hpp"
 
 namespace hydrocast::io {
 
-class SimulatedWorker : public SourceWorker {
-  Q_OBJECT
- public:
-  explicit SimulatedWorker(SimulatedOptions opt)
-      : opt_(std::move(opt)), rig_(opt_.rig, opt_.seed, 24.0, 1.5e6) {
-    sp_.relief25 = rig_.inputs().relief25_set;
-    sp_.heater_set = rig_.inputs().heater_set;
-    sp_.heater_on = false;
-    rig_.command(rig::inputs_for(opt_.rig, sp_, rig_.inputs()));
+/// The twin and its operator settings, shared by the source (commands, snapshots) and its worker (the
+/// stepping); everything under mu except the two controls.
+struct SimulatedCore {
+  explicit SimulatedCore(const SimulatedOptions& o) : rig(o.rig, o.seed, o.temp_c, o.load_pa), cfg(o.rig) {
+    sp.relief25 = o.load_pa;
+    sp.heater_set = o.temp_c;
+    rig.command(rig::inputs_for(cfg, sp, rig.inputs()));
+    rate_hz = o.sample_rate;
   }
 
- public slots:
-  void begin() override {
-    clock_.start();
-    timer_ = new QTimer(this);
-    timer_->setTimerType(Qt::PreciseTimer);
-    connect(timer_, &QTimer::timeout, this, &SimulatedWorker::tick);
-    timer_->start(opt_.real_time ? opt_.tick_ms : 0);
-  }
-  void end() override {
-    if (timer_) timer_->stop();
-  }
-
- public:
-  void send_command(const daq::Frame& f) override {
+  void apply(const daq::Frame& f) {
     using namespace daq;
     const auto sign = [](ValvePosition p) {
       return p == ValvePosition::extend ? 1 : p == ValvePosition::retract ? -1 : 0;
     };
-    if (std::holds_alternative<StartStreaming>(f)) streaming_ = true;
-    if (std::holds_alternative<StopStreaming>(f)) streaming_ = false;
-    if (const auto* r = std::get_if<SetRate>(&f); r && r->rate_hz > 0) {
-      opt_.rate_hz = r->rate_hz;
-      anchor_k_ = k_;
-      anchor_ns_ = clock_.nsecsElapsed();
-    }
+    std::lock_guard lk(mu);
+    if (std::holds_alternative<StartStreaming>(f)) streaming = true;
+    if (std::holds_alternative<StopStreaming>(f)) streaming = false;
+    if (const auto* r = std::get_if<SetRate>(&f); r && r->rate_hz > 0) rate_hz = r->rate_hz;
     if (std::holds_alternative<EmergencyStop>(f)) {
-      safe_ = true;
-      sp_.valve7 = sp_.valve17 = 0;
-      sp_.heater_on = false;
-      sp_.relief23 = 0.0;
-      sp_.line_a_shut = false;
+      safe = true;
+      sp.valve7 = sp.valve17 = 0;
+      sp.heater_on = false;
     }
-    if (std::holds_alternative<ClearSafeState>(f)) safe_ = false;
-    if (!safe_) {
+    if (std::holds_alternative<ClearSafeState>(f)) safe = false;
+    if (!safe) {
       if (const auto* v = std::get_if<SetDirectionalValve>(&f))
-        (v->valve == 7 ? sp_.valve7 : sp_.valve17) = sign(v->position);
-      if (const auto* v = std::get_if<SetRelief25>(&f)) sp_.relief25 = v->kpa * 1000.0;
-      if (const auto* v = std::get_if<SetRelief23>(&f)) sp_.relief23 = v->kpa * 1000.0;
-      if (const auto* v = std::get_if<SetShutoff26>(&f)) sp_.line_a_shut = v->shut;
-      if (const auto* v = std::get_if<SetThrottle9>(&f)) sp_.throttle9 = v->ml_min * 1e-3 / 60000.0;
-      if (const auto* v = std::get_if<SetValve8>(&f)) sp_.valve8 = v->ml_min * 1e-3 / 60000.0;
-      if (const auto* v = std::get_if<SetHeater>(&f)) sp_.heater_on = v->on;
-      if (const auto* v = std::get_if<SetHeaterSetpoint>(&f)) sp_.heater_set = v->cdeg / 100.0;
+        (v->valve == 7 ? sp.valve7 : sp.valve17) = sign(v->position);
+      if (const auto* v = std::get_if<SetRelief25>(&f)) sp.relief25 = v->kpa * 1000.0;
+      if (const auto* v = std::get_if<SetRelief23>(&f)) sp.relief23 = v->kpa * 1000.0;
+      if (const auto* v = std::get_if<SetShutoff26>(&f)) sp.line_a_shut = v->shut;
+      if (const auto* v = std::get_if<SetThrottle9>(&f)) sp.throttle9 = v->ml_min * 1e-3 / 60000.0;
+      if (const auto* v = std::get_if<SetValve8>(&f)) sp.valve8 = v->ml_min * 1e-3 / 60000.0;
+      if (const auto* v = std::get_if<SetHeater>(&f)) sp.heater_on = v->on;
+      if (const auto* v = std::get_if<SetHeaterSetpoint>(&f)) sp.heater_set = v->cdeg / 100.0;
     }
-    // the protocol's set points through the twin's one conversion (rig/setpoints.hpp)
-    rig_.command(rig::inputs_for(opt_.rig, sp_, rig_.inputs()));
+    // the protocol's set points through the twin's one conversion (rig/setpoints.hpp); what the protocol
+    // does not set (a disturbance's force, the pump's ripple) stays as it is
+    rig.command(rig::inputs_for(cfg, sp, rig.inputs()));
   }
+
+  SimulatedSource::Snapshot snapshot() const {
+    std::lock_guard lk(mu);
+    return {rig.inputs(), rig.state(), rig.time()};
+  }
+
+  mutable std::mutex mu;
+  rig::SimulatedRig rig;
+  rig::RigConfig cfg;
+  rig::Setpoints sp;  ///< the operator's settings as the protocol carries them
+  double rate_hz = 100.0;
+  bool streaming = true, safe = false;
+  uint32_t seq = 0;
+  std::atomic<double> speed{1.0};
+  std::atomic<bool> plugged{true};
+  QString unplug_reason;  ///< under mu
+};
+
+namespace {
+
+class SimulatedWorker : public SourceWorker {
+  Q_OBJECT
+ public:
+  SimulatedWorker(std::shared_ptr<SimulatedCore> core, const SimulatedOptions& o)
+      : core_(std::move(core)), tick_ms_(o.tick_ms), epoch_(o.epoch) {}
+
+ public slots:
+  void begin() override {
+    timer_ = new QTimer(this);
+    timer_->setTimerType(Qt::PreciseTimer);
+    connect(timer_, &QTimer::timeout, this, &SimulatedWorker::tick);
+    clock_.start();
+    timer_->start(tick_ms_);
+    set_state(LinkState::streaming, QStringLiteral("simulated rig"));
+  }
+  void end() override {
+    if (timer_) timer_->stop();
+    flush_batch();
+    emit statsUpdated(stats_);
+  }
+
+ public:
+  void send_command(const daq::Frame& f) override { core_->apply(f); }
 
  private:
   void tick() {
-    const double dt = 1.0 / opt_.rate_hz;
-    uint64_t due = k_ + static_cast<uint64_t>(opt_.rate_hz) * static_cast<uint64_t>(opt_.tick_ms) / 1000;
-    if (opt_.real_time)
-      due = anchor_k_ + static_cast<uint64_t>(static_cast<double>(clock_.nsecsElapsed() - anchor_ns_) * 1e-9 *
-                                              opt_.rate_hz);
-    SampleBatch b;
-    while (k_ < due) {
-      Sample s = rig_.next_sample(dt);
-      ++k_;
-      if (!streaming_) continue;
-      s.epoch = opt_.epoch;
-      s.seq = seq_++;
-      b.samples.push_back(s);
+    const qint64 now = clock_.elapsed();
+    const double wall = static_cast<double>(now - last_ms_) / 1000.0;
+    last_ms_ = now;
+    const double speed = std::max(core_->speed.load(), 0.01);
+    const bool plugged = core_->plugged.load();
+    if (plugged != plugged_) {
+      plugged_ = plugged;
+      if (plugged) ++stats_.reconnects;
+      QString why;
+      {
+        std::lock_guard lk(core_->mu);
+        why = core_->unplug_reason;
+      }
+      set_state(plugged ? LinkState::streaming : LinkState::lost, plugged ? QString() : why);
     }
-    if (!b.samples.empty()) emit samplesReady(b);
+    {
+      std::lock_guard lk(core_->mu);
+      const double dt = 1.0 / core_->rate_hz;
+      budget_ += wall * speed;
+      // never fall behind by more than a second of device time per tick
+      budget_ = std::min(budget_, std::max(1.0, 2.0 * wall * speed));
+      const int n = static_cast<int>(std::floor(budget_ / dt));
+      for (int i = 0; i < n; ++i) {
+        Sample s = core_->rig.next_sample(dt);
+        s.epoch = epoch_;
+        s.seq = core_->seq++;
+        if (!plugged_ || !core_->streaming) continue;  // the rig runs on; its frames are lost on the wire
+        if (have_seq_ && s.seq != expected_) {
+          ++stats_.gaps;
+          stats_.missing += s.seq - expected_;
+        }
+        have_seq_ = true;
+        expected_ = s.seq + 1;
+        batch_.samples.push_back(s);
+      }
+      budget_ -= n * dt;
+    }
+    stats_.frames += batch_.samples.size();
+    window_frames_ += static_cast<qint64>(batch_.samples.size());
+    if (now - window_ms_ >= 500) {
+      stats_.frames_per_s =
+          1000.0 * static_cast<double>(window_frames_) / static_cast<double>(now - window_ms_);
+      window_frames_ = 0;
+      window_ms_ = now;
+    }
+    flush_batch();
+    emit statsUpdated(stats_);
   }
 
-  SimulatedOptions opt_;
-  rig::SimulatedRig rig_;
-  rig::Setpoints sp_;  ///< the operator's settings as the protocol carries them
+  std::shared_ptr<SimulatedCore> core_;
+  int tick_ms_;
+  uint32_t epoch_;
   QTimer* timer_ = nullptr;
   QElapsedTimer clock_;
-  uint64_t k_ = 0, anchor_k_ = 0;
-  qint64 anchor_ns_ = 0;
-  uint32_t seq_ = 0;
-  bool streaming_ = false, safe_ = false;
+  qint64 last_ms_ = 0, window_ms_ = 0, window_frames_ = 0;
+  double budget_ = 0.0;
+  uint32_t expected_ = 0;
+  bool have_seq_ = false, plugged_ = true;
+  LinkStats stats_;
 };
 
+}  // namespace
+
 SimulatedSource::SimulatedSource(SimulatedOptions opt, QObject* parent)
-    : ThreadedSource(parent), opt_(std::move(opt)) {}
-SimulatedSource::~SimulatedSource() { stop(); }
+    : ThreadedSource(parent), opt_(std::move(opt)), core_(std::make_shared<SimulatedCore>(opt_)) {
+  core_->speed = opt_.speed;
+}
+
+SimulatedSource::~SimulatedSource() { SimulatedSource::stop(); }
 
 void SimulatedSource::start() {
   if (running()) return;
-  start_worker(new SimulatedWorker(opt_), QStringLiteral("hc-simulated"), QThread::InheritPriority,
-               LinkState::streaming);
-  emit stateChanged(LinkState::streaming, "simulated rig");
+  start_worker(new SimulatedWorker(core_, opt_), QStringLiteral("hc-simulated"), QThread::InheritPriority,
+               LinkState::connecting);
 }
 
 void SimulatedSource::stop() {
   if (!running()) return;
   ThreadedSource::stop();
   emit stateChanged(LinkState::closed, {});
+}
+
+void SimulatedSource::send(const daq::Frame& command) {
+  if (daq::is_command(command)) core_->apply(command);
+}
+
+rig::Setpoints SimulatedSource::setpoints() const {
+  std::lock_guard lk(core_->mu);
+  return core_->sp;
+}
+
+SimulatedSource::Snapshot SimulatedSource::snapshot() const { return core_->snapshot(); }
+
+void SimulatedSource::set_speed(double s) {
+  opt_.speed = s;
+  core_->speed = s;
+}
+
+void SimulatedSource::set_cable_plugged(bool plugged, const QString& reason) {
+  {
+    std::lock_guard lk(core_->mu);
+    core_->unplug_reason = reason;
+  }
+  core_->plugged = plugged;
 }
 
 }  // namespace hydrocast::io

@@ -5,6 +5,8 @@ hc_gtest(test_io_units LABELS io SOURCES test_io_units.cpp DEPS hc_io hc_rig Qt6
 hc_gtest(test_io_text LABELS io SOURCES test_io_text.cpp DEPS hc_io TIMEOUT 60)
 # the one reconnect state machine with a mock transport, and the last working link remembered
 hc_gtest(test_io_reconnect LABELS io SOURCES test_io_reconnect.cpp DEPS hc_io Qt6::Core TIMEOUT 60)
+# the built-in simulated rig as a source (the desktop app's default)
+hc_gtest(test_io_simulated LABELS io SOURCES test_io_simulated.cpp DEPS hc_io hc_rig Qt6::Core TIMEOUT 60)
 # a campaign file played back as a source (the desktop app's replay)
 hc_gtest(test_io_replay LABELS io SOURCES test_io_replay.cpp DEPS hc_io hc_data Qt6::Core TIMEOUT 60)
 if(UNIX AND TARGET hydrocast-rig AND TARGET hydrocast-cli)

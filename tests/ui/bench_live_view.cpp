@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "report/exports.hpp"
-#include "sources/sim_rig_source.hpp"
+#include "sources/io_source.hpp"
 #include "test_support.hpp"
 #include "widgets/live_view.hpp"
 #include "widgets/results_view.hpp"
@@ -43,7 +43,7 @@ struct Figures {
 };
 
 /// Heartbeat gaps and repaints over `ms` (or until `done` turns true, at least 1 s).
-Figures measure(LiveView& view, SimRigSource& src, int ms, const std::function<bool()>& done = {}) {
+Figures measure(LiveView& view, SampleSource& src, int ms, const std::function<bool()>& done = {}) {
   std::vector<double> gaps;
   QElapsedTimer clock;
   clock.start();
@@ -100,10 +100,11 @@ class BenchLiveView : public QObject {
       QVERIFY(p.waitForFinished(240000));
       QCOMPARE(p.exitCode(), 0);
     }
-    SimRigSource::Options o;
+    io::SimulatedOptions o;
     o.sample_rate = 1000.0;
     o.speed = 1.0;
-    SimRigSource src(o);
+    const std::unique_ptr<IoSource> rig = simulated_rig(o);
+    IoSource& src = *rig;
     LiveView view;
     view.resize(1400, 800);
     view.setSource(&src);

@@ -14,7 +14,7 @@
 #include "presenters/safety_monitor.hpp"
 #include "rig/campaign_runner.hpp"
 #include "rig/rig_model.hpp"
-#include "sources/sim_rig_source.hpp"
+#include "sources/io_source.hpp"
 #include "test_support.hpp"
 
 using namespace hydrocast;
@@ -33,11 +33,17 @@ rig::Protocol reduced(std::vector<double> loads_mpa) {
   return p;
 }
 
-SimRigSource::Options fast(const rig::RigConfig& rig, double speed = 40.0) {
-  SimRigSource::Options o;
+// the simulated rig as the app runs it: io::SimulatedSource behind the app's IoSource
+struct SimRig {
+  std::unique_ptr<IoSource> src;
+  io::SimulatedSource& twin() { return *simulated(src.get()); }
+};
+
+SimRig fast(const rig::RigConfig& rig, double speed = 40.0) {
+  io::SimulatedOptions o;
   o.rig = rig;
   o.speed = speed;  // device seconds per wall second
-  return o;
+  return {simulated_rig(o)};
 }
 
 // complete/rejected strokes per matrix index
@@ -61,7 +67,8 @@ class TestExperimentRun : public QObject {
     auto store = CampaignStore::create(path);
     const auto rigc = rig::default_rig();
     const auto proto = reduced({2.0, 4.5});
-    SimRigSource src(fast(rigc));
+    SimRig sim = fast(rigc);
+    IoSource& src = *sim.src;
     ExperimentRun run(store, rigc, proto, src);
     QSignalSpy stored(&run, &ExperimentRun::strokeStored);
     src.start();
@@ -119,7 +126,8 @@ class TestExperimentRun : public QObject {
     const auto proto = reduced({2.0, 3.0, 4.0});
     {
       auto store = CampaignStore::create(path);
-      SimRigSource src(fast(rigc, 10.0));
+      SimRig sim = fast(rigc, 10.0);
+      IoSource& src = *sim.src;
       ExperimentRun run(store, rigc, proto, src);
       src.start();
       run.start();
@@ -131,7 +139,8 @@ class TestExperimentRun : public QObject {
     auto store = CampaignStore::open(path);
     const auto saved = rig::parse_protocol_json(store.protocol_json());
     QCOMPARE(ExperimentRun::resumePoint(store, saved.matrix()), 1);
-    SimRigSource src(fast(rigc));
+    SimRig sim = fast(rigc);
+    IoSource& src = *sim.src;
     ExperimentRun run(store, rigc, saved, src);
     src.start();
     run.start();
@@ -161,18 +170,19 @@ class TestExperimentRun : public QObject {
     QTemporaryDir dir;
     auto store = CampaignStore::create(std::filesystem::path(dir.path().toStdString()) / "c.hcdb");
     const auto rigc = rig::default_rig();
-    SimRigSource src(fast(rigc, 10.0));
+    SimRig sim = fast(rigc, 10.0);
+    IoSource& src = *sim.src;
     ExperimentRun run(store, rigc, reduced({2.0, 3.0}), src);
     src.start();
     run.start();
     QTRY_VERIFY_WITH_TIMEOUT(run.phase() == ExperimentRun::Phase::extend, 60000);
-    src.setCablePlugged(false);
+    sim.twin().set_cable_plugged(false);
     QTRY_VERIFY_WITH_TIMEOUT(run.paused(), 5000);
     QVERIFY2(run.pauseReason().contains("link"), qPrintable(run.pauseReason()));
     QVERIFY(run.instruction().contains(run.pauseReason()));
-    QTRY_COMPARE_WITH_TIMEOUT(src.snapshot().inputs.valve7, 0, 2000);  // the run centred valve 7
+    QTRY_COMPARE_WITH_TIMEOUT(sim.twin().snapshot().inputs.valve7, 0, 2000);  // the run centred valve 7
     QTest::qWait(300);
-    src.setCablePlugged(true);
+    sim.twin().set_cable_plugged(true);
     QTRY_VERIFY_WITH_TIMEOUT(!run.paused(), 5000);
     QTRY_VERIFY_WITH_TIMEOUT(run.finished(), 120000);
     const auto fin = final_strokes(store);
@@ -197,7 +207,8 @@ class TestExperimentRun : public QObject {
     QTemporaryDir dir;
     auto store = CampaignStore::create(std::filesystem::path(dir.path().toStdString()) / "c.hcdb");
     auto rigc = rig::default_rig();
-    SimRigSource src(fast(rigc));
+    SimRig sim = fast(rigc);
+    IoSource& src = *sim.src;
     ExperimentRun run(store, rigc, reduced({4.5}), src);
     SafetyMonitor safety(rigc);
     safety.setLimits(3.0e6, rigc.max_temperature_alarm);  // below the 4.5 MPa load
@@ -210,10 +221,10 @@ class TestExperimentRun : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(run.paused(), 2000);
     QVERIFY(run.pauseReason().contains("emergency stop"));
     // the rig itself: inputs centred and heater off, spools back at centre
-    QTRY_VERIFY_WITH_TIMEOUT(
-        std::abs(src.snapshot().state[rig::kY7]) < 0.02 && std::abs(src.snapshot().state[rig::kY17]) < 0.02,
-        5000);
-    const auto snap = src.snapshot();
+    QTRY_VERIFY_WITH_TIMEOUT(std::abs(sim.twin().snapshot().state[rig::kY7]) < 0.02 &&
+                                 std::abs(sim.twin().snapshot().state[rig::kY17]) < 0.02,
+                             5000);
+    const auto snap = sim.twin().snapshot();
     QCOMPARE(snap.inputs.valve7, 0);
     QCOMPARE(snap.inputs.valve17, 0);
     QCOMPARE(snap.inputs.heater_on, false);
@@ -223,15 +234,17 @@ class TestExperimentRun : public QObject {
     for (const Event& e : store.events()) alarm_logged |= e.kind == "alarm";
     QVERIFY(alarm_logged);
 
-    // the emergency stop by hand, with the heater on again and valves moving
+    // the emergency stop by hand, with the heater on again and valves moving once the operator has
+    // acknowledged the alarm's stop (the rig holds its safe state until then)
+    safety.reset();
     rig::Setpoints u = src.lastCommand();
     u.heater_on = true;
     u.valve17 = 1;
     src.command(u);
-    QTRY_VERIFY_WITH_TIMEOUT(src.snapshot().state[rig::kY17] > 0.5, 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(sim.twin().snapshot().state[rig::kY17] > 0.5, 5000);
     safety.emergencyStop("test button");
-    QTRY_VERIFY_WITH_TIMEOUT(std::abs(src.snapshot().state[rig::kY17]) < 0.02, 5000);
-    QCOMPARE(src.snapshot().inputs.heater_on, false);
+    QTRY_VERIFY_WITH_TIMEOUT(std::abs(sim.twin().snapshot().state[rig::kY17]) < 0.02, 5000);
+    QCOMPARE(sim.twin().snapshot().inputs.heater_on, false);
   }
 };
 

@@ -18,7 +18,7 @@
 #include "plot/plot_panel.hpp"
 #include "presenters/experiment_run.hpp"
 #include "rig/rig_model.hpp"
-#include "sources/sim_rig_source.hpp"
+#include "sources/io_source.hpp"
 #include "test_support.hpp"
 #include "widgets/experiment_wizard.hpp"
 #include "widgets/live_view.hpp"
@@ -130,25 +130,27 @@ class TestMainWindow : public QObject {
     MainWindow w;
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
-    auto* sim = qobject_cast<SimRigSource*>(w.source());
-    QVERIFY(sim);
+    SampleSource* sim = w.source();
+    io::SimulatedSource* twin = simulated(sim);
+    QVERIFY(twin);
     rig::Setpoints u = sim->lastCommand();
     u.valve7 = 1;
     u.valve17 = 1;
     u.heater_on = true;
     sim->command(u);
-    QTRY_VERIFY_WITH_TIMEOUT(sim->snapshot().state[rig::kY7] > 0.5, 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(twin->snapshot().state[rig::kY7] > 0.5, 5000);
     QTest::keyClick(&w, Qt::Key_F12);
-    QTRY_VERIFY_WITH_TIMEOUT(
-        std::abs(sim->snapshot().state[rig::kY7]) < 0.02 && std::abs(sim->snapshot().state[rig::kY17]) < 0.02,
-        5000);
-    QCOMPARE(sim->snapshot().inputs.heater_on, false);
-    // and the button
+    QTRY_VERIFY_WITH_TIMEOUT(std::abs(twin->snapshot().state[rig::kY7]) < 0.02 &&
+                                 std::abs(twin->snapshot().state[rig::kY17]) < 0.02,
+                             5000);
+    QCOMPARE(twin->snapshot().inputs.heater_on, false);
+    // and the button, once the operator has acknowledged the stop (the rig holds its safe state until then)
+    w.safety().reset();
     u.heater_on = true;
     sim->command(u);
-    QTRY_VERIFY_WITH_TIMEOUT(sim->snapshot().inputs.heater_on, 2000);
+    QTRY_VERIFY_WITH_TIMEOUT(twin->snapshot().inputs.heater_on, 2000);
     QTest::mouseClick(w.emergencyButton(), Qt::LeftButton);
-    QTRY_COMPARE_WITH_TIMEOUT(sim->snapshot().inputs.heater_on, false, 2000);
+    QTRY_COMPARE_WITH_TIMEOUT(twin->snapshot().inputs.heater_on, false, 2000);
   }
 
   void resumeBannerAfterInterruption() {

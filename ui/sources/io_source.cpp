@@ -100,8 +100,28 @@ QString source_name(const SourceSettings& s) {
   return s.kind;
 }
 
-IoSource::IoSource(std::unique_ptr<io::Source> source, QString name, bool commandable, QObject* parent)
-    : SampleSource(parent), src_(std::move(source)), name_(std::move(name)), commandable_(commandable) {
+std::unique_ptr<IoSource> simulated_rig(const io::SimulatedOptions& o) {
+  auto src = std::make_unique<io::SimulatedSource>(o);
+  const rig::Setpoints initial = src->setpoints();
+  const QString name = IoSource::tr("Simulated rig (%1, %2 Hz, %3x)")
+                           .arg(QString::fromStdString(o.rig.id))
+                           .arg(o.sample_rate)
+                           .arg(o.speed);
+  return std::make_unique<IoSource>(std::move(src), name, true, nullptr, initial);
+}
+
+io::SimulatedSource* simulated(SampleSource* s) {
+  auto* io = qobject_cast<IoSource*>(s);
+  return io ? qobject_cast<io::SimulatedSource*>(&io->source()) : nullptr;
+}
+
+IoSource::IoSource(std::unique_ptr<io::Source> source, QString name, bool commandable, QObject* parent,
+                   const rig::Setpoints& initial)
+    : SampleSource(parent),
+      src_(std::move(source)),
+      name_(std::move(name)),
+      commandable_(commandable),
+      last_(initial) {
   src_->setParent(nullptr);
   connect(src_.get(), &io::Source::samplesReady, this, &IoSource::onBatch);
   connect(src_.get(), &io::Source::statsUpdated, this, &IoSource::onStats);

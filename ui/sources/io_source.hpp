@@ -4,12 +4,14 @@
 // core/io. Converts its batches, statistics and link states to the app's
 // SampleSource, and the operator's set points (rig::Setpoints, the
 // protocol's own vocabulary) to its command frames, sending only what changed.
+// The built-in simulated rig (io::SimulatedSource) is one of them.
 #pragma once
 
 #include <memory>
 #include <optional>
 
 #include "io/link.hpp"
+#include "io/simulated_source.hpp"
 #include "io/source.hpp"
 #include "settings/app_settings.hpp"
 #include "sources/sample_source.hpp"
@@ -28,13 +30,22 @@ SourceSettings initial_source(const AppSettings& a);
 /// The source's name for the link line ("Modbus RTU /dev/ttyUSB0, 19200 Bd, unit 1").
 QString source_name(const SourceSettings& s);
 
+class IoSource;
+/// The built-in simulated rig (io::SimulatedSource) as the app's source: commandable, named with its rig,
+/// rate and speed, its initial settings as lastCommand(). simulated(source) gives the twin behind it.
+std::unique_ptr<IoSource> simulated_rig(const io::SimulatedOptions& o);
+/// The simulated rig behind `s`, or nullptr when s is another kind of source.
+io::SimulatedSource* simulated(SampleSource* s);
+
 class IoSource : public SampleSource {
   Q_OBJECT
  public:
   /// `commandable`: the device obeys the operator's commands (valves,
   /// relief valve, flows, heater), as HydroCast's simulated rig and a DAQ
   /// with actuator outputs do; `rig` converts throttle areas to flows.
-  IoSource(std::unique_ptr<io::Source> source, QString name, bool commandable, QObject* parent = nullptr);
+  /// `initial`: the settings the device runs with before the first command (lastCommand() until then).
+  IoSource(std::unique_ptr<io::Source> source, QString name, bool commandable, QObject* parent = nullptr,
+           const rig::Setpoints& initial = {});
   ~IoSource() override;
 
   QString name() const override { return name_; }

@@ -39,7 +39,6 @@
 #include "presenters/experiment_run.hpp"
 #include "settings/theme.hpp"
 #include "sources/io_source.hpp"
-#include "sources/sim_rig_source.hpp"
 #include "widgets/acceptance_dialog.hpp"
 #include "widgets/experiment_wizard.hpp"
 #include "widgets/help.hpp"
@@ -439,10 +438,10 @@ void MainWindow::applySource(const SourceSettings& s) {
     if (s.kind != QLatin1String("simulated") && s.kind != QLatin1String("replay"))
       statusBar()->showMessage(tr("No port chosen for the %1 source; using the simulated rig.").arg(s.kind),
                                8000);
-    SimRigSource::Options o;
+    io::SimulatedOptions o;
     o.rig = rig;
     o.speed = s.sim_speed;
-    source_ = std::make_unique<SimRigSource>(o);
+    source_ = simulated_rig(o);
   }
   live_->setSource(source_.get());
   safety_.setSource(source_.get());
