@@ -284,9 +284,9 @@ std::function<PositionPredictor(const rig::Scenario&)> with_stop_model_schedule(
           n](const rig::Scenario& s) -> PositionPredictor {
     return [base, model, map, n, tracker = ScheduleTracker(s, model->oracle)](const History& h) mutable {
       const double p = base(h);
-      const ScheduleFeatures sf = tracker.at(h);  // every sample: the tracker scans each once
       if (!std::isfinite(p) || !model->fitted) return p;
-      return p + model->correction(stop_features(h, p, map, n), sf);
+      // the tracker scans the samples it has not seen yet, so calls may skip samples
+      return p + model->correction(stop_features(h, p, map, n), tracker.at(h));
     };
   };
 }

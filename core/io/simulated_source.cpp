@@ -8,6 +8,7 @@
 #include <cmath>
 #include <mutex>
 
+#include "daq/sequence.hpp"
 #include "rig/simulated_rig.hpp"
 
 namespace hydrocast::io {
@@ -15,11 +16,11 @@ namespace hydrocast::io {
 /// The twin and its operator settings, shared by the source (commands, snapshots) and its worker (the
 /// stepping); everything under mu except the two controls.
 struct SimulatedCore {
-  explicit SimulatedCore(const SimulatedOptions& o) : rig(o.rig, o.seed, o.temp_c, o.load_pa), cfg(o.rig) {
+  explicit SimulatedCore(const SimulatedOptions& o)
+      : rig(o.rig, o.seed, o.temp_c, o.load_pa), cfg(o.rig), rate_hz(o.sample_rate), speed(o.speed) {
     sp.relief25 = o.load_pa;
     sp.heater_set = o.temp_c;
     rig.command(rig::inputs_for(cfg, sp, rig.inputs()));
-    rate_hz = o.sample_rate;
   }
 
   void apply(const daq::Frame& f) {
@@ -62,10 +63,10 @@ struct SimulatedCore {
   rig::SimulatedRig rig;
   rig::RigConfig cfg;
   rig::Setpoints sp;  ///< the operator's settings as the protocol carries them
-  double rate_hz = 100.0;
+  double rate_hz;
   bool streaming = true, safe = false;
   uint32_t seq = 0;
-  std::atomic<double> speed{1.0};
+  std::atomic<double> speed;
   std::atomic<bool> plugged{true};
   QString unplug_reason;  ///< under mu
 };
@@ -125,17 +126,14 @@ class SimulatedWorker : public SourceWorker {
         s.epoch = epoch_;
         s.seq = core_->seq++;
         if (!plugged_ || !core_->streaming) continue;  // the rig runs on; its frames are lost on the wire
-        if (have_seq_ && s.seq != expected_) {
-          ++stats_.gaps;
-          stats_.missing += s.seq - expected_;
-        }
-        have_seq_ = true;
-        expected_ = s.seq + 1;
+        seq_.observe(s.epoch, s.seq);
         batch_.samples.push_back(s);
       }
       budget_ -= n * dt;
     }
     stats_.frames += batch_.samples.size();
+    stats_.gaps = seq_.stats().gaps;
+    stats_.missing = seq_.stats().missing;
     window_frames_ += static_cast<qint64>(batch_.samples.size());
     if (now - window_ms_ >= 500) {
       stats_.frames_per_s =
@@ -154,17 +152,15 @@ class SimulatedWorker : public SourceWorker {
   QElapsedTimer clock_;
   qint64 last_ms_ = 0, window_ms_ = 0, window_frames_ = 0;
   double budget_ = 0.0;
-  uint32_t expected_ = 0;
-  bool have_seq_ = false, plugged_ = true;
+  daq::SequenceTracker seq_;  ///< the gaps in what reached the wire's far end
+  bool plugged_ = true;
   LinkStats stats_;
 };
 
 }  // namespace
 
 SimulatedSource::SimulatedSource(SimulatedOptions opt, QObject* parent)
-    : ThreadedSource(parent), opt_(std::move(opt)), core_(std::make_shared<SimulatedCore>(opt_)) {
-  core_->speed = opt_.speed;
-}
+    : ThreadedSource(parent), opt_(std::move(opt)), core_(std::make_shared<SimulatedCore>(opt_)) {}
 
 SimulatedSource::~SimulatedSource() { SimulatedSource::stop(); }
 
@@ -191,10 +187,7 @@ rig::Setpoints SimulatedSource::setpoints() const {
 
 SimulatedSource::Snapshot SimulatedSource::snapshot() const { return core_->snapshot(); }
 
-void SimulatedSource::set_speed(double s) {
-  opt_.speed = s;
-  core_->speed = s;
-}
+void SimulatedSource::set_speed(double s) { core_->speed = s; }
 
 void SimulatedSource::set_cable_plugged(bool plugged, const QString& reason) {
   {

@@ -47,7 +47,6 @@ class SimulatedSource : public ThreadedSource {
   /// Applied to the twin at once, also before start() (no wire in between).
   void send(const daq::Frame& command) override;
 
-  const SimulatedOptions& options() const { return opt_; }
   /// The operator's settings the twin runs with; at first relief valve 25 at load_pa and the heater on at
   /// temp_c, the rest as rig::Setpoints.
   rig::Setpoints setpoints() const;
@@ -59,7 +58,7 @@ class SimulatedSource : public ThreadedSource {
   void set_cable_plugged(bool plugged, const QString& reason = QStringLiteral("cable pulled"));
 
  private:
-  SimulatedOptions opt_;
+  SimulatedOptions opt_;  ///< what each start() gives its worker (the speed lives in core_)
   std::shared_ptr<SimulatedCore> core_;
 };
 
