@@ -7,7 +7,6 @@ add_subdirectory(report)
 qt_add_resources(HC_UI_RESOURCES ${PROJECT_SOURCE_DIR}/resources/hydrocast.qrc)
 add_library(hc_ui STATIC
   settings/app_settings.cpp
-  sources/sample_source.hpp
   sources/io_source.cpp
   presenters/experiment_run.cpp
   presenters/safety_monitor.cpp

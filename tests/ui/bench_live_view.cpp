@@ -43,7 +43,7 @@ struct Figures {
 };
 
 /// Heartbeat gaps and repaints over `ms` (or until `done` turns true, at least 1 s).
-Figures measure(LiveView& view, SampleSource& src, int ms, const std::function<bool()>& done = {}) {
+Figures measure(LiveView& view, IoSource& src, int ms, const std::function<bool()>& done = {}) {
   std::vector<double> gaps;
   QElapsedTimer clock;
   clock.start();

@@ -24,7 +24,7 @@
 #include "presenters/acceptance_run.hpp"
 #include "rig_process.hpp"
 #include "settings/app_settings.hpp"
-#include "sources/sample_source.hpp"
+#include "sources/io_source.hpp"
 #include "test_support.hpp"
 #include "widgets/acceptance_dialog.hpp"
 #include "widgets/main_window.hpp"
@@ -55,7 +55,7 @@ class TestAcceptanceLink : public QObject {
     MainWindow w;
     w.show();
     qint64 live = 0;
-    connect(w.source(), &SampleSource::samplesReady, this,
+    connect(w.source(), &IoSource::samplesReady, this,
             [&](const SampleBatch& b) { live += static_cast<qint64>(b.samples.size()); });
     QTRY_VERIFY_WITH_TIMEOUT(live > 100, 10000);  // the live view streams from the port
 

@@ -59,7 +59,7 @@ class TestIoSource : public QObject {
   qint64 samples_ = 0;
 
   void track(IoSource& src) {
-    connect(&src, &SampleSource::samplesReady, this, [this](const SampleBatch& b) {
+    connect(&src, &IoSource::samplesReady, this, [this](const SampleBatch& b) {
       samples_ += static_cast<qint64>(b.samples.size());
       if (!b.samples.empty()) last_x_ = b.samples.back().measured[Channel::x];
     });
@@ -78,7 +78,7 @@ class TestIoSource : public QObject {
     QVERIFY(wait_for_file(link, 5000));
     auto src = serial_source(link);
     track(*src);
-    QSignalSpy up(src.get(), &SampleSource::linkChanged);
+    QSignalSpy up(src.get(), &IoSource::linkChanged);
     src->start();
     QTRY_VERIFY_WITH_TIMEOUT(samples_ > 200, 5000);
     QVERIFY(src->health().up);
@@ -241,8 +241,7 @@ class TestIoSource : public QObject {
     auto src = serial_source(link);
     track(*src);
     QList<bool> states;
-    connect(src.get(), &SampleSource::linkChanged, this,
-            [&](bool up, const QString&) { states.push_back(up); });
+    connect(src.get(), &IoSource::linkChanged, this, [&](bool up, const QString&) { states.push_back(up); });
     samples_ = 0;
     src->start();
     QTRY_VERIFY_WITH_TIMEOUT(states.size() >= 1, 5000);

@@ -130,7 +130,7 @@ class TestMainWindow : public QObject {
     MainWindow w;
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
-    SampleSource* sim = w.source();
+    IoSource* sim = w.source();
     io::SimulatedSource* twin = simulated(sim);
     QVERIFY(twin);
     rig::Setpoints u = sim->lastCommand();
@@ -224,7 +224,7 @@ class TestMainWindow : public QObject {
     double t_last = -1.0, x_max = -1.0;
     int back_steps = 0;
     qint64 n = 0;
-    connect(w.source(), &SampleSource::samplesReady, &w, [&](const SampleBatch& b) {
+    connect(w.source(), &IoSource::samplesReady, &w, [&](const SampleBatch& b) {
       for (const Sample& smp : b.samples) {
         if (smp.t <= t_last) ++back_steps;
         t_last = smp.t;

@@ -37,11 +37,11 @@ QString Watch::text() const {
 }
 
 ExperimentRun::ExperimentRun(CampaignStore& store, rig::RigConfig rig, rig::Protocol protocol,
-                             SampleSource& source, QObject* parent)
+                             IoSource& source, QObject* parent)
     : QObject(parent), store_(store), rig_(std::move(rig)), proto_(std::move(protocol)), src_(source) {
   matrix_ = proto_.matrix();
-  connect(&src_, &SampleSource::samplesReady, this, &ExperimentRun::onSamples);
-  connect(&src_, &SampleSource::linkChanged, this, &ExperimentRun::onLinkChanged);
+  connect(&src_, &IoSource::samplesReady, this, &ExperimentRun::onSamples);
+  connect(&src_, &IoSource::linkChanged, this, &ExperimentRun::onLinkChanged);
 }
 
 ExperimentRun::~ExperimentRun() = default;

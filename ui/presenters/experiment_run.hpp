@@ -19,7 +19,7 @@
 #include "data/stroke_detector.hpp"
 #include "rig/protocol.hpp"
 #include "rig/rig_config.hpp"
-#include "sources/sample_source.hpp"
+#include "sources/io_source.hpp"
 
 namespace hydrocast::ui {
 
@@ -42,7 +42,7 @@ class ExperimentRun : public QObject {
   enum class Phase { idle, retract, settle, heat, extend, paused, finished };
   Q_ENUM(Phase)
 
-  ExperimentRun(CampaignStore& store, rig::RigConfig rig, rig::Protocol protocol, SampleSource& source,
+  ExperimentRun(CampaignStore& store, rig::RigConfig rig, rig::Protocol protocol, IoSource& source,
                 QObject* parent = nullptr);
   ~ExperimentRun() override;
 
@@ -106,7 +106,7 @@ class ExperimentRun : public QObject {
   CampaignStore& store_;
   rig::RigConfig rig_;
   rig::Protocol proto_;
-  SampleSource& src_;
+  IoSource& src_;
   std::vector<Condition> matrix_;
   std::vector<int> todo_;
   size_t pos_ = 0;

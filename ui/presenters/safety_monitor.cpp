@@ -10,10 +10,10 @@ namespace hydrocast::ui {
 SafetyMonitor::SafetyMonitor(const rig::RigConfig& rig, QObject* parent)
     : QObject(parent), max_p_(rig.max_pressure_alarm), max_t_(rig.max_temperature_alarm) {}
 
-void SafetyMonitor::setSource(SampleSource* source) {
+void SafetyMonitor::setSource(IoSource* source) {
   if (src_) disconnect(src_, nullptr, this, nullptr);
   src_ = source;
-  if (src_) connect(src_, &SampleSource::samplesReady, this, &SafetyMonitor::onSamples);
+  if (src_) connect(src_, &IoSource::samplesReady, this, &SafetyMonitor::onSamples);
 }
 
 void SafetyMonitor::setLimits(double max_pressure_pa, double max_temperature_c) {

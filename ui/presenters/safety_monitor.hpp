@@ -11,7 +11,7 @@
 
 #include "data/sample.hpp"
 #include "rig/rig_config.hpp"
-#include "sources/sample_source.hpp"
+#include "sources/io_source.hpp"
 
 namespace hydrocast::ui {
 
@@ -22,7 +22,7 @@ class SafetyMonitor : public QObject {
   Q_ENUM(Level)
 
   SafetyMonitor(const rig::RigConfig& rig, QObject* parent = nullptr);
-  void setSource(SampleSource* source);
+  void setSource(IoSource* source);
   void setLimits(double max_pressure_pa, double max_temperature_c);
   double maxPressure() const { return max_p_; }
   double maxTemperature() const { return max_t_; }
@@ -48,7 +48,7 @@ class SafetyMonitor : public QObject {
 
  private:
   void log(const QString& kind, const QString& msg, double t);
-  SampleSource* src_ = nullptr;
+  IoSource* src_ = nullptr;
   double max_p_, max_t_;
   Level level_ = Level::normal;
   QString msg_;

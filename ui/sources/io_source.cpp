@@ -110,14 +110,13 @@ std::unique_ptr<IoSource> simulated_rig(const io::SimulatedOptions& o) {
   return std::make_unique<IoSource>(std::move(src), name, true, nullptr, initial);
 }
 
-io::SimulatedSource* simulated(SampleSource* s) {
-  auto* io = qobject_cast<IoSource*>(s);
-  return io ? qobject_cast<io::SimulatedSource*>(&io->source()) : nullptr;
+io::SimulatedSource* simulated(IoSource* s) {
+  return s ? qobject_cast<io::SimulatedSource*>(&s->source()) : nullptr;
 }
 
 IoSource::IoSource(std::unique_ptr<io::Source> source, QString name, bool commandable, QObject* parent,
                    const rig::Setpoints& initial)
-    : SampleSource(parent),
+    : QObject(parent),
       src_(std::move(source)),
       name_(std::move(name)),
       commandable_(commandable),

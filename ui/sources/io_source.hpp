@@ -1,22 +1,31 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The desktop app's view of a core/io source (io::Source): the DAQ line
-// protocol over a serial port, Modbus RTU, or any other transport of
-// core/io. Converts its batches, statistics and link states to the app's
-// SampleSource, and the operator's set points (rig::Setpoints, the
-// protocol's own vocabulary) to its command frames, sending only what changed.
-// The built-in simulated rig (io::SimulatedSource) is one of them.
+// The desktop app's one kind of source: a core/io source (io::Source) seen
+// from the GUI thread. Every kind goes through it: the built-in simulated rig
+// (io::SimulatedSource), the DAQ line protocol over a serial port, Modbus RTU
+// or TCP, a text stream, the replay of a campaign file. It passes on the
+// source's batches (at tick rate; per-frame work stays on the source's own
+// thread), turns its statistics and link states into the status bar's link
+// health, and the operator's set points (rig::Setpoints, the protocol's own
+// vocabulary) into its command frames, sending only what changed.
 #pragma once
 
+#include <QObject>
+#include <QString>
 #include <memory>
 #include <optional>
 
 #include "io/link.hpp"
 #include "io/simulated_source.hpp"
 #include "io/source.hpp"
+#include "rig/setpoints.hpp"
 #include "settings/app_settings.hpp"
-#include "sources/sample_source.hpp"
 
 namespace hydrocast::ui {
+
+/// A batch of samples is io::SampleBatch, the one batch type of every source (core/io/source.hpp).
+using io::SampleBatch;
+/// The link's health is io::LinkHealth: up or down with the reason, and io::LinkStats.
+using io::LinkHealth;
 
 /// The link record (io::open_link) of the app's data-source settings: the line protocol, Modbus RTU or TCP
 /// with the chosen register map, a text stream; nullopt for the simulated rig, a replay, or no port chosen.
@@ -35,9 +44,12 @@ class IoSource;
 /// rate and speed, its initial settings as lastCommand(). simulated(source) gives the twin behind it.
 std::unique_ptr<IoSource> simulated_rig(const io::SimulatedOptions& o);
 /// The simulated rig behind `s`, or nullptr when s is another kind of source.
-io::SimulatedSource* simulated(SampleSource* s);
+io::SimulatedSource* simulated(IoSource* s);
 
-class IoSource : public SampleSource {
+/// The app's one source: a core/io source (every kind: the simulated rig, the line protocol, Modbus,
+/// a text stream, a replay) seen from the GUI thread. It delivers the source's batches at tick rate,
+/// its link health, and takes the operator's commands where the rig can be commanded.
+class IoSource : public QObject {
   Q_OBJECT
  public:
   /// `commandable`: the device obeys the operator's commands (valves,
@@ -48,19 +60,33 @@ class IoSource : public SampleSource {
            const rig::Setpoints& initial = {});
   ~IoSource() override;
 
-  QString name() const override { return name_; }
-  void start() override;
-  void stop() override;
-  bool commandable() const override { return commandable_; }
-  void command(const rig::Setpoints& s) override;
-  rig::Setpoints lastCommand() const override { return last_; }
-  LinkHealth health() const override { return health_; }
+  /// Human-readable name ("Simulated rig (...)", "Serial /dev/ttyUSB0, 115200 Bd").
+  QString name() const { return name_; }
+  void start();
+  void stop();
+  /// True when the rig takes the operator's settings through the source (the simulated rig, the line
+  /// protocol, the simulated rig's Modbus map); otherwise the operator acts and confirms.
+  bool commandable() const { return commandable_; }
+  /// Sends the operator's settings to the rig as the DAQ protocol's set points (valve positions, load
+  /// and system pressure, flow set points, shut-off valve, heater), only what changed; ignored when not
+  /// commandable. The twin turns them into its own inputs in one place (rig::inputs_for).
+  void command(const rig::Setpoints& s);
+  /// The settings last sent (or the device's initial settings).
+  rig::Setpoints lastCommand() const { return last_; }
+  LinkHealth health() const { return health_; }
   /// Sends the protocol's ESTOP (the device centres valves 7 and 17 and
-  /// switches the heater off by itself) and records that state.
-  void emergencyStop() override;
-  void clearEmergency() override;
+  /// switches the heater off by itself, and holds that until CLEAR) and records that state.
+  void emergencyStop();
+  /// The operator acknowledged the emergency stop (CLEAR: the device may leave its safe state).
+  void clearEmergency();
 
   io::Source& source() { return *src_; }
+
+ signals:
+  void samplesReady(const hydrocast::io::SampleBatch& batch);
+  /// The link went down (up == false, with a reason) or came back.
+  void linkChanged(bool up, const QString& reason);
+  void healthChanged(const hydrocast::io::LinkHealth& health);
 
  private:
   void onBatch(const io::SampleBatch& b);
@@ -76,3 +102,5 @@ class IoSource : public SampleSource {
 };
 
 }  // namespace hydrocast::ui
+
+Q_DECLARE_METATYPE(hydrocast::Sample)

@@ -19,7 +19,7 @@
 #include "presenters/experiment_run.hpp"
 #include "presenters/matrix_text.hpp"
 #include "settings/theme.hpp"
-#include "sources/sample_source.hpp"
+#include "sources/io_source.hpp"
 
 namespace hydrocast::ui {
 
@@ -309,7 +309,7 @@ void RunPage::refresh() {
 
 // --- wizard ----------------------------------------------------------------------
 
-ExperimentWizard::ExperimentWizard(Campaign& campaign, SampleSource& source, bool resume, QWidget* parent)
+ExperimentWizard::ExperimentWizard(Campaign& campaign, IoSource& source, bool resume, QWidget* parent)
     : QWizard(parent), campaign_(campaign), source_(source), resume_(resume) {
   setWindowTitle(tr("Experiment \u2013 %1").arg(campaign.title()));
   setWizardStyle(QWizard::ModernStyle);

@@ -22,7 +22,7 @@ namespace hydrocast::ui {
 
 class Campaign;
 class ExperimentRun;
-class SampleSource;
+class IoSource;
 
 class ChecklistPage : public QWizardPage {
   Q_OBJECT
@@ -95,7 +95,7 @@ class ExperimentWizard : public QWizard {
  public:
   enum PageId { kStep1, kStep2, kStep3, kMatrix, kRun };
   /// resume: start at the run, with the matrix stored in the campaign.
-  ExperimentWizard(Campaign& campaign, SampleSource& source, bool resume, QWidget* parent = nullptr);
+  ExperimentWizard(Campaign& campaign, IoSource& source, bool resume, QWidget* parent = nullptr);
   ~ExperimentWizard() override;
   ExperimentRun* run() const { return run_.get(); }
   ChecklistPage* checklist(int step) const { return checks_[step - 1]; }
@@ -110,7 +110,7 @@ class ExperimentWizard : public QWizard {
   friend class RunPage;
   void startRun();
   Campaign& campaign_;
-  SampleSource& source_;
+  IoSource& source_;
   bool resume_;
   ChecklistPage* checks_[3];
   MatrixPage* matrix_;

@@ -206,11 +206,11 @@ LiveView::LiveView(QWidget* parent) : QWidget(parent), ring_(kRingSamples), pred
 
 LiveView::~LiveView() = default;
 
-void LiveView::setSource(SampleSource* source) {
+void LiveView::setSource(IoSource* source) {
   if (src_) disconnect(src_, nullptr, this, nullptr);
   src_ = source;
   clear();
-  if (src_) connect(src_, &SampleSource::samplesReady, this, &LiveView::onSamples);
+  if (src_) connect(src_, &IoSource::samplesReady, this, &LiveView::onSamples);
 }
 
 void LiveView::setModel(std::shared_ptr<const predict::Model> m) {

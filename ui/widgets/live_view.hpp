@@ -27,7 +27,7 @@
 #include "plot/sample_ring.hpp"
 #include "predict/realtime.hpp"
 #include "settings/units.hpp"
-#include "sources/sample_source.hpp"
+#include "sources/io_source.hpp"
 
 class QAction;
 class QCheckBox;
@@ -44,7 +44,7 @@ class LiveView : public QWidget {
  public:
   explicit LiveView(QWidget* parent = nullptr);
   ~LiveView() override;
-  void setSource(SampleSource* source);
+  void setSource(IoSource* source);
   void setWindowSeconds(double s);
   double windowSeconds() const { return window_s_; }
   /// The ring's reach at 1 kHz [s], and the longest window.
@@ -136,7 +136,7 @@ class LiveView : public QWidget {
   void redraw();
   void updateScrollBar();
   void updateMarkers();
-  SampleSource* src_ = nullptr;
+  IoSource* src_ = nullptr;
   SampleRing ring_;
   Units units_;
   std::vector<PlotPanel*> panels_;

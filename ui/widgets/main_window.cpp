@@ -445,9 +445,9 @@ void MainWindow::applySource(const SourceSettings& s) {
   }
   live_->setSource(source_.get());
   safety_.setSource(source_.get());
-  connect(source_.get(), &SampleSource::healthChanged, this, &MainWindow::onHealth);
-  connect(source_.get(), &SampleSource::samplesReady, this, &MainWindow::onSamplesForRecording);
-  connect(source_.get(), &SampleSource::linkChanged, this, [this](bool up, const QString& why) {
+  connect(source_.get(), &IoSource::healthChanged, this, &MainWindow::onHealth);
+  connect(source_.get(), &IoSource::samplesReady, this, &MainWindow::onSamplesForRecording);
+  connect(source_.get(), &IoSource::linkChanged, this, [this](bool up, const QString& why) {
     const Event e =
         io::make_event(kNaN, QStringLiteral("link"), up ? tr("link up") : tr("link lost: %1").arg(why));
     if (!(wizard_ && wizard_->run())) logEvent(e);  // the run logs its own link events

@@ -16,7 +16,7 @@
 #include "presenters/campaign.hpp"
 #include "presenters/safety_monitor.hpp"
 #include "settings/app_settings.hpp"
-#include "sources/sample_source.hpp"
+#include "sources/io_source.hpp"
 
 class QLabel;
 class QLineEdit;
@@ -63,7 +63,7 @@ class MainWindow : public QMainWindow {
   AppSettings& settings() { return settings_; }
 
   Campaign* campaign() const { return campaign_.get(); }
-  SampleSource* source() const { return source_.get(); }
+  IoSource* source() const { return source_.get(); }
   SafetyMonitor& safety() { return safety_; }
   LiveView* liveView() const { return live_; }
   ExperimentWizard* wizard() const;
@@ -99,7 +99,7 @@ class MainWindow : public QMainWindow {
 
   AppSettings settings_;
   std::unique_ptr<Campaign> campaign_;
-  std::unique_ptr<SampleSource> source_;
+  std::unique_ptr<IoSource> source_;
   SafetyMonitor safety_;
   StrokeListModel strokes_;
   EventLogModel events_;
