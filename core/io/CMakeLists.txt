@@ -17,7 +17,7 @@ hc_core_library(hc_io
     calibration.cpp
     link_lifecycle.hpp link_lifecycle.cpp
     serial_port_worker.hpp serial_port_worker.cpp
-    serial_line_transport.hpp serial_line_transport.cpp
+    serial_line_source.hpp serial_line_source.cpp
     simulated_source.hpp simulated_source.cpp
     replay_source.hpp replay_source.cpp
     mock_transport.hpp calibration.hpp ports.hpp

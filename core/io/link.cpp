@@ -8,7 +8,7 @@
 
 #include "io/modbus_map.hpp"
 #include "io/modbus_rtu_source.hpp"
-#include "io/serial_line_transport.hpp"
+#include "io/serial_line_source.hpp"
 #include "io/text_profile.hpp"
 #include "io/text_stream_source.hpp"
 
@@ -56,7 +56,7 @@ std::unique_ptr<Source> open_link(const LinkSettings& s) {
       if (s.baud > 0) o.baud = s.baud;
       o.rate_hz = s.rate_hz;
       o.calibration = s.calibration;
-      return std::make_unique<SerialLineTransport>(std::move(o));
+      return std::make_unique<SerialLineSource>(std::move(o));
     }
     case Wire::modbus_rtu:
     case Wire::modbus_tcp: {

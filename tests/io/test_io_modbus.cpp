@@ -29,7 +29,7 @@
 #include "io/link.hpp"
 #include "io/modbus_map.hpp"
 #include "io/modbus_rtu_source.hpp"
-#include "io/serial_line_transport.hpp"
+#include "io/serial_line_source.hpp"
 #include "io/text_stream_source.hpp"
 #include "link_harness.hpp"
 #include "modbus_peers.hpp"
@@ -751,7 +751,7 @@ TEST(Link, OneRecordBuildsEveryWire) {
     EXPECT_NE(std::string(e.what()).find("port"), std::string::npos) << e.what();
   }
   s.port = QStringLiteral("/dev/null");
-  EXPECT_NE(dynamic_cast<io::SerialLineTransport*>(io::open_link(s).get()), nullptr);
+  EXPECT_NE(dynamic_cast<io::SerialLineSource*>(io::open_link(s).get()), nullptr);
   EXPECT_TRUE(io::takes_commands(s));
   s.wire = io::Wire::modbus_rtu;
   EXPECT_NE(dynamic_cast<io::ModbusRtuSource*>(io::open_link(s).get()), nullptr);

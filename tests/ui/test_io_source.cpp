@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The app on a real serial link: IoSource over io::SerialLineTransport to
+// The app on a real serial link: IoSource over io::SerialLineSource to
 // hydrocast-rig on a pseudo-terminal. The operator's settings reach the rig
 // as protocol commands (the piston moves at the speed the flow gives), the
 // emergency stop reaches it (the rig's own log records its safe state and
@@ -21,7 +21,7 @@
 #include "../support/source_dir.hpp"
 #include "io/modbus_map.hpp"
 #include "io/modbus_rtu_source.hpp"
-#include "io/serial_line_transport.hpp"
+#include "io/serial_line_source.hpp"
 #include "io/text_profile.hpp"
 #include "rig/campaign_runner.hpp"
 #include "rig/rig_config.hpp"
@@ -46,7 +46,7 @@ std::unique_ptr<IoSource> serial_source(const QString& link) {
   io::SerialLineOptions o;
   o.port = link;
   o.baud = 921600;
-  return std::make_unique<IoSource>(std::make_unique<io::SerialLineTransport>(o), QStringLiteral("test"),
+  return std::make_unique<IoSource>(std::make_unique<io::SerialLineSource>(o), QStringLiteral("test"),
                                     true);
 }
 

@@ -9,7 +9,7 @@
 #include "accept/twin_runner.hpp"
 #include "data/campaign_store.hpp"
 #include "io/rig_link_port.hpp"
-#include "io/serial_line_transport.hpp"
+#include "io/serial_line_source.hpp"
 #include "sources/io_source.hpp"
 
 namespace hydrocast::ui {

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "io/modbus_rtu_source.hpp"
-#include "io/serial_line_transport.hpp"
+#include "io/serial_line_source.hpp"
 #include "rig/campaign_runner.hpp"
 
 namespace hydrocast::ui {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "io/serial_line_transport.hpp"
+#include "io/serial_line_source.hpp"
 
 #include <QTimer>
 #include <cmath>
@@ -141,12 +141,12 @@ class SerialLineWorker : public SerialPortWorker {
   ArrivalLatency latency_;
 };
 
-SerialLineTransport::SerialLineTransport(SerialLineOptions opt, QObject* parent)
+SerialLineSource::SerialLineSource(SerialLineOptions opt, QObject* parent)
     : ThreadedSource(parent), opt_(std::move(opt)) {}
 
-SerialLineTransport::~SerialLineTransport() { stop(); }
+SerialLineSource::~SerialLineSource() { stop(); }
 
-void SerialLineTransport::start() {
+void SerialLineSource::start() {
   if (running()) return;
   start_worker(new SerialLineWorker(opt_), QStringLiteral("hc-serial"), QThread::TimeCriticalPriority,
                LinkState::connecting);
@@ -154,4 +154,4 @@ void SerialLineTransport::start() {
 
 }  // namespace hydrocast::io
 
-#include "serial_line_transport.moc"
+#include "serial_line_source.moc"

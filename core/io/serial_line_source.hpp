@@ -35,11 +35,11 @@ struct SerialLineOptions {
 
 class SerialLineWorker;
 
-class SerialLineTransport : public ThreadedSource {
+class SerialLineSource : public ThreadedSource {
   Q_OBJECT
  public:
-  explicit SerialLineTransport(SerialLineOptions opt, QObject* parent = nullptr);
-  ~SerialLineTransport() override;
+  explicit SerialLineSource(SerialLineOptions opt, QObject* parent = nullptr);
+  ~SerialLineSource() override;
   /// stop() sends STOP, closes the port and ends the worker thread; batches
   /// still pending are delivered before stateChanged(closed).
   void start() override;
