@@ -61,6 +61,17 @@ function(hc_test_defaults tgt)
   endif()
 endfunction()
 
+# hc_app_code(<target>...): the GUI, the report and the programs' own code at
+# -O2 in the release build (Debian's own level; 0.85 x the compile time of
+# -O3): their work is laying out, parsing and calling core/, whose libraries
+# keep -O3 for the numerics. No -ffast-math at either level, so IEEE results
+# do not change.
+function(hc_app_code)
+  foreach(tgt ${ARGN})
+    target_compile_options(${tgt} PRIVATE $<$<CONFIG:Release>:-O2>)
+  endforeach()
+endfunction()
+
 # hc_core_library(<name> SOURCES ... [DEPS ...]): a core/ module library.
 function(hc_core_library name)
   cmake_parse_arguments(A "" "" "SOURCES;DEPS" ${ARGN})
@@ -108,6 +119,16 @@ endfunction()
 set(HC_PCH_STD_HEADERS <algorithm> <array> <cmath> <cstdint> <cstdio> <cstdlib> <filesystem> <fstream> <functional>
   <map> <memory> <optional> <random> <set> <sstream> <stdexcept> <string> <string_view> <vector>)
 
+# hc_labels_built(): in hc_gtest and hc_qtest, sets hc_build_it to FALSE when
+# A_LABELS name a kind of run this build leaves out (bench without HC_BENCH,
+# soak without HC_SOAK; scripts/test.sh builds them only with --all).
+macro(hc_labels_built)
+  set(hc_build_it TRUE)
+  if(("bench" IN_LIST A_LABELS AND NOT HC_BENCH) OR ("soak" IN_LIST A_LABELS AND NOT HC_SOAK))
+    set(hc_build_it FALSE)
+  endif()
+endmacro()
+
 # hc_gtest(<name> LABELS ... SOURCES ... DEPS ...): a GoogleTest executable
 # registered with ctest under the given labels (core, io, ...).
 # No absolute path is compiled into a test: a test finds the source tree from
@@ -115,12 +136,19 @@ set(HC_PCH_STD_HEADERS <algorithm> <array> <cmath> <cstdint> <cstdio> <cstdlib> 
 # object files are the same in every clone and ccache reuses them.
 function(hc_gtest name)
   cmake_parse_arguments(A "" "TIMEOUT" "LABELS;SOURCES;DEPS" ${ARGN})
-  if(HC_FUZZ)
+  hc_labels_built()
+  if(HC_FUZZ OR NOT hc_build_it)
     return()
   endif()
   add_executable(${name} ${A_SOURCES})
   # no GoogleTest test declares a QObject: no moc scan, no empty mocs_compilation.cpp to compile
   set_target_properties(${name} PROPERTIES AUTOMOC OFF)
+  # a test of several files is one unity source: the shared header is loaded (1.5-2 s) and
+  # GoogleTest's templates instantiated once for the program instead of once per file
+  list(LENGTH A_SOURCES n_sources)
+  if(n_sources GREATER 1)
+    hc_unity(${name})
+  endif()
   target_link_libraries(${name} PRIVATE ${A_DEPS} GTest::gtest GTest::gtest_main Threads::Threads)
   hc_target_defaults(${name})
   # the family's shared header: core tests, and the core/io tests (Qt Core, position-independent);
@@ -165,9 +193,15 @@ function(hc_fuzz_target name)
       -max_len=8192 ${A_CORPUS})
     set_tests_properties(${name} PROPERTIES LABELS fuzz TIMEOUT 7200)
   else()
-    add_executable(${name}_replay ${A_SOURCE} ${PROJECT_SOURCE_DIR}/tests/support/fuzz_replay_main.cpp)
+    # the replay driver's main, compiled once for every target
+    if(NOT TARGET hc_fuzz_replay_main)
+      add_library(hc_fuzz_replay_main STATIC ${PROJECT_SOURCE_DIR}/tests/support/fuzz_replay_main.cpp)
+      set_target_properties(hc_fuzz_replay_main PROPERTIES AUTOMOC OFF)
+      hc_target_defaults(hc_fuzz_replay_main)
+    endif()
+    add_executable(${name}_replay ${A_SOURCE})
     set_target_properties(${name}_replay PROPERTIES AUTOMOC OFF)
-    target_link_libraries(${name}_replay PRIVATE ${A_DEPS})
+    target_link_libraries(${name}_replay PRIVATE ${A_DEPS} hc_fuzz_replay_main)
     hc_target_defaults(${name}_replay)
     add_test(NAME ${name}_replay COMMAND ${name}_replay ${A_CORPUS})
     set_tests_properties(${name}_replay PROPERTIES LABELS "${A_LABEL}" TIMEOUT 300)

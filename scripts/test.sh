@@ -28,12 +28,15 @@ if command -v ccache >/dev/null 2>&1; then
 fi
 start=$(date +%s)
 
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "${LAUNCHER[@]}" >/dev/null
+# benchmarks and soak tests are built only when they run (--all)
+EXTRA=OFF
+if [ "$ALL" -eq 1 ]; then EXTRA=ON; fi
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DHC_BENCH=$EXTRA -DHC_SOAK=$EXTRA "${LAUNCHER[@]}" >/dev/null
 cmake --build build -j "$JOBS"
 # the sanitizer tree: -O1 with line tables only (what ASan and UBSan need for their reports; about 0.4 x
 # the compile time of -O2 -g), and only the executables of its tests (no CLI, no end-to-end tests)
 cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHC_SANITIZE=ON -DHC_WITH_QT=OFF \
-  -DHC_WITH_MPI=OFF -DHC_BENCH=OFF -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+  -DHC_WITH_MPI=OFF -DHC_BENCH=OFF -DHC_SOAK=OFF -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" "${LAUNCHER[@]}" >/dev/null
 ASAN_TARGETS=()
 while read -r t; do

@@ -42,5 +42,6 @@ target_link_libraries(hc_ui PUBLIC Qt6::Widgets Qt6::Charts Qt6::Svg Qt6::Serial
 target_compile_definitions(hc_ui PUBLIC HC_VERSION="${PROJECT_VERSION}")
 hc_target_defaults(hc_ui)
 hc_unity(hc_ui)
+hc_app_code(hc_ui)
 
 # Translations: compiled into hc_report (ui/report/CMakeLists.txt), which hc_ui links.

@@ -14,6 +14,7 @@
 
 #include <QColor>
 #include <QImage>
+#include <QRegularExpression>
 #include <QString>
 #include <QXmlStreamReader>
 #include <array>
@@ -24,7 +25,6 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -353,9 +353,10 @@ TEST(Report, PdfPagesTextAndDrawnCharts) {
   EXPECT_EQ(f.pdf_info["format"], "pdf");
   const CmdResult info = run("pdfinfo " + f.pdf.string(), f.dir);
   ASSERT_EQ(info.code, 0) << info.err;
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(info.out, m, std::regex("Pages:\\s+(\\d+)")));
-  const int pages = std::stoi(m[1]);
+  const QRegularExpressionMatch m =
+      QRegularExpression(R"(Pages:\s+(\d+))").match(QString::fromStdString(info.out));
+  ASSERT_TRUE(m.hasMatch()) << info.out;
+  const int pages = m.captured(1).toInt();
   EXPECT_EQ(pages, f.pdf_info["pages"].get<int>());
   EXPECT_GE(pages, 5);
   EXPECT_NE(info.out.find("(A4)"), std::string::npos) << info.out;

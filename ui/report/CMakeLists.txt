@@ -13,6 +13,7 @@ target_compile_definitions(hc_report_model PRIVATE HC_VERSION="${PROJECT_VERSION
 set_target_properties(hc_report_model PROPERTIES AUTOMOC OFF)
 hc_target_defaults(hc_report_model)
 hc_unity(hc_report_model)
+hc_app_code(hc_report_model)
 
 # hc_report: the renderers that only lay out pages (HTML with inline SVG, PDF)
 # through the one chart renderer on Qt Charts (chart_render.cpp), the same as
@@ -24,6 +25,7 @@ target_link_libraries(hc_report PUBLIC hc_report_model Qt6::Widgets Qt6::Charts 
 set_target_properties(hc_report PROPERTIES AUTOMOC OFF)
 hc_target_defaults(hc_report)
 hc_unity(hc_report)
+hc_app_code(hc_report)
 
 # Translations (docs/gui.md, "Translations"): translations/hydrocast_<lang>.ts
 # hold every tr() string of ui/ and app/gui; `cmake --build B --target

@@ -8,6 +8,8 @@
 #include "../../support/source_dir.hpp"
 
 namespace hctest {
+/// 1 L/min in m^3/s, the rig files' flow unit.
+inline constexpr double kLmin = 1e-3 / 60.0;
 inline std::string read_file(const std::string& p) {
   std::ifstream in(p, std::ios::binary);
   std::stringstream ss;

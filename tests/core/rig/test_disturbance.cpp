@@ -25,7 +25,8 @@ using namespace hydrocast::rig;
 
 namespace {
 
-constexpr double kLmin = 1e-3 / 60.0, kMPa = 1e6;
+using hctest::kLmin;
+constexpr double kMPa = 1e6;
 const double kPi = std::numbers::pi;
 
 Disturbance step(double size, double rise) {

@@ -18,7 +18,7 @@ using namespace hydrocast::rig;
 
 namespace {
 
-constexpr double kLmin = 1e-3 / 60.0;
+using hctest::kLmin;
 
 struct Snapshot {
   double t;

@@ -1,8 +1,11 @@
 # the text-stream profile and line parser: Qt-free, compiled in here (core/io needs Qt and is not in the fuzz tree)
 hc_fuzz_target(fuzz_text_line SOURCE fuzz_text_line.cpp CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus LABEL core
   DEPS hc_data nlohmann_json::nlohmann_json)
+# (the release tree has core/io: its replay links the library instead of compiling the source again)
 if(HC_FUZZ)
   target_sources(fuzz_text_line PRIVATE ${PROJECT_SOURCE_DIR}/core/io/text_profile.cpp)
+elseif(TARGET hc_io)
+  target_link_libraries(fuzz_text_line_replay PRIVATE hc_io)
 else()
   target_sources(fuzz_text_line_replay PRIVATE ${PROJECT_SOURCE_DIR}/core/io/text_profile.cpp)
 endif()
