@@ -9,7 +9,11 @@ function(hc_target_defaults tgt)
     target_compile_options(${tgt} PRIVATE -Wno-restrict)
   endif()
   if(HC_SANITIZE)
-    target_compile_options(${tgt} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    # UBSan without its pointer-overflow check: g++ instruments every pointer increment, which made the
+    # Eigen-heavy libraries compile 1.25-1.3 x slower; a pointer that overflows and is then used is still an
+    # access out of bounds, which ASan reports.
+    target_compile_options(${tgt} PRIVATE -fsanitize=address,undefined -fno-sanitize=pointer-overflow
+      -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
     target_link_options(${tgt} PRIVATE -fsanitize=address,undefined)
   endif()
   if(HC_FUZZ)
