@@ -4,11 +4,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "common/enum_names.hpp"
+#include "numeric/text.hpp"
 #include "numeric/units.hpp"
 
 namespace hydrocast::accept {
@@ -229,12 +229,10 @@ Plan parse_plan_json(std::string_view text) {
 }
 
 Plan load_plan_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw PlanError("", "cannot open plan file '" + path + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  const std::optional<std::string> text = read_whole_file(path);
+  if (!text) throw PlanError("", "cannot open plan file '" + path + "'");
   try {
-    return parse_plan_json(ss.str());
+    return parse_plan_json(*text);
   } catch (const PlanError& e) {
     throw PlanError(e.field, "plan file '" + path + "': " + e.what());
   }

@@ -4,11 +4,12 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+
+#include "numeric/text.hpp"
 
 namespace hydrocast::io {
 
@@ -282,8 +283,8 @@ ModbusMap ModbusMap::parse(const std::string& text, const std::string& origin) {
   if (!any) fail(origin, "channels", "names no channel");
   if (j.contains("commands")) {
     static const std::vector<std::string> cmds = {
-        "heartbeat",        "valve7",        "valve17", "relief25_kpa",
-        "throttle9_ml_min", "valve8_ml_min", "heater",  "heater_setpoint_cdeg",
+        "heartbeat",        "valve7",        "valve17",      "relief25_kpa",
+        "throttle9_ml_min", "valve8_ml_min", "heater",       "heater_setpoint_cdeg",
         "command",          "rate_hz",       "relief23_kpa", "shutoff26"};
     if (!j["commands"].is_object()) fail(origin, "commands", "must be an object");
     for (const auto& [k, v] : j["commands"].items()) {
@@ -306,13 +307,12 @@ std::string ModbusMap::shipped(const std::string& name) {
 ModbusMap ModbusMap::load(const std::string& path_or_name) {
   const std::string s = shipped(path_or_name);
   if (!s.empty()) return parse(s, path_or_name + ".json (shipped)");
-  std::ifstream f(path_or_name);
-  if (!f)
-    throw std::runtime_error(path_or_name +
-                             ": cannot read the register map (a file, or hydrocast-rig / generic-daq / ethernet-io)");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return parse(ss.str(), path_or_name);
+  const std::optional<std::string> text = read_whole_file(path_or_name);
+  if (!text)
+    throw std::runtime_error(
+        path_or_name +
+        ": cannot read the register map (a file, or hydrocast-rig / generic-daq / ethernet-io)");
+  return parse(*text, path_or_name);
 }
 
 std::vector<ReadBlock> ModbusMap::plan() const {

@@ -3,10 +3,11 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+
+#include "numeric/text.hpp"
 
 namespace hydrocast::io {
 
@@ -132,12 +133,10 @@ TextProfile parse_text_profile(const std::string& text) {
 }
 
 TextProfile load_text_profile(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw TextProfileError("cannot read " + path);
-  std::stringstream ss;
-  ss << f.rdbuf();
+  const std::optional<std::string> text = read_whole_file(path);
+  if (!text) throw TextProfileError("cannot read " + path);
   try {
-    return parse_text_profile(ss.str());
+    return parse_text_profile(*text);
   } catch (const TextProfileError& e) {
     throw TextProfileError(path + ": " + e.what());
   }

@@ -2,9 +2,9 @@
 #include "rig/protocol.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include "numeric/text.hpp"
 #include "numeric/units.hpp"
 
 namespace hydrocast::rig {
@@ -268,12 +268,10 @@ Protocol parse_protocol_json(std::string_view text) {
 }
 
 Protocol load_protocol_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ProtocolError("", "cannot open protocol file '" + path + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  const std::optional<std::string> text = read_whole_file(path);
+  if (!text) throw ProtocolError("", "cannot open protocol file '" + path + "'");
   try {
-    return parse_protocol_json(ss.str());
+    return parse_protocol_json(*text);
   } catch (const ProtocolError& e) {
     throw ProtocolError(e.field, "protocol file '" + path + "': " + e.what());
   }

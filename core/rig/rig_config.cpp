@@ -4,12 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <vector>
 
+#include "numeric/text.hpp"
 #include "physics/flow_balance.hpp"
 
 namespace hydrocast::rig {
@@ -295,12 +295,10 @@ RigConfig parse_rig_json(std::string_view text) {
 }
 
 RigConfig load_rig_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw RigFileError("", "cannot open rig file '" + path + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  const std::optional<std::string> text = read_whole_file(path);
+  if (!text) throw RigFileError("", "cannot open rig file '" + path + "'");
   try {
-    return parse_rig_json(ss.str());
+    return parse_rig_json(*text);
   } catch (const RigFileError& e) {
     throw RigFileError(e.field, std::string("rig file '") + path + "': " + e.what());
   }
