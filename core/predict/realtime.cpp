@@ -452,14 +452,30 @@ HC_AVX2 HC_INLINE __m256d block_sum_fixed(const double* blk, Src s) noexcept {
   }
 }
 
+// The residual inputs of a network whose output scaler is folded, added to
+// the output layer's values in registers before they are stored (finish()
+// would read them back from memory, add and store again: a round trip
+// through the store buffer on the cascade's critical path, once for stage
+// 2's change-over-input outputs and once for stage 3's x0). The same
+// additions as finish(), so the same bits.
+struct FusedResidual {
+  const double* all = nullptr;  ///< raw input k added to output k (residual_all); padding lanes get junk
+  const double* one = nullptr;  ///< this raw input added to output 0 (residual)
+};
+
 template <ExpMode M, int NIn, int NOut, bool Hidden, bool LateLast, class Src, class Dst>
-HC_AVX2 HC_INLINE void dense_fixed(const Layer& L, const double* params, Src in, Dst out) noexcept {
+HC_AVX2 HC_INLINE void dense_fixed(const Layer& L, const double* params, Src in, Dst out,
+                                   FusedResidual res = {}) noexcept {
   constexpr int blocks = (NOut + 3) / 4;
   constexpr std::size_t stride = 4 + 4 * static_cast<std::size_t>(NIn);
   const double* blk = params + L.w;
   for (int ib = 0; ib < blocks; ++ib, blk += stride) {
     __m256d z = block_sum_fixed<M, NIn, LateLast>(blk, in);
     if (Hidden || L.sigmoid) z = sigmoid4<M>(z);
+    if constexpr (!Hidden) {
+      if (res.all != nullptr) z = _mm256_add_pd(z, load4_separately(res.all + 4 * ib));
+      if (res.one != nullptr && ib == 0) z = _mm256_add_pd(z, _mm256_zextpd128_pd256(_mm_load_sd(res.one)));
+    }
     put(out, ib, z);
   }
 }
@@ -506,17 +522,25 @@ LayerKernel sized_kernel(ExpMode mode, const Layer& L) {
   return L.sigmoid ? kSized<ExpMode::Fast, true>[i] : kSized<ExpMode::Fast, false>[i];
 }
 
+// With the output scaler folded (the fast mode's linear outputs) the residual
+// is added in the output layer; otherwise finish() adds it after the scaler.
+HC_AVX2 HC_INLINE FusedResidual fused_residual(const Net& n, const double* x) noexcept {
+  if (!n.out_folded) return {};
+  return {n.residual_all ? x : nullptr, n.residual >= 0 ? x + n.residual : nullptr};
+}
+
 template <ExpMode M, bool LateLast, int Last, int L, int NIn, int NOut>
-HC_AVX2 HC_INLINE void layer_fixed(const Net& n, const double* params, const double* in,
+HC_AVX2 HC_INLINE void layer_fixed(const Net& n, const double* params, const double* x, const double* in,
                                    __m256d (&h)[2][kMaxBlocks], double* y) noexcept {
   const Layer& ly = n.layers[static_cast<std::size_t>(L)];
   constexpr bool hidden = L != Last, late = LateLast && L == 0;
   if constexpr (L == 0 && L == Last) {
-    dense_fixed<M, NIn, NOut, hidden, late>(ly, params, MemIn{in}, MemOut{y});
+    dense_fixed<M, NIn, NOut, hidden, late>(ly, params, MemIn{in}, MemOut{y}, fused_residual(n, x));
   } else if constexpr (L == 0) {
     dense_fixed<M, NIn, NOut, hidden, late>(ly, params, MemIn{in}, RegOut{h[0]});
   } else if constexpr (L == Last) {
-    dense_fixed<M, NIn, NOut, hidden, late>(ly, params, RegIn{h[(L + 1) & 1]}, MemOut{y});
+    dense_fixed<M, NIn, NOut, hidden, late>(ly, params, RegIn{h[(L + 1) & 1]}, MemOut{y},
+                                            fused_residual(n, x));
   } else {
     dense_fixed<M, NIn, NOut, hidden, late>(ly, params, RegIn{h[(L + 1) & 1]}, RegOut{h[L & 1]});
   }
@@ -531,8 +555,8 @@ HC_AVX2 HC_INLINE void net_fixed_layers(const Net& n, const double* params, cons
   __m256d h[2][kMaxBlocks];
   alignas(64) double scaled[kMaxUnits + 4];
   const double* in = scale_inputs(n, x, scaled);
-  (layer_fixed<M, LateLast, last, L, w[L], w[L + 1]>(n, params, in, h, y), ...);
-  finish(n, x, y);
+  (layer_fixed<M, LateLast, last, L, w[L], w[L + 1]>(n, params, x, in, h, y), ...);
+  if (!n.out_folded) finish(n, x, y);  // else the residual is added in the output layer (fused_residual)
 }
 
 // LateLast: the last input is computed just before the call (see block_sum).
