@@ -142,6 +142,25 @@ int cmd_position(const std::vector<std::string>& args) {
       .flag("no-interpolate", "close only at samples (no crossing between samples)")
       .flag("json", "print one JSON object");
   if (!o.parse(args)) return 0;
+  // the options' values, checked before the campaign is read and the stopping delay calibrated (seconds)
+  const std::string delay_mode = o.str("delay");
+  if (delay_mode != "map" && delay_mode != "constant")
+    throw UsageError("--delay: '" + delay_mode + "' is neither map nor constant");
+  const std::string stop_choice = o.str("stop-model");
+  if (stop_choice != "none" && stop_choice != "learned")
+    throw UsageError("--stop-model: '" + stop_choice + "' is neither learned nor none");
+  const std::string stop_base = o.str("stop-base");
+  if (stop_base != "model" && stop_base != "kinematic")
+    throw UsageError("--stop-base: '" + stop_base + "' is neither model nor kinematic");
+  eval::StopOracle oracle = eval::StopOracle::none;
+  try {
+    oracle = eval::parse_stop_oracle(o.str("stop-oracle"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--stop-oracle: ") + e.what());
+  }
+  if (o.integer("stop-approaches") < 1) throw UsageError("--stop-approaches: at least 1");
+  if (stop_choice == "learned" && delay_mode != "map")
+    throw UsageError("--stop-model learned needs the delay map (--delay map)");
   const eval::CampaignData data = eval::load_campaign(o.str("campaign"));
   const auto seed = static_cast<std::uint64_t>(o.integer("seed"));
   std::optional<predict::Model> model;
@@ -166,9 +185,12 @@ int cmd_position(const std::vector<std::string>& args) {
   }
   auto make_plant = [&] { return std::make_unique<eval::TwinPlant>(data.rig); };
 
-  const std::string delay_mode = o.str("delay");
-  if (delay_mode != "map" && delay_mode != "constant")
-    throw UsageError("--delay: '" + delay_mode + "' is neither map nor constant");
+  // a disturbed campaign: each approach meets its stroke's scenario in the last 200 ms before the target
+  std::optional<rig::Protocol> proto;
+  if (!data.protocol_json.empty()) proto = rig::parse_protocol_json(data.protocol_json);
+  const bool disturbed = proto && proto->scenarios && !o.on("steady");
+  if (oracle != eval::StopOracle::none && (stop_choice != "learned" || !disturbed))
+    throw UsageError("--stop-oracle needs --stop-model learned on a disturbed campaign (a schedule to read)");
   nlohmann::json out;
   double delay = 0.0;
   eval::DelayMap map;
@@ -219,10 +241,6 @@ int cmd_position(const std::vector<std::string>& args) {
     use_map = false;
   }
   const std::string mode_used = use_map ? "map" : "constant";
-  // a disturbed campaign: each approach meets its stroke's scenario in the last 200 ms before the target
-  std::optional<rig::Protocol> proto;
-  if (!data.protocol_json.empty()) proto = rig::parse_protocol_json(data.protocol_json);
-  const bool disturbed = proto && proto->scenarios && !o.on("steady");
   auto scenarios_of = [&](const std::vector<int>& idx) {
     std::vector<std::pair<Condition, std::string>> sc;
     for (int i : idx) {
@@ -241,21 +259,7 @@ int cmd_position(const std::vector<std::string>& args) {
     const std::string which = eval::learned_predictor_of(*model, o.str("predictor"));
     strategies.push_back(use_map ? eval::model_strategy(*model, which, -1.0, &map, ls.speed_samples)
                                  : eval::model_strategy(*model, which));
-    stop_mode = o.str("stop-model");
-    if (stop_mode != "none" && stop_mode != "learned")
-      throw UsageError("--stop-model: '" + stop_mode + "' is neither learned nor none");
-    const std::string stop_base = o.str("stop-base");
-    if (stop_base != "model" && stop_base != "kinematic")
-      throw UsageError("--stop-base: '" + stop_base + "' is neither model nor kinematic");
-    eval::StopOracle oracle = eval::StopOracle::none;
-    try {
-      oracle = eval::parse_stop_oracle(o.str("stop-oracle"));
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(std::string("--stop-oracle: ") + e.what());
-    }
-    if (oracle != eval::StopOracle::none && (stop_mode != "learned" || !disturbed))
-      throw UsageError(
-          "--stop-oracle needs --stop-model learned on a disturbed campaign (a schedule to read)");
+    stop_mode = stop_choice;
     if (stop_mode == "learned") {
       if (!use_map) throw UsageError("--stop-model learned needs the delay map (--delay map)");
       eval::StrategySpec& ms = strategies.back();
@@ -265,7 +269,6 @@ int cmd_position(const std::vector<std::string>& args) {
       cs.seed = seed;
       cs.threads = static_cast<int>(o.integer("threads"));
       cs.approaches_per_condition = static_cast<int>(o.integer("stop-approaches"));
-      if (cs.approaches_per_condition < 1) throw UsageError("--stop-approaches: at least 1");
       cs.oracle = oracle;
       if (disturbed)
         cs.disturbance =

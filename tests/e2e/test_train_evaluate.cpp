@@ -3,8 +3,11 @@
 // the default campaign (built by e2e_default_campaign): the evaluation object
 // has every key of docs/training.md with finite numbers, and it was computed
 // on the model's test strokes, disjoint from its training and validation
-// strokes.
+// strokes. `position` refuses bad options of the learned stop before it
+// calibrates.
 #include <gtest/gtest.h>
+
+#include "cli_support.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -149,4 +152,31 @@ TEST(TrainEvaluate, QuickLmModelEvaluatesEveryModelOnTheTestStrokes) {
   EXPECT_NEAR(static_cast<double>(test.size()), 0.2 * static_cast<double>(test.size() + fit.size()), 1.0);
   EXPECT_GE(j["test_rows"].get<std::size_t>(), test.size());
   EXPECT_TRUE(j["truth_available"].get<bool>());
+}
+
+// A bad value of the learned stop's options is refused at once, not after the several seconds of the
+// stopping-delay calibration: the calibration's first line never appears.
+TEST(TrainEvaluate, PositionRefusesBadStopOptionsBeforeCalibrating) {
+  const std::filesystem::path dir = env("HC_E2E_DIR", "e2e");
+  const std::filesystem::path campaign = dir / "default.hcdb";
+  ASSERT_TRUE(std::filesystem::exists(campaign)) << campaign << " (made by e2e_default_campaign)";
+  const std::string cli = env("HC_BIN_DIR", ".") + "/hydrocast-cli position --campaign " + campaign.string();
+  struct Case {
+    const char* options;
+    const char* message;
+  };
+  for (const Case& c :
+       {Case{"--stop-model bogus", "--stop-model: 'bogus' is neither learned nor none"},
+        Case{"--stop-base bogus", "--stop-base: 'bogus' is neither model nor kinematic"},
+        Case{"--stop-oracle bogus", "--stop-oracle:"},
+        Case{"--stop-approaches 0", "--stop-approaches: at least 1"},
+        Case{"--stop-model learned --delay constant", "needs the delay map"},
+        // the default campaign is steady: no disturbance schedule to read
+        Case{"--stop-oracle now", "--stop-oracle needs --stop-model learned on a disturbed campaign"}}) {
+    SCOPED_TRACE(c.options);
+    const hctest::e2e::CmdResult r = hctest::e2e::run(cli + " " + c.options, dir);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+    EXPECT_EQ(r.out.find("stopping_delay_ms"), std::string::npos) << r.out;
+  }
 }
