@@ -20,6 +20,7 @@
 #include <unordered_map>
 
 #include "data/campaign_store.hpp"
+#include "numeric/text.hpp"
 
 namespace hydrocast {
 
@@ -419,12 +420,6 @@ std::optional<Binding> resolve_column(const std::string& target, size_t row, con
 
 // --- records ----------------------------------------------------------------
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-  return s;
-}
-
 /// RFC 4180 records: cells separated by the delimiter, "quoted" cells with
 /// "" for a quote, LF or CRLF line ends; blank lines are skipped.
 class RecordReader {
@@ -437,7 +432,7 @@ class RecordReader {
   bool next(std::vector<std::string_view>& cells) {
     while (pos_ < text_.size()) {
       read_record(cells);
-      if (cells.size() == 1 && trim(cells[0]).empty() && !quoted_) continue;
+      if (cells.size() == 1 && trim_blanks(cells[0]).empty() && !quoted_) continue;
       return true;
     }
     return false;
@@ -664,7 +659,7 @@ ParsedCsv parse_campaign_csv(std::string_view text, const ImportOptions& given) 
   ParsedCsv out;
   const size_t ncols = cells.size();
   std::vector<std::string> names(ncols);
-  for (size_t j = 0; j < ncols; ++j) names[j] = std::string(trim(cells[j]));
+  for (size_t j = 0; j < ncols; ++j) names[j] = std::string(trim_blanks(cells[j]));
 
   for (const auto& [from, to] : opt.column_map) {
     if (std::find(names.begin(), names.end(), from) == names.end()) {
@@ -767,7 +762,7 @@ ParsedCsv parse_campaign_csv(std::string_view text, const ImportOptions& given) 
       throw CsvCancelled();
     auto cell = [&](Field f) -> std::string_view {
       const int c = col[static_cast<size_t>(f)];
-      return c < 0 ? std::string_view() : trim(cells[static_cast<size_t>(c)]);
+      return c < 0 ? std::string_view() : trim_blanks(cells[static_cast<size_t>(c)]);
     };
     auto name = [&](Field f) -> const std::string& {
       return names[static_cast<size_t>(col[static_cast<size_t>(f)])];
@@ -1089,7 +1084,7 @@ double parse_csv_value(std::string_view cell, std::string_view unit) {
   const UnitDef* u = find_unit(unit);
   if (!u) throw std::invalid_argument("unknown CSV unit '" + std::string(unit) + "'");
   double v = kNaN;
-  switch (cell_to_si(trim(cell), *u, v)) {
+  switch (cell_to_si(trim_blanks(cell), *u, v)) {
     case NumStatus::ok:
     case NumStatus::nan:
     case NumStatus::inf:

@@ -5,16 +5,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "numeric/text.hpp"
+
 namespace hydrocast::ui {
 
 namespace {
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-  return s;
-}
 std::optional<double> number(std::string_view s) {
-  s = trim(s);
+  s = trim_blanks(s);
   double v = 0;
   const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
   if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(v))
@@ -34,9 +31,9 @@ std::optional<std::vector<double>> parse_axis(std::string_view text, std::string
     if (error) *error = why;
     return std::nullopt;
   };
-  while (!trim(text).empty()) {
+  while (!trim_blanks(text).empty()) {
     const size_t comma = text.find(',');
-    const std::string_view item = trim(text.substr(0, comma));
+    const std::string_view item = trim_blanks(text.substr(0, comma));
     text = comma == std::string_view::npos ? std::string_view{} : text.substr(comma + 1);
     const size_t c1 = item.find(':');
     if (c1 == std::string_view::npos) {
