@@ -261,7 +261,7 @@ int cmd_position(const std::vector<std::string>& args) {
                                  : eval::model_strategy(*model, which));
     stop_mode = stop_choice;
     if (stop_mode == "learned") {
-      if (!use_map) throw UsageError("--stop-model learned needs the delay map (--delay map)");
+      if (!use_map) throw UsageError("--stop-model learned needs the delay map: " + mode_note);
       eval::StrategySpec& ms = strategies.back();
       const eval::PositionPredictor base = stop_base == "model" ? ms.predict : strategies[1].predict;
       eval::StopCollectSettings cs;

@@ -21,10 +21,7 @@
 
 namespace {
 
-std::string env(const char* k, const char* def) {
-  const char* v = std::getenv(k);
-  return v ? v : def;
-}
+using hctest::e2e::env;
 
 nlohmann::json read_json(const std::filesystem::path& p) {
   std::ifstream in(p);
