@@ -24,6 +24,7 @@ namespace {
 using Net = RealtimePredictor::Net;
 using Layer = RealtimePredictor::Layer;
 using CompiledCascade = RealtimePredictor::CompiledCascade;
+using Fused = RealtimePredictor::Fused;
 
 #define HC_INLINE inline __attribute__((always_inline))
 
@@ -40,8 +41,39 @@ using nn::exp_detail::kShift;
 
 std::size_t block_stride(const Layer& L) { return 4 + 4 * static_cast<std::size_t>(L.n_in); }
 
+// The fused chain's exponential 2^u (Fused: its logistic layers' weights carry
+// the factor -log2 e, so a unit is 1 / (1 + 2^u)): u = n + f with n the
+// nearest integer (exact: u - n needs no rounding) and |f| <= 1/2, 2^f =
+// exp(f ln 2) by the same degree-13 polynomial with the coefficients
+// (ln 2)^k / k!, times 2^n in the exponent bits. No multiply by log2 e, no
+// split ln 2 product and no sign flip on the path of the unit.
+constexpr std::array<double, 14> pow2_coefficients() {
+  std::array<double, 14> c{};
+  long double v = 1.0L;
+  for (int k = 0; k < 14; ++k) {
+    c[static_cast<std::size_t>(k)] = static_cast<double>(v);
+    v = v * 0.693147180559945309417232121458176568L / (k + 1);
+  }
+  return c;
+}
+constexpr std::array<double, 14> kC2 = pow2_coefficients();
+constexpr double kPow2Lo = -1021.0, kPow2Hi = 1022.0;  // 2^n stays a normal number's exponent
+constexpr long double kMinusLog2e = -1.442695040888963407359924681001892137L;
+
 // ---------------------------------------------------------------------------
 // Portable kernel.
+
+// c[0] + c[1] r + ... + c[13] r^13 in Estrin's scheme, the same association
+// as the AVX2 kernel's (poly13_4).
+inline double estrin13(const double* c, double r) noexcept {
+  const double r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
+  const double p01 = c[0] + c[1] * r, p23 = c[2] + c[3] * r, p45 = c[4] + c[5] * r;
+  const double p67 = c[6] + c[7] * r, p89 = c[8] + c[9] * r, pab = c[10] + c[11] * r;
+  const double pcd = c[12] + c[13] * r;
+  const double q0 = p01 + p23 * r2, q1 = p45 + p67 * r2, q2 = p89 + pab * r2;
+  const double s0 = q0 + q1 * r4, s1 = q2 + pcd * r4;
+  return s0 + s1 * r8;
+}
 
 inline double exp_portable(double x) noexcept {
   x = x < kExpLo ? kExpLo : x;
@@ -49,17 +81,20 @@ inline double exp_portable(double x) noexcept {
   const double t = x * kLog2e + kShift;
   const double n = t - kShift;
   const double r = (x - n * kLn2Hi) - n * kLn2Lo;
-  // Estrin's scheme, the same association as the AVX2 kernel's.
-  const double r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
-  const double p01 = kC[0] + kC[1] * r, p23 = kC[2] + kC[3] * r, p45 = kC[4] + kC[5] * r;
-  const double p67 = kC[6] + kC[7] * r, p89 = kC[8] + kC[9] * r, pab = kC[10] + kC[11] * r;
-  const double pcd = kC[12] + kC[13] * r;
-  const double q0 = p01 + p23 * r2, q1 = p45 + p67 * r2, q2 = p89 + pab * r2;
-  const double s0 = q0 + q1 * r4, s1 = q2 + pcd * r4;
-  const double p = s0 + s1 * r8;
+  const double p = estrin13(kC, r);
   const std::uint64_t bits = std::bit_cast<std::uint64_t>(t);
   const double scale = std::bit_cast<double>((bits << 52) + (std::uint64_t{1023} << 52));
   return p * scale;
+}
+
+inline double pow2_portable(double u) noexcept {
+  u = u < kPow2Lo ? kPow2Lo : u;
+  u = u > kPow2Hi ? kPow2Hi : u;
+  const double t = u + kShift;
+  const double n = t - kShift;
+  const double p = estrin13(kC2.data(), u - n);
+  const std::uint64_t bits = std::bit_cast<std::uint64_t>(t);
+  return p * std::bit_cast<double>((bits << 52) + (std::uint64_t{1023} << 52));
 }
 
 template <ExpMode M>
@@ -139,9 +174,33 @@ void cascade_portable(const CompiledCascade& c, const double* params, const Feat
 #define HC_HAVE_AVX2_KERNEL 1
 #define HC_AVX2 __attribute__((target("avx2,fma")))
 
-// kC[k] + kC[k + 1] * r
-HC_AVX2 HC_INLINE __m256d coef_pair(__m256d r, int k) noexcept {
-  return _mm256_fmadd_pd(_mm256_set1_pd(kC[k + 1]), r, _mm256_set1_pd(kC[k]));
+// c[k] + c[k + 1] * r
+HC_AVX2 HC_INLINE __m256d coef_pair(const double* c, __m256d r, int k) noexcept {
+  return _mm256_fmadd_pd(_mm256_set1_pd(c[k + 1]), r, _mm256_set1_pd(c[k]));
+}
+
+// estrin13 on 4 lanes with fused multiply-adds.
+HC_AVX2 HC_INLINE __m256d poly13_4(const double* c, __m256d r) noexcept {
+  const __m256d r2 = _mm256_mul_pd(r, r), r4 = _mm256_mul_pd(r2, r2), r8 = _mm256_mul_pd(r4, r4);
+  const __m256d q0 = _mm256_fmadd_pd(coef_pair(c, r, 2), r2, coef_pair(c, r, 0));
+  const __m256d q1 = _mm256_fmadd_pd(coef_pair(c, r, 6), r2, coef_pair(c, r, 4));
+  const __m256d q2 = _mm256_fmadd_pd(coef_pair(c, r, 10), r2, coef_pair(c, r, 8));
+  const __m256d s0 = _mm256_fmadd_pd(q1, r4, q0);
+  const __m256d s1 = _mm256_fmadd_pd(coef_pair(c, r, 12), r4, q2);
+  return _mm256_fmadd_pd(s1, r8, s0);
+}
+
+// p * 2^n with n in the low bits of t (t = n + kShift), plus 1 if PlusOne.
+template <bool PlusOne>
+HC_AVX2 HC_INLINE __m256d scale_by_2n(__m256d p, __m256d t) noexcept {
+  // t's low bits hold n: shifted into the exponent field, plus the bias.
+  const __m256i e = _mm256_add_epi64(_mm256_slli_epi64(_mm256_castpd_si256(t), 52),
+                                     _mm256_set1_epi64x(std::int64_t{1023} << 52));
+  if constexpr (PlusOne) {
+    return _mm256_fmadd_pd(p, _mm256_castsi256_pd(e), _mm256_set1_pd(1.0));
+  } else {
+    return _mm256_mul_pd(p, _mm256_castsi256_pd(e));
+  }
 }
 
 // exp(x) on 4 lanes; PlusOne: 1 + exp(x) (the sigmoid's denominator, with the
@@ -156,21 +215,18 @@ HC_AVX2 HC_INLINE __m256d exp4(__m256d x) noexcept {
   // (x - n ln2_hi) - n ln2_lo, the second product formed alongside the first.
   const __m256d r =
       _mm256_sub_pd(_mm256_fnmadd_pd(n, _mm256_set1_pd(kLn2Hi), x), _mm256_mul_pd(n, _mm256_set1_pd(kLn2Lo)));
-  const __m256d r2 = _mm256_mul_pd(r, r), r4 = _mm256_mul_pd(r2, r2), r8 = _mm256_mul_pd(r4, r4);
-  const __m256d q0 = _mm256_fmadd_pd(coef_pair(r, 2), r2, coef_pair(r, 0));
-  const __m256d q1 = _mm256_fmadd_pd(coef_pair(r, 6), r2, coef_pair(r, 4));
-  const __m256d q2 = _mm256_fmadd_pd(coef_pair(r, 10), r2, coef_pair(r, 8));
-  const __m256d s0 = _mm256_fmadd_pd(q1, r4, q0);
-  const __m256d s1 = _mm256_fmadd_pd(coef_pair(r, 12), r4, q2);
-  const __m256d p = _mm256_fmadd_pd(s1, r8, s0);
-  // t's low bits hold n: shifted into the exponent field, plus the bias.
-  const __m256i e = _mm256_add_epi64(_mm256_slli_epi64(_mm256_castpd_si256(t), 52),
-                                     _mm256_set1_epi64x(std::int64_t{1023} << 52));
-  if constexpr (PlusOne) {
-    return _mm256_fmadd_pd(p, _mm256_castsi256_pd(e), _mm256_set1_pd(1.0));
-  } else {
-    return _mm256_mul_pd(p, _mm256_castsi256_pd(e));
-  }
+  return scale_by_2n<PlusOne>(poly13_4(kC, r), t);
+}
+
+// 2^u on 4 lanes (pow2_portable's steps with fused multiply-adds); PlusOne:
+// 1 + 2^u.
+template <bool PlusOne = false>
+HC_AVX2 HC_INLINE __m256d pow2_4(__m256d u) noexcept {
+  u = _mm256_min_pd(_mm256_set1_pd(kPow2Hi), _mm256_max_pd(_mm256_set1_pd(kPow2Lo), u));
+  const __m256d shift = _mm256_set1_pd(kShift);
+  const __m256d t = _mm256_add_pd(u, shift);
+  const __m256d r = _mm256_sub_pd(u, _mm256_sub_pd(t, shift));
+  return scale_by_2n<PlusOne>(poly13_4(kC2.data(), r), t);
 }
 
 // Keeps the compiler from fusing a product with the following addition (the
@@ -452,6 +508,31 @@ HC_AVX2 HC_INLINE __m256d block_sum_fixed(const double* blk, Src s) noexcept {
   }
 }
 
+// Early inputs of the fused stages 2 (pn, pr, dp, T) and 3 (and qs, x).
+constexpr int kChainEarly2 = 4, kChainEarly3 = 6;
+
+// Fast mode, the first layer of a fused chain's stage (Fused): its first E
+// inputs are ready early (the sensors, qs), the others (a multiple of 4, the
+// previous stage's last hidden units, in memory) arrive last. The early terms
+// are summed into one vector before the late ones arrive; each late term then
+// goes into one of four partial sums.
+template <int E>
+HC_AVX2 HC_INLINE __m256d block_sum_split(const double* blk, const double* in, int n_in) noexcept {
+  const double* w = blk + 4;
+  const MemIn s{in};
+  __m256d a[4] = {tfma<0>(w, s, _mm256_loadu_pd(blk)), tmul<1>(w, s), tmul<2>(w, s), tmul<3>(w, s)};
+  part_sum<4, E>(w, s, a);
+  const __m256d early = _mm256_add_pd(_mm256_add_pd(a[0], a[1]), _mm256_add_pd(a[2], a[3]));
+  __m256d t[4] = {term_add(w, in, E, early), term(w, in, E + 1), term(w, in, E + 2), term(w, in, E + 3)};
+  for (int j = E + 4; j < n_in; j += 4) {
+    t[0] = term_add(w, in, j, t[0]);
+    t[1] = term_add(w, in, j + 1, t[1]);
+    t[2] = term_add(w, in, j + 2, t[2]);
+    t[3] = term_add(w, in, j + 3, t[3]);
+  }
+  return _mm256_add_pd(_mm256_add_pd(t[0], t[1]), _mm256_add_pd(t[2], t[3]));
+}
+
 // The residual inputs of a network whose output scaler is folded, added to
 // the output layer's values in registers before they are stored (finish()
 // would read them back from memory, add and store again: a round trip
@@ -463,15 +544,29 @@ struct FusedResidual {
   const double* one = nullptr;  ///< this raw input added to output 0 (residual)
 };
 
-template <ExpMode M, int NIn, int NOut, bool Hidden, bool LateLast, class Src, class Dst>
+// Split > 0: a fused chain's first layer (block_sum_split; NIn is L.n_in).
+// Pow2: the logistic units take u = -z log2 e (Fused) and are 1 / (1 + 2^u).
+template <ExpMode M, int NIn, int NOut, bool Hidden, bool LateLast, int Split = 0, bool Pow2 = false,
+          class Src, class Dst>
 HC_AVX2 HC_INLINE void dense_fixed(const Layer& L, const double* params, Src in, Dst out,
                                    FusedResidual res = {}) noexcept {
   constexpr int blocks = (NOut + 3) / 4;
-  constexpr std::size_t stride = 4 + 4 * static_cast<std::size_t>(NIn);
+  const std::size_t stride = 4 + 4 * static_cast<std::size_t>(Split > 0 ? L.n_in : NIn);
   const double* blk = params + L.w;
   for (int ib = 0; ib < blocks; ++ib, blk += stride) {
-    __m256d z = block_sum_fixed<M, NIn, LateLast>(blk, in);
-    if (Hidden || L.sigmoid) z = sigmoid4<M>(z);
+    __m256d z;
+    if constexpr (Split > 0) {
+      z = block_sum_split<Split>(blk, in.p, L.n_in);
+    } else {
+      z = block_sum_fixed<M, NIn, LateLast>(blk, in);
+    }
+    if (Hidden || L.sigmoid) {
+      if constexpr (Pow2) {
+        z = _mm256_div_pd(_mm256_set1_pd(1.0), pow2_4<true>(z));
+      } else {
+        z = sigmoid4<M>(z);
+      }
+    }
     if constexpr (!Hidden) {
       if (res.all != nullptr) z = _mm256_add_pd(z, load4_separately(res.all + 4 * ib));
       if (res.one != nullptr && ib == 0) z = _mm256_add_pd(z, _mm256_zextpd128_pd256(_mm_load_sd(res.one)));
@@ -529,25 +624,28 @@ HC_AVX2 HC_INLINE FusedResidual fused_residual(const Net& n, const double* x) no
   return {n.residual_all ? x : nullptr, n.residual >= 0 ? x + n.residual : nullptr};
 }
 
-template <ExpMode M, bool LateLast, int Last, int L, int NIn, int NOut>
+template <ExpMode M, bool LateLast, int Split, bool Pow2, int Last, int L, int NIn, int NOut>
 HC_AVX2 HC_INLINE void layer_fixed(const Net& n, const double* params, const double* x, const double* in,
                                    __m256d (&h)[2][kMaxBlocks], double* y) noexcept {
   const Layer& ly = n.layers[static_cast<std::size_t>(L)];
   constexpr bool hidden = L != Last, late = LateLast && L == 0;
+  constexpr int split = L == 0 ? Split : 0;
   if constexpr (L == 0 && L == Last) {
-    dense_fixed<M, NIn, NOut, hidden, late>(ly, params, MemIn{in}, MemOut{y}, fused_residual(n, x));
+    dense_fixed<M, NIn, NOut, hidden, late, split, Pow2>(ly, params, MemIn{in}, MemOut{y},
+                                                         fused_residual(n, x));
   } else if constexpr (L == 0) {
-    dense_fixed<M, NIn, NOut, hidden, late>(ly, params, MemIn{in}, RegOut{h[0]});
+    dense_fixed<M, NIn, NOut, hidden, late, split, Pow2>(ly, params, MemIn{in}, RegOut{h[0]});
   } else if constexpr (L == Last) {
-    dense_fixed<M, NIn, NOut, hidden, late>(ly, params, RegIn{h[(L + 1) & 1]}, MemOut{y},
-                                            fused_residual(n, x));
+    dense_fixed<M, NIn, NOut, hidden, late, 0, Pow2>(ly, params, RegIn{h[(L + 1) & 1]}, MemOut{y},
+                                                     fused_residual(n, x));
   } else {
-    dense_fixed<M, NIn, NOut, hidden, late>(ly, params, RegIn{h[(L + 1) & 1]}, RegOut{h[L & 1]});
+    dense_fixed<M, NIn, NOut, hidden, late, 0, Pow2>(ly, params, RegIn{h[(L + 1) & 1]}, RegOut{h[L & 1]});
   }
 }
 
-// Fixed shape W = (inputs, hidden..., outputs), unrolled.
-template <ExpMode M, bool LateLast, int... W, int... L>
+// Fixed shape W = (inputs, hidden..., outputs), unrolled (Split > 0: the
+// first layer's input count is L.n_in, see block_sum_split).
+template <ExpMode M, bool LateLast, int Split, bool Pow2, int... W, int... L>
 HC_AVX2 HC_INLINE void net_fixed_layers(const Net& n, const double* params, const double* x, double* y,
                                         std::integer_sequence<int, L...>) noexcept {
   constexpr int w[] = {W...};
@@ -555,14 +653,15 @@ HC_AVX2 HC_INLINE void net_fixed_layers(const Net& n, const double* params, cons
   __m256d h[2][kMaxBlocks];
   alignas(64) double scaled[kMaxUnits + 4];
   const double* in = scale_inputs(n, x, scaled);
-  (layer_fixed<M, LateLast, last, L, w[L], w[L + 1]>(n, params, x, in, h, y), ...);
+  (layer_fixed<M, LateLast, Split, Pow2, last, L, w[L], w[L + 1]>(n, params, x, in, h, y), ...);
   if (!n.out_folded) finish(n, x, y);  // else the residual is added in the output layer (fused_residual)
 }
 
 // LateLast: the last input is computed just before the call (see block_sum).
 template <ExpMode M, bool LateLast, int... W>
 HC_AVX2 HC_INLINE void net_fixed(const Net& n, const double* params, const double* x, double* y) noexcept {
-  net_fixed_layers<M, LateLast, W...>(n, params, x, y, std::make_integer_sequence<int, sizeof...(W) - 1>{});
+  net_fixed_layers<M, LateLast, 0, false, W...>(n, params, x, y,
+                                                std::make_integer_sequence<int, sizeof...(W) - 1>{});
 }
 
 // Whole-network kernels of the fast mode for hidden layers of whole blocks
@@ -615,12 +714,87 @@ NetKernel whole_kernel(int stage, const Net& n) {
                      : t.two[static_cast<std::size_t>(b[0] * kWholeWidths + b[1])];
 }
 
+// The fused chain's kernels (Fused), one per shape of hidden layers of 4, 8,
+// 12 or 16 units: Split early inputs and a runtime count of late ones in the
+// first layer (0: NIn inputs, all read at once), then the hidden layers in
+// registers; Out: the output layer's width, none when the last hidden layer is
+// the output (f1, f2). Stages 1 and 3 have one hidden layer and stage 2 one
+// or two (the shapes training searches: train.hpp's grids), so only stage 2
+// has the table of two.
+template <int Split, int... W>
+HC_AVX2 void net_chain(const Net& n, const double* params, const double* x, double* y) noexcept {
+  net_fixed_layers<ExpMode::Fast, false, Split, true, W...>(
+      n, params, x, y, std::make_integer_sequence<int, sizeof...(W) - 1>{});
+}
+
+template <int Split, int NIn, int... Out, std::size_t... I>
+constexpr std::array<NetKernel, sizeof...(I)> chain_one(std::index_sequence<I...>) {
+  return {&net_chain<Split, NIn, 4 * (static_cast<int>(I) + 1), Out...>...};
+}
+template <int Split, int NIn, int... Out, std::size_t... I>
+constexpr std::array<NetKernel, sizeof...(I)> chain_two(std::index_sequence<I...>) {
+  return {&net_chain<Split, NIn, 4 * (static_cast<int>(I) / kWholeWidths + 1),
+                     4 * (static_cast<int>(I) % kWholeWidths + 1), Out...>...};
+}
+
+template <bool Two, int Split, int NIn, int... Out>
+constexpr WholeTables chain_tables() {
+  WholeTables t{chain_one<Split, NIn, Out...>(std::make_index_sequence<kWholeWidths>{}), {}};
+  if constexpr (Two)
+    t.two = chain_two<Split, NIn, Out...>(std::make_index_sequence<kWholeWidths * kWholeWidths>{});
+  return t;
+}
+constexpr WholeTables kChain1 = chain_tables<false, 0, kStage1Inputs - 1>();
+constexpr WholeTables kChain2 = chain_tables<true, kChainEarly2, 0>();
+constexpr WholeTables kChain3 = chain_tables<false, kChainEarly3, 0, kStage3Outputs>();
+
+// The kernel of `hidden` (1 or 2) hidden layers of widths w[] (multiples of 4
+// up to kMaxSizedUnits, checked by the caller) in table t.
+NetKernel chain_kernel(const WholeTables& t, int hidden, const int* w) {
+  const auto b0 = static_cast<std::size_t>(w[0] / 4 - 1);
+  return hidden == 1 ? t.one[b0] : t.two[b0 * kWholeWidths + static_cast<std::size_t>(w[1] / 4 - 1)];
+}
+
+// The fast mode's fused cascade (Fused): h1, then h2 from the sensors and h1,
+// then x1 from the sensors, qs and h2; qs and the state beside the chain.
+HC_AVX2 void cascade_fused(const CompiledCascade& c, const double* params, const Features& f,
+                           Prediction& p) noexcept {
+  const Fused& u = c.fused;
+  const double dp = f.pn - f.pr;
+  alignas(32) double in1[4] = {f.pn, f.temp, dp, f.dx};
+  alignas(32) double in2[kChainEarly2 + kMaxSizedUnits];  // pn, pr, dp, T, h1
+  alignas(32) double in3[kChainEarly3 + kMaxSizedUnits];  // pn, pr, dp, T, qs, x, h2
+  in2[0] = in3[0] = f.pn;
+  in2[1] = in3[1] = f.pr;
+  in2[2] = in3[2] = dp;
+  in2[3] = in3[3] = f.temp;
+  in3[5] = f.x;
+  u.f1.run(u.f1, params, in1, in2 + kChainEarly2);
+  alignas(32) double qs[4];
+  u.q1.run(params + u.q1.w, in2 + kChainEarly2, qs);
+  in3[4] = qs[0];
+  u.f2.run(u.f2, params, in2, in3 + kChainEarly3);
+  alignas(32) double x1[4];
+  u.f3.run(u.f3, params, in3, x1);
+  alignas(32) double s[8];
+  u.o2.run(params + u.o2.w, in3 + kChainEarly3, s);
+  p.qs = qs[0];
+  for (int i = 0; i < 5; ++i) p.state[static_cast<std::size_t>(i)] = u.o2_residual_all ? s[i] + in3[i] : s[i];
+  p.x1 = x1[0];
+}
+
 // The cascade. Each stage writes its outputs straight into the next stage's
 // input buffer (4-wide stores; the padding lanes are overwritten after).
 template <ExpMode M, bool Standard>
 HC_AVX2 void cascade_avx2(const CompiledCascade& c, const double* params, const Features& f, double horizon,
                           double window, Prediction& p) noexcept {
   constexpr int k = M == ExpMode::Fast ? 1 : 0;  // the constant input is folded
+  if constexpr (M == ExpMode::Fast && !Standard) {
+    if (c.fused.on) {
+      cascade_fused(c, params, f, p);
+      return;
+    }
+  }
   const double dp = f.pn - f.pr;
   alignas(32) double in1[8] = {f.pn, f.temp, dp, f.dx, window, 0, 0, 0};
   alignas(32) double in2[8] = {f.pn, f.pr, dp, f.temp, 0, 0, 0, 0};
@@ -651,6 +825,7 @@ HC_AVX2 void cascade_avx2(const CompiledCascade& c, const double* params, const 
 }
 
 HC_AVX2 double exp_avx2(double x) noexcept { return _mm256_cvtsd_f64(exp4(_mm256_set1_pd(x))); }
+HC_AVX2 double pow2_avx2(double u) noexcept { return _mm256_cvtsd_f64(pow2_4(_mm256_set1_pd(u))); }
 HC_AVX2 double exact_exp_avx2(double x) noexcept { return _mm256_cvtsd_f64(exp4_exact(_mm256_set1_pd(x))); }
 
 // RealtimePredictor::check_envelope on 4 + 2 lanes, the same operations.
@@ -698,6 +873,21 @@ void assign_sized_kernels([[maybe_unused]] ExpMode mode, std::array<CompiledCasc
       if (mode == ExpMode::Fast) n->run = whole_kernel(stage, *n);
       ++stage;
     }
+    Fused& u = c.fused;
+    if (u.on) {
+      int w[2] = {4, 4};
+      const auto widths = [&w](const Net& n) {
+        for (int l = 0; l < n.n_layers - 1 && l < 2; ++l) w[l] = n.layers[static_cast<std::size_t>(l)].n_out;
+      };
+      widths(c.s1);
+      u.f1.run = chain_kernel(kChain1, c.s1.n_layers - 1, w);
+      widths(c.s2);
+      u.f2.run = chain_kernel(kChain2, c.s2.n_layers - 1, w);
+      widths(c.s3);
+      u.f3.run = chain_kernel(kChain3, c.s3.n_layers - 1, w);
+      u.q1.run = sized_kernel(ExpMode::Fast, u.q1);
+      u.o2.run = sized_kernel(ExpMode::Fast, u.o2);
+    }
   }
 #else
   (void)cascades;
@@ -730,6 +920,15 @@ double fast_exp(double x, bool simd) noexcept {
   (void)simd;
 #endif
   return exp_portable(x);
+}
+
+double fast_pow2(double u, bool simd) noexcept {
+#ifdef HC_HAVE_AVX2_KERNEL
+  if (simd && cpu_has_avx2()) return pow2_avx2(u);
+#else
+  (void)simd;
+#endif
+  return pow2_portable(u);
 }
 
 double exact_exp(double x, bool simd) noexcept {
@@ -880,7 +1079,136 @@ RealtimePredictor::CompiledCascade compile_cascade(const Cascade& c, double hori
   }
   return {compile_net(c.stage1, window, fold, params, "stage1"),
           compile_net(c.stage2, horizon, fold, params, "stage2"),
-          compile_net(c.stage3, horizon, fold, params, "stage3"), c.stage3_dx_gain};
+          compile_net(c.stage3, horizon, fold, params, "stage3"),
+          c.stage3_dx_gain,
+          {}};
+}
+
+// A compiled layer's parameters by unit and input (block layout of Layer).
+struct LayerView {
+  const std::vector<double>& p;
+  const Layer& L;
+  std::size_t at(int u, int slot) const {
+    return L.w + static_cast<std::size_t>(u / 4) * block_stride(L) + static_cast<std::size_t>(slot + u % 4);
+  }
+  long double bias(int u) const { return p[at(u, 0)]; }
+  long double w(int u, int j) const { return p[at(u, 4 + 4 * j)]; }
+};
+
+// Appends a layer of n_in inputs and n_out units, bias(u) and weight(u, j)
+// rounded once to double, in the block layout.
+template <class Bias, class Weight>
+Layer append_layer(std::vector<double>& params, int n_in, int n_out, bool sigmoid, Bias bias, Weight weight) {
+  Layer L;
+  L.n_in = n_in;
+  L.n_out = n_out;
+  L.blocks = (n_out + 3) / 4;
+  L.sigmoid = sigmoid;
+  std::vector<double> blocks;
+  for (int ib = 0; ib < L.blocks; ++ib) {
+    for (int k = 0; k < 4; ++k)
+      blocks.push_back(4 * ib + k < n_out ? static_cast<double>(bias(4 * ib + k)) : 0.0);
+    for (int j = 0; j < n_in; ++j) {
+      for (int k = 0; k < 4; ++k)
+        blocks.push_back(4 * ib + k < n_out ? static_cast<double>(weight(4 * ib + k, j)) : 0.0);
+    }
+  }
+  L.w = params.size();
+  params.insert(params.end(), blocks.begin(), blocks.end());
+  return L;
+}
+
+// Hidden layers a fused chain has a kernel for: one (or up to max_hidden) of
+// 4, 8, 12 or 16 units.
+bool chain_hidden(const Net& n, int max_hidden) {
+  const int hidden = n.n_layers - 1;
+  if (hidden < 1 || hidden > max_hidden) return false;
+  for (int l = 0; l < hidden; ++l) {
+    const int w = n.layers[static_cast<std::size_t>(l)].n_out;
+    if (w % 4 != 0 || w > kMaxSizedUnits) return false;
+  }
+  return true;
+}
+
+// The fast mode's fused chain of a compiled cascade (Fused), its folded first
+// layers appended to params; false (and c unchanged) where the cascade's
+// shape has none. Stage 2's first layer reads h1 through stage 1's linear
+// output layer (qs = wq . h1 + bq); stage 3's first layer reads h2 through
+// stage 2's output layer o = V h2 + c, the residual inputs and its own dpn =
+// pn1 - pn input (= o_0 when stage 2 predicts changes), folded in long double.
+bool fuse_cascade(CompiledCascade& c, std::vector<double>& params) {
+  const Net &s1 = c.s1, &s2 = c.s2, &s3 = c.s3;
+  for (const Net* n : {&s1, &s2, &s3}) {
+    if (!n->in_folded || !n->out_folded || !chain_hidden(*n, n == &s2 ? 2 : 1)) return false;
+  }
+  if (s1.residual >= 0 || s1.residual_all || s2.residual >= 0 || s3.residual_all) return false;
+  if (s1.n_in != kStage1Inputs - 1 || s2.n_in != kStage2Inputs - 1 || s3.n_in != kStage3Inputs - 1)
+    return false;
+  if (s3.residual >= 0 && s3.residual != 6) return false;  // x0
+  const Layer& q = s1.layers[static_cast<std::size_t>(s1.n_layers - 1)];
+  const Layer& o = s2.layers[static_cast<std::size_t>(s2.n_layers - 1)];
+  const Layer& a2 = s2.layers[0];
+  const Layer& a3 = s3.layers[0];
+  const int n1 = q.n_in, n2 = o.n_in;
+  const bool ra = s2.residual_all;
+  const LayerView Q{params, q}, O{params, o}, A2{params, a2}, A3{params, a3};
+  Fused f;
+  // Stage 2: z = B + sum_j<4 W_j in_j + W_4 (wq . h1 + bq).
+  // Every logistic layer of the chain takes u = -z log2 e (pow2_4).
+  const long double g = kMinusLog2e;
+  const Layer f2first = append_layer(
+      params, kChainEarly2 + n1, a2.n_out, true,
+      [&](int u) { return g * (A2.bias(u) + A2.w(u, 4) * Q.bias(0)); },
+      [&](int u, int j) {
+        return g * (j < kChainEarly2 ? A2.w(u, j) : A2.w(u, 4) * Q.w(0, j - kChainEarly2));
+      });
+  // Stage 3: z = B + sum_i<5 A_i s_i + A_5 (s_0 - pn) + A_6 x, s_i = o_i (+ in_i
+  // when stage 2 predicts changes over its inputs in = (pn, pr, dp, T, qs)).
+  auto a3o = [&](int u, int i) { return A3.w(u, i) + (i == 0 ? A3.w(u, 5) : 0.0L); };  // o_i's coefficient
+  const auto f3weight = [&](int u, int j) {
+    if (j == 0) return ra ? A3.w(u, 0) : -A3.w(u, 5);         // pn
+    if (j < kChainEarly3 - 1) return ra ? A3.w(u, j) : 0.0L;  // pr, dp, T, qs
+    if (j == kChainEarly3 - 1) return A3.w(u, 6);             // x
+    long double v = 0;                                        // h2
+    for (int i = 0; i < kStage2Outputs; ++i) v += a3o(u, i) * O.w(i, j - kChainEarly3);
+    return v;
+  };
+  const Layer f3first = append_layer(
+      params, kChainEarly3 + n2, a3.n_out, true,
+      [&](int u) {
+        long double b = A3.bias(u);
+        for (int i = 0; i < kStage2Outputs; ++i) b += a3o(u, i) * O.bias(i);
+        return g * b;
+      },
+      [&](int u, int j) { return g * f3weight(u, j); });
+  f.f1 = s1;
+  f.f1.n_layers = s1.n_layers - 1;
+  f.f2 = s2;
+  f.f2.n_layers = s2.n_layers - 1;
+  f.f2.n_in = kChainEarly2 + n1;
+  f.f2.layers[0] = f2first;
+  f.f2.residual_all = false;
+  f.f3 = s3;
+  f.f3.n_in = kChainEarly3 + n2;
+  f.f3.layers[0] = f3first;
+  f.f3.residual = s3.residual >= 0 ? kChainEarly3 - 1 : -1;
+  // The chain's other logistic layers, scaled copies.
+  const auto scaled = [&](Layer& L) {
+    const Layer src = L;
+    const LayerView V{params, src};
+    L = append_layer(
+        params, src.n_in, src.n_out, true, [&](int u) { return g * V.bias(u); },
+        [&](int u, int j) { return g * V.w(u, j); });
+  };
+  for (int l = 0; l < f.f1.n_layers; ++l) scaled(f.f1.layers[static_cast<std::size_t>(l)]);
+  for (int l = 1; l < f.f2.n_layers; ++l) scaled(f.f2.layers[static_cast<std::size_t>(l)]);
+  for (int l = 1; l < f.f3.n_layers - 1; ++l) scaled(f.f3.layers[static_cast<std::size_t>(l)]);
+  f.q1 = q;
+  f.o2 = o;
+  f.o2_residual_all = ra;
+  f.on = true;
+  c.fused = f;
+  return true;
 }
 
 }  // namespace
@@ -905,8 +1233,12 @@ RealtimePredictor::RealtimePredictor(const Model& m, ExpMode mode, bool simd)
     th0_ = m.ensemble.rule.thresholds[0];
     th1_ = m.ensemble.rule.thresholds[1];
   }
-  params_.shrink_to_fit();
   simd_ = simd && cpu_has_avx2();
+  if (fold && simd_) {
+    for (std::size_t i = has_ensemble_ ? 1 : 0; i < (has_ensemble_ ? cascades_.size() : 1); ++i)
+      fuse_cascade(cascades_[i], params_);
+  }
+  params_.shrink_to_fit();
   kernel_ = pick_kernel(mode_, simd_, standard);
   if (simd_) assign_sized_kernels(mode_, cascades_);
   const Envelope& e = m.envelope;
@@ -931,6 +1263,12 @@ int RealtimePredictor::whole_net_count() const noexcept {
   for (std::size_t i = (has_ensemble_ ? 1 : 0); i < used; ++i) {
     for (const Net* n : {&cascades_[i].s1, &cascades_[i].s2, &cascades_[i].s3}) k += n->run != nullptr;
   }
+  return k;
+}
+
+int RealtimePredictor::fused_cascade_count() const noexcept {
+  int k = 0;
+  for (const CompiledCascade& c : cascades_) k += c.fused.on;
   return k;
 }
 

@@ -74,6 +74,13 @@ inline constexpr double kFastExpMaxRelError = 6e-16;
 /// CPU has it; false: the portable kernel's.
 double fast_exp(double x, bool simd = true) noexcept;
 
+/// 2^u, the exponential of the fast mode's fused chain (RealtimePredictor::
+/// Fused, whose logistic layers carry the factor -log2 e in their weights):
+/// u = n + f, |f| <= 1/2, 2^f by the degree-13 polynomial of exp(f ln 2),
+/// times 2^n; u clamped to [-1021, 1022] (NaN stays NaN). Relative error
+/// against std::exp2 at most kFastExpMaxRelError there (tested).
+double fast_pow2(double u, bool simd = true) noexcept;
+
 /// The exact mode's exponential: nn::logistic_exp (core/nn's), computed by the
 /// AVX2 kernel's lane code when simd is true and the CPU has it, else by the
 /// scalar function; both give the same bits (tested).
@@ -129,6 +136,9 @@ class RealtimePredictor {
   int sized_layer_count() const noexcept;
   /// Networks (over all cascades) that run a whole-network kernel.
   int whole_net_count() const noexcept;
+  /// Cascades (the single one or the ensemble's members) that run as one
+  /// fused chain (Fused); 0 in the exact mode and the portable kernel.
+  int fused_cascade_count() const noexcept;
 
   // Compiled form, public for the kernels.
   /// A layer kernel for sizes fixed at compile time: reads the layer's
@@ -167,9 +177,29 @@ class RealtimePredictor {
     std::array<double, kMaxUnits> in_min{}, in_range{};
     std::array<double, kMaxUnits> out_min{}, out_range{};
   };
+  /// The fast mode's cascade as one chain of logistic layers (AVX2 kernel):
+  /// stage 1's linear output layer is folded into stage 2's first layer and
+  /// stage 2's into stage 3's, so that the next stage reads the previous
+  /// stage's last hidden units directly; qs and the state are computed beside
+  /// the chain, off its critical path; every logistic layer of the chain
+  /// carries the factor -log2 e in its weights and bias, so that a unit is
+  /// 1 / (1 + fast_pow2(u)). Chosen when the model loads for linear outputs
+  /// and hidden layers of 4, 8, 12 or 16 units, one in stages 1 and 3, one or
+  /// two in stage 2 (the shapes training searches).
+  struct Fused {
+    bool on = false;
+    /// f1: stage 1's hidden layers over (pn, T, dp, dx), its output h1.
+    /// f2: stage 2's hidden layers, the first over (pn, pr, dp, T, h1).
+    /// f3: stage 3 over (pn, pr, dp, T, qs, x, h2), its output x1.
+    Net f1, f2, f3;
+    Layer q1;                      ///< stage 1's output layer on h1: qs
+    Layer o2;                      ///< stage 2's output layer on h2 (before its residual inputs)
+    bool o2_residual_all = false;  ///< stage 2's residual inputs (pn, pr, dp, T, qs) added to o2
+  };
   struct CompiledCascade {
     Net s1, s2, s3;
     double dx_gain = 0.0;  ///< Cascade::stage3_dx_gain, added to x1 after the kernel
+    Fused fused;
   };
   using Kernel = void (*)(const CompiledCascade&, const double* params, const Features&, double horizon,
                           double window, Prediction&) noexcept;

@@ -157,6 +157,8 @@ TEST(Realtime, SizedKernelsEqualThePortableKernel) {
         const int whole = (h % 4 == 0) + 2 * (h % 4 == 0 && g % 4 == 0);
         EXPECT_EQ(vec.whole_net_count(), mode == ExpMode::Fast ? whole : 0) << "h " << h << " g " << g;
         EXPECT_EQ(port.whole_net_count(), 0);
+        // Stage 3 has two hidden layers: no fused chain (see FusedChain...).
+        EXPECT_EQ(vec.fused_cascade_count(), 0);
         for (int i = 0; i < 40; ++i) {
           const Features f = random_features(rng);
           const Prediction a = vec.predict(f), b = port.predict(f);
@@ -272,6 +274,95 @@ TEST(Realtime, FastModeWithinBoundOfExact) {
   }
   std::printf("fast mode: max relative difference to exact %.3g (bound 1e-6)\n", worst);
   EXPECT_LE(worst, 1e-6);
+}
+
+TEST(Realtime, FastPow2Bound) {
+  for (bool simd : {true, false}) {
+    std::mt19937_64 rng(9);
+    std::uniform_real_distribution<double> u(-1021.0, 1022.0), small(-3.0, 3.0);
+    double worst = 0;
+    for (int i = 0; i < 2'000'000; ++i) {
+      const double x = i % 2 ? u(rng) : small(rng);
+      worst = std::max(worst, std::abs(fast_pow2(x, simd) / std::exp2(x) - 1.0));
+    }
+    for (double x : {0.0, -0.0, 0.5, -0.5, 1.0, -1.0, 0.25, 1e-300, -1021.0, 1022.0, 1021.5, -1020.5}) {
+      worst = std::max(worst, std::abs(fast_pow2(x, simd) / std::exp2(x) - 1.0));
+    }
+    EXPECT_EQ(fast_pow2(1.0, simd), 2.0);
+    EXPECT_EQ(fast_pow2(-3.0, simd), 0.125);
+    std::printf("fast_pow2 (%s): max relative error %.3g (bound %.3g)\n", simd ? "SIMD" : "portable", worst,
+                kFastExpMaxRelError);
+    EXPECT_LE(worst, kFastExpMaxRelError);
+    EXPECT_EQ(fast_pow2(-5000.0, simd), fast_pow2(-1021.0, simd));  // clamped
+    EXPECT_EQ(fast_pow2(5000.0, simd), fast_pow2(1022.0, simd));
+    EXPECT_TRUE(std::isnan(fast_pow2(std::numeric_limits<double>::quiet_NaN(), simd)));
+  }
+}
+
+// The fast mode's fused chain (RealtimePredictor::Fused) on every shape it
+// has a kernel for (stages 1 and 3: one hidden layer of 4, 8, 12 or 16 units;
+// stage 2: one or two), with and without stage 2's change outputs, stage 3's
+// x0 residual and the kinematic gain: against core/nn, NaN from any reading
+// the stages read, and no chain for the shapes it has none for.
+TEST(Realtime, FusedChainWithinBoundOfCoreNn) {
+  if (!simd_available()) GTEST_SKIP() << "no AVX2 + FMA on this CPU";
+  std::vector<std::vector<int>> one, stage2;
+  for (int a = 4; a <= kMaxSizedUnits; a += 4) {
+    one.push_back({a});
+    stage2.push_back({a});
+    for (int b = 4; b <= kMaxSizedUnits; b += 4) stage2.push_back({a, b});
+  }
+  double worst = 0;
+  int models = 0;
+  std::mt19937_64 rng(50);
+  for (const auto& h1 : one) {
+    for (const auto& h2 : stage2) {
+      for (const auto& h3 : one) {
+        const int k = models++;
+        const auto cascade = [&](int stage3_residual, bool change) {
+          Cascade c = random_cascade(rng, 0.1, 0.05, h1, h2, h3,
+                                     k % 3 ? nn::InitScheme::Xavier : nn::InitScheme::Uniform01);
+          c.stage3.residual_input = stage3_residual;
+          c.stage2.residual_all = change;
+          return c;
+        };
+        Model m = random_model(static_cast<std::uint64_t>(k), k % 5 == 0, false);
+        m.cascade = cascade(k % 3 == 0 ? -1 : 6, k % 2 == 1);
+        m.cascade.stage3_dx_gain = k % 4 == 1 ? m.horizon / m.window : 0.0;
+        if (m.has_ensemble) {
+          for (std::size_t r = 0; r < 3; ++r) m.ensemble.members[r] = cascade(r == 1 ? -1 : 6, r != 0);
+        }
+        const RealtimePredictor fast(m, ExpMode::Fast);
+        ASSERT_EQ(fast.fused_cascade_count(), m.has_ensemble ? 3 : 1) << "model " << k;
+        EXPECT_EQ(RealtimePredictor(m, ExpMode::Exact).fused_cascade_count(), 0);
+        EXPECT_EQ(RealtimePredictor(m, ExpMode::Fast, false).fused_cascade_count(), 0);
+        worst = std::max(worst, max_rel_vs_reference(m, ExpMode::Fast, 100, static_cast<std::uint64_t>(k)));
+        for (double Features::*field :
+             {&Features::pn, &Features::pr, &Features::temp, &Features::x, &Features::dx}) {
+          Features f = random_features(rng);
+          f.*field = std::numeric_limits<double>::quiet_NaN();
+          EXPECT_TRUE(std::isnan(fast.predict(f).x1)) << "model " << k;
+        }
+      }
+    }
+  }
+  std::printf("fused chain: %d models, max relative difference to core/nn %.3g (bound 1e-6)\n", models,
+              worst);
+  EXPECT_LE(worst, 1e-6);
+  // No chain: a width not a multiple of 4, two hidden layers in stage 1 or 3,
+  // a logistic output.
+  Model m = random_model(7, false, false);
+  std::mt19937_64 r2(7);
+  m.cascade = random_cascade(r2, 0.1, 0.05, {4}, {5, 4}, {8});
+  EXPECT_EQ(RealtimePredictor(m, ExpMode::Fast).fused_cascade_count(), 0);
+  m.cascade = random_cascade(r2, 0.1, 0.05, {4, 4}, {4, 4}, {8});
+  EXPECT_EQ(RealtimePredictor(m, ExpMode::Fast).fused_cascade_count(), 0);
+  m.cascade = random_cascade(r2, 0.1, 0.05, {4}, {4, 4}, {8, 4});
+  EXPECT_EQ(RealtimePredictor(m, ExpMode::Fast).fused_cascade_count(), 0);
+  m.cascade = random_cascade(r2, 0.1, 0.05, {4}, {4, 4}, {8});
+  EXPECT_EQ(RealtimePredictor(m, ExpMode::Fast).fused_cascade_count(), 1);
+  m.cascade.stage2.net = nn::Mlp(6, {4, 4}, 5, nn::OutputActivation::Sigmoid);
+  EXPECT_EQ(RealtimePredictor(m, ExpMode::Fast).fused_cascade_count(), 0);
 }
 
 TEST(Realtime, GatingPicksTheRuleMember) {
