@@ -33,7 +33,9 @@
 //    instantiated for its sizes (a table of 16 x 4 instantiations per mode
 //    and activation, picked when the model loads: Layer::run); wider layers
 //    run the kernel of runtime sizes. The fast mode runs the paper's shapes
-//    (5-12-1, 6-9-10-5, 8-8-1) fully unrolled, hidden values in registers;
+//    (5-12-1, 6-9-10-5, 8-8-1) fully unrolled, hidden values in registers,
+//    and the shapes training searches with hidden layers of 4, 8, 12 or 16
+//    units as one fused chain of logistic layers (Fused);
 //  - a portable scalar kernel (x86-64 baseline and other CPUs), tested
 //    against the vector one.
 //
@@ -46,7 +48,9 @@
 //    exported C use this mode.
 //  - Fast: fast_exp(), the same reduction and polynomial with fused
 //    multiply-adds, 4 lanes at a time in the AVX2 kernel, and the scalers
-//    folded into the weights (above). Relative error of fast_exp against
+//    folded into the weights (above); the fused chain takes fast_pow2() on
+//    weights scaled by -log2 e, the same polynomial without the reduction's
+//    products. Relative error of fast_exp against
 //    std::exp at most kFastExpMaxRelError on [-708, 709] (tested); the
 //    outputs of the whole cascade are within 1e-6 relative of the exact mode
 //    (tested; measured of the order of 1e-11). The application's live
