@@ -34,24 +34,36 @@ namespace {
 
 TEST(RealtimeAlloc, NoAllocationIn10000Predictions) {
   const Model m = testing::random_model(3, true, true);
+  // The trained default model's shapes, which the fast mode runs as a fused
+  // chain (RealtimePredictor::Fused).
+  Model chain = m;
   std::mt19937_64 rng(9);
+  for (auto& c : chain.ensemble.members)
+    c = testing::random_cascade(rng, m.horizon, m.window, {4}, {4, 4}, {8});
   std::vector<Features> in(10000);
   for (auto& f : in) f = testing::random_features(rng);
-  for (ExpMode mode : {ExpMode::Exact, ExpMode::Fast}) {
-    const RealtimePredictor rt(m, mode);
-    FeatureStream stream(m.window, m.sample_period);
-    double sum = 0;
-    Features g;
-    const long before = g_allocations.load();
-    for (const Features& f : in) {
-      sum += rt.predict(f).x1;
-      if (stream.push(f.pn, f.pr, f.qs, f.temp, f.x, g)) sum += rt.predict(g).x1;
+  const Model* const models[] = {&m, &chain};
+  for (const Model* model : models) {
+    for (ExpMode mode : {ExpMode::Exact, ExpMode::Fast}) {
+      const RealtimePredictor rt(*model, mode);
+      if (model == &chain && mode == ExpMode::Fast && simd_available()) {
+        EXPECT_EQ(rt.fused_cascade_count(), 3);
+      }
+      FeatureStream stream(m.window, m.sample_period);
+      double sum = 0;
+      Features g;
+      const long before = g_allocations.load();
+      for (const Features& f : in) {
+        sum += rt.predict(f).x1;
+        if (stream.push(f.pn, f.pr, f.qs, f.temp, f.x, g)) sum += rt.predict(g).x1;
+      }
+      const long during = g_allocations.load() - before;
+      std::printf("allocations during 10000 predictions (%s, %s): %ld\n",
+                  model == &m ? "paper shapes" : "chain shapes", mode == ExpMode::Exact ? "exact" : "fast",
+                  during);
+      EXPECT_EQ(during, 0);
+      EXPECT_TRUE(std::isfinite(sum));
     }
-    const long during = g_allocations.load() - before;
-    std::printf("allocations during 10000 predictions (%s): %ld\n", mode == ExpMode::Exact ? "exact" : "fast",
-                during);
-    EXPECT_EQ(during, 0);
-    EXPECT_TRUE(std::isfinite(sum));
   }
   // The counter sees allocations (the test can fail).
   const long before = g_allocations.load();
