@@ -27,6 +27,7 @@ hc_core_library(hc_io
     modbus_rtu_source.hpp modbus_rtu_source.cpp
     link.hpp link.cpp
     rig_link_port.hpp rig_link_port.cpp
+    setpoint_commands.hpp setpoint_commands.cpp
     text_profile.hpp text_profile.cpp
     text_stream_source.hpp text_stream_source.cpp
   DEPS hc_daq hc_data hc_rig hc_accept nlohmann_json::nlohmann_json Qt6::Core Qt6::SerialPort Qt6::SerialBus)

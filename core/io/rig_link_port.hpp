@@ -10,6 +10,7 @@
 #include <deque>
 
 #include "accept/twin_runner.hpp"
+#include "io/setpoint_commands.hpp"
 #include "io/source.hpp"
 
 namespace hydrocast::io {
@@ -33,8 +34,7 @@ class RigLinkPort : public accept::RigPort {
   rig::RigConfig cfg_;
   double timeout_s_;
   std::deque<Sample> queue_;
-  rig::Setpoints last_;
-  bool sent_any_ = false;
+  SetpointCommands commands_for_;  // every set point the first time, then the changed ones
   QElapsedTimer since_command_;
   double period_ = 0.01, last_t_ = -1.0;
   std::size_t commands_ = 0;

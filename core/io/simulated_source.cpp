@@ -9,6 +9,7 @@
 #include <mutex>
 
 #include "daq/sequence.hpp"
+#include "io/setpoint_commands.hpp"
 #include "rig/simulated_rig.hpp"
 
 namespace hydrocast::io {
@@ -25,9 +26,6 @@ struct SimulatedCore {
 
   void apply(const daq::Frame& f) {
     using namespace daq;
-    const auto sign = [](ValvePosition p) {
-      return p == ValvePosition::extend ? 1 : p == ValvePosition::retract ? -1 : 0;
-    };
     std::lock_guard lk(mu);
     if (std::holds_alternative<StartStreaming>(f)) streaming = true;
     if (std::holds_alternative<StopStreaming>(f)) streaming = false;
@@ -38,17 +36,7 @@ struct SimulatedCore {
       sp.heater_on = false;
     }
     if (std::holds_alternative<ClearSafeState>(f)) safe = false;
-    if (!safe) {
-      if (const auto* v = std::get_if<SetDirectionalValve>(&f))
-        (v->valve == 7 ? sp.valve7 : sp.valve17) = sign(v->position);
-      if (const auto* v = std::get_if<SetRelief25>(&f)) sp.relief25 = v->kpa * 1000.0;
-      if (const auto* v = std::get_if<SetRelief23>(&f)) sp.relief23 = v->kpa * 1000.0;
-      if (const auto* v = std::get_if<SetShutoff26>(&f)) sp.line_a_shut = v->shut;
-      if (const auto* v = std::get_if<SetThrottle9>(&f)) sp.throttle9 = v->ml_min * 1e-3 / 60000.0;
-      if (const auto* v = std::get_if<SetValve8>(&f)) sp.valve8 = v->ml_min * 1e-3 / 60000.0;
-      if (const auto* v = std::get_if<SetHeater>(&f)) sp.heater_on = v->on;
-      if (const auto* v = std::get_if<SetHeaterSetpoint>(&f)) sp.heater_set = v->cdeg / 100.0;
-    }
+    if (!safe) apply_command(f, sp);
     // the protocol's set points through the twin's one conversion (rig/setpoints.hpp); what the protocol
     // does not set (a disturbance's force, the pump's ripple) stays as it is
     rig.command(rig::inputs_for(cfg, sp, rig.inputs()));

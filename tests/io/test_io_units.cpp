@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// core/io without a link: stroke detection, calibration, and the acquisition
-// session driven by a MockTransport into a real campaign store.
+// core/io without a link: stroke detection, calibration, the set points as
+// commands, and the acquisition session driven by a MockTransport into a real
+// campaign store.
 #include <gtest/gtest.h>
 
 #include <QCoreApplication>
@@ -12,6 +13,7 @@
 #include "io/acquisition_session.hpp"
 #include "io/calibration.hpp"
 #include "io/mock_transport.hpp"
+#include "io/setpoint_commands.hpp"
 #include "rig/campaign_runner.hpp"
 #include "rig/protocol.hpp"
 #include "rig/simulated_rig.hpp"
@@ -275,4 +277,106 @@ TEST(StrokeDetector, RunnerWizardAndAcquisitionCutTheSameStroke) {
   EXPECT_EQ(strokes[0].samples.back().t, rec[stop].t);
   EXPECT_EQ(strokes[0].samples.size(), stop - start + 1);
   std::filesystem::remove(path);
+}
+
+namespace {
+
+rig::Setpoints applied(const std::vector<daq::Frame>& frames, rig::Setpoints sp = {}) {
+  for (const daq::Frame& f : frames) EXPECT_TRUE(apply_command(f, sp));
+  return sp;
+}
+
+template <class T>
+int count_of(const std::vector<daq::Frame>& frames) {
+  return static_cast<int>(std::count_if(frames.begin(), frames.end(),
+                                        [](const daq::Frame& f) { return std::holds_alternative<T>(f); }));
+}
+
+}  // namespace
+
+// The commands and the device's side of them are inverses, to the wire's
+// resolution (kPa, mL/min, 0.01 degC); only what changed on the wire is sent
+// again.
+TEST(SetpointCommands, RoundTripThroughTheDevicesSide) {
+  rig::Setpoints s;
+  s.valve7 = 1;
+  s.valve17 = -1;
+  s.relief25 = 6.4321e6;
+  s.relief23 = 15.0004e6;
+  s.throttle9 = 12.3456e-3 / 60.0;  // 12.3456 L/min
+  s.valve8 = 3.0 / 60000.0;
+  s.line_a_shut = true;
+  s.heater_on = false;
+  s.heater_set = 41.237;
+  SetpointCommands c;
+  const auto first = c.frames(s);
+  EXPECT_EQ(first.size(), 9u);  // every set point, valves 7 and 17 once each
+  const rig::Setpoints back = applied(first);
+  EXPECT_EQ(back.valve7, 1);
+  EXPECT_EQ(back.valve17, -1);
+  EXPECT_EQ(back.relief25, 6432e3);
+  EXPECT_EQ(back.relief23, 15000e3);
+  EXPECT_NEAR(back.throttle9, 12.346e-3 / 60.0, 1e-15);
+  EXPECT_NEAR(back.valve8, 3.0 / 60000.0, 1e-15);
+  EXPECT_TRUE(back.line_a_shut);
+  EXPECT_FALSE(back.heater_on);
+  EXPECT_DOUBLE_EQ(back.heater_set, 41.24);
+  // The same again, or a change below the wire's resolution: nothing.
+  EXPECT_TRUE(c.frames(s).empty());
+  rig::Setpoints t = s;
+  t.relief25 += 300.0;  // 6432.4 kPa: 6432 on the wire
+  EXPECT_TRUE(c.frames(t).empty());
+  t.relief25 += 300.0;  // 6432.7 kPa: 6433
+  const auto one = c.frames(t);
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(std::get<daq::SetRelief25>(one[0]).kpa, 6433);
+  // Throttle 9 fully open fits the 16-bit register of the Modbus map.
+  t.throttle9 = 1.0;
+  const auto open = c.frames(t);
+  ASSERT_EQ(open.size(), 1u);
+  EXPECT_EQ(std::get<daq::SetThrottle9>(open[0]).ml_min, wire_ml_min(rig::kThrottleOpen));
+  EXPECT_EQ(wire_ml_min(rig::kThrottleOpen), 60000);
+  // After reset() every set point again; frames that are not set points are not applied.
+  c.reset();
+  EXPECT_EQ(c.frames(t).size(), 9u);
+  rig::Setpoints untouched = s;
+  EXPECT_FALSE(apply_command(daq::Heartbeat{}, untouched));
+  EXPECT_FALSE(apply_command(daq::SetDirectionalValve{0, 9, daq::ValvePosition::extend}, untouched));
+  EXPECT_EQ(untouched, s);
+}
+
+TEST(SetpointCommands, OptionalCommandsAndTheOrderOfValves) {
+  rig::Setpoints s;
+  s.relief25 = 5e6;
+  // on_change: the system pressure and the shut-off valve only once changed.
+  SetpointCommands gui(SetpointCommands::Optional::on_change), port;
+  const auto g0 = gui.frames(s), p0 = port.frames(s);
+  EXPECT_EQ(count_of<daq::SetRelief23>(g0) + count_of<daq::SetShutoff26>(g0), 0);
+  EXPECT_EQ(count_of<daq::SetRelief23>(p0) + count_of<daq::SetShutoff26>(p0), 2);
+  EXPECT_EQ(g0.size() + 2, p0.size());
+  s.relief23 = 12e6;
+  EXPECT_EQ(count_of<daq::SetRelief23>(gui.frames(s)), 1);
+  // A valve that opens goes after the other settings; one that centres, before.
+  s.valve7 = 1;
+  s.relief25 = 7e6;
+  const auto start = gui.frames(s);
+  ASSERT_EQ(start.size(), 2u);
+  EXPECT_TRUE(std::holds_alternative<daq::SetRelief25>(start[0]));
+  EXPECT_TRUE(std::holds_alternative<daq::SetDirectionalValve>(start[1]));
+  s.valve7 = 0;
+  s.relief25 = 3e6;
+  const auto stop = gui.frames(s);
+  ASSERT_EQ(stop.size(), 2u);
+  EXPECT_EQ(std::get<daq::SetDirectionalValve>(stop[0]).position, daq::ValvePosition::centre);
+  EXPECT_TRUE(std::holds_alternative<daq::SetRelief25>(stop[1]));
+  // The device's safe state: valves centred and heater off as it holds them,
+  // so the operator's next settings send them again.
+  s.valve7 = 1;
+  gui.frames(s);
+  gui.device_safe();
+  EXPECT_EQ(gui.last().valve7, 0);
+  EXPECT_FALSE(gui.last().heater_on);
+  const auto resume = gui.frames(s);
+  EXPECT_EQ(count_of<daq::SetDirectionalValve>(resume), 1);
+  EXPECT_EQ(count_of<daq::SetHeater>(resume), 1);
 }

@@ -9,15 +9,6 @@
 
 namespace hydrocast::ui {
 
-namespace {
-daq::ValvePosition position_of(int v) {
-  return v > 0   ? daq::ValvePosition::extend
-         : v < 0 ? daq::ValvePosition::retract
-                 : daq::ValvePosition::centre;
-}
-int32_t milli_l_per_min(double m3s) { return static_cast<int32_t>(std::lround(m3s * 60000.0 * 1000.0)); }
-}  // namespace
-
 std::optional<io::LinkSettings> link_of(const SourceSettings& s) {
   io::LinkSettings l;
   if (s.kind == QLatin1String("serial") && !s.serial_port.isEmpty()) {
@@ -116,11 +107,8 @@ io::SimulatedSource* simulated(IoSource* s) {
 
 IoSource::IoSource(std::unique_ptr<io::Source> source, QString name, bool commandable, QObject* parent,
                    const rig::Setpoints& initial)
-    : QObject(parent),
-      src_(std::move(source)),
-      name_(std::move(name)),
-      commandable_(commandable),
-      last_(initial) {
+    : QObject(parent), src_(std::move(source)), name_(std::move(name)), commandable_(commandable) {
+  commands_.set_last(initial);
   src_->setParent(nullptr);
   connect(src_.get(), &io::Source::samplesReady, this, &IoSource::onBatch);
   connect(src_.get(), &io::Source::statsUpdated, this, &IoSource::onStats);
@@ -159,38 +147,20 @@ void IoSource::onState(io::LinkState s, const QString& detail) {
   if (up != was_up && (up || s != io::LinkState::closed)) emit linkChanged(up, health_.reason);
   emit healthChanged(health_);
   // a device that comes back (or was reset) gets the operator's settings again
-  if (up && !was_up && commandable_ && sent_any_) {
-    const rig::Setpoints u = last_;
-    sent_any_ = false;
-    command(u);
+  if (up && !was_up && commandable_ && commands_.sent_any()) {
+    commands_.reset();
+    command(commands_.last());
   }
 }
 
 void IoSource::command(const rig::Setpoints& s) {
   if (!commandable_) return;
-  const bool all = !sent_any_;
-  if (all || s.relief25 != last_.relief25)
-    src_->send(daq::SetRelief25{0, static_cast<int32_t>(std::lround(s.relief25 / 1000.0))});
-  // the system pressure and the shut-off valve only when the operator changes them: a device map
-  // without those commands then never sees them
-  if (s.relief23 != last_.relief23)
-    src_->send(daq::SetRelief23{0, static_cast<int32_t>(std::lround(s.relief23 / 1000.0))});
-  if (s.line_a_shut != last_.line_a_shut) src_->send(daq::SetShutoff26{0, s.line_a_shut});
-  if (all || s.throttle9 != last_.throttle9) src_->send(daq::SetThrottle9{0, milli_l_per_min(s.throttle9)});
-  if (all || s.valve8 != last_.valve8) src_->send(daq::SetValve8{0, milli_l_per_min(s.valve8)});
-  if (all || s.heater_set != last_.heater_set)
-    src_->send(daq::SetHeaterSetpoint{0, static_cast<int32_t>(std::lround(s.heater_set * 100.0))});
-  if (all || s.heater_on != last_.heater_on) src_->send(daq::SetHeater{0, s.heater_on});
-  if (all || s.valve17 != last_.valve17) src_->send(daq::SetDirectionalValve{0, 17, position_of(s.valve17)});
-  if (all || s.valve7 != last_.valve7) src_->send(daq::SetDirectionalValve{0, 7, position_of(s.valve7)});
-  last_ = s;
-  sent_any_ = true;
+  for (const daq::Frame& f : commands_.frames(s)) src_->send(f);
 }
 
 void IoSource::emergencyStop() {
   src_->send(daq::EmergencyStop{});
-  last_.valve7 = last_.valve17 = 0;
-  last_.heater_on = false;
+  commands_.device_safe();
 }
 
 void IoSource::clearEmergency() { src_->send(daq::ClearSafeState{}); }

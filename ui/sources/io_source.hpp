@@ -15,6 +15,7 @@
 #include <optional>
 
 #include "io/link.hpp"
+#include "io/setpoint_commands.hpp"
 #include "io/simulated_source.hpp"
 #include "io/source.hpp"
 #include "rig/setpoints.hpp"
@@ -72,7 +73,7 @@ class IoSource : public QObject {
   /// commandable. The twin turns them into its own inputs in one place (rig::inputs_for).
   void command(const rig::Setpoints& s);
   /// The settings last sent (or the device's initial settings).
-  rig::Setpoints lastCommand() const { return last_; }
+  rig::Setpoints lastCommand() const { return commands_.last(); }
   LinkHealth health() const { return health_; }
   /// Sends the protocol's ESTOP (the device centres valves 7 and 17 and
   /// switches the heater off by itself, and holds that until CLEAR) and records that state.
@@ -96,8 +97,9 @@ class IoSource : public QObject {
   std::unique_ptr<io::Source> src_;
   QString name_;
   bool commandable_ = false;
-  bool sent_any_ = false;
-  rig::Setpoints last_;
+  // the system pressure and the shut-off valve only when the operator changes them: a device map
+  // without those commands then never sees them
+  io::SetpointCommands commands_{io::SetpointCommands::Optional::on_change};
   LinkHealth health_;
 };
 
