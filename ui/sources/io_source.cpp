@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sources/io_source.hpp"
 
-#include <cmath>
-
 #include "io/modbus_rtu_source.hpp"
 #include "io/serial_line_source.hpp"
 #include "rig/campaign_runner.hpp"
