@@ -269,13 +269,15 @@ Model from_document(const json& j, const LoadExpectations& expect) {
   }
   const json& version = need(j, "version", "");
   if (!version.is_number_integer()) throw ModelFileError("version", "not an integer");
-  if (version.get<long long>() != kModelFormatVersion) {
-    throw ModelFileError("version", "unsupported version " + std::to_string(version.get<long long>()) +
-                                        " (this build reads version " + std::to_string(kModelFormatVersion) +
-                                        ")");
+  const long long v = version.get<long long>();
+  if (v < kOldestModelFormatVersion || v > kModelFormatVersion) {
+    throw ModelFileError("version", "unsupported version " + std::to_string(v) +
+                                        " (this build reads versions " +
+                                        std::to_string(kOldestModelFormatVersion) + " to " +
+                                        std::to_string(kModelFormatVersion) + ")");
   }
   Model m;
-  m.format_version = kModelFormatVersion;
+  m.format_version = static_cast<int>(v);
   m.horizon = positive(need(j, "horizon", ""), "horizon");
   m.window = positive(need(j, "window", ""), "window");
   m.stride = positive(need(j, "stride", ""), "stride");

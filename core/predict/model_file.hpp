@@ -21,8 +21,16 @@
 
 namespace hydrocast::predict {
 
-/// Version of the model file this build writes and reads.
-inline constexpr int kModelFormatVersion = 1;
+/// Version of the model file this build writes. Version 2 marks the keys
+/// that change what a model predicts and that builds reading version 1 did
+/// not know (and would have ignored, predicting wrongly): a network's
+/// residual_all and residual_slope_input / residual_slope_gain, a cascade's
+/// stage3_residual_dx_gain, the model's slope_span (docs/model-format.md).
+/// Such a build refuses a version-2 file instead.
+inline constexpr int kModelFormatVersion = 2;
+/// Oldest version this build reads (version-1 files are read as before,
+/// with any of the version-2 keys they carry).
+inline constexpr int kOldestModelFormatVersion = 1;
 
 /// A model file cannot be written or read. what() is "<field>: <problem>";
 /// field() is the path alone ("document" for the file as a whole).

@@ -109,6 +109,29 @@ TEST(ModelFile, RoundTripIsBitExact) {
   }
 }
 
+// Files are written at version 2, which builds that read only version 1
+// refuse (they would ignore residual_all, the kinematic gain and slope_span
+// and predict wrongly); a version-1 file is read as before, the keys of
+// version 2 it carries included.
+TEST(ModelFile, WritesVersion2AndReadsVersion1) {
+  Model m = random_model(2, true, false);  // stage 2 residual_all, stage 3 kinematic gain
+  m.slope_span = 0.19;
+  json j = json::parse(model_to_json_text(m));
+  EXPECT_EQ(j["version"], 2);
+  EXPECT_EQ(kModelFormatVersion, 2);
+  EXPECT_EQ(model_from_json_text(j.dump(), {}).format_version, 2);
+  j["version"] = 1;
+  const Model v1 = model_from_json_text(j.dump(), {});
+  EXPECT_EQ(v1.format_version, 1);
+  expect_same_model(m, v1);
+  EXPECT_TRUE(v1.ensemble.members[2].stage2.residual_all);
+  EXPECT_EQ(v1.slope_span, 0.19);
+  // written again, it is a version-2 file
+  EXPECT_EQ(json::parse(model_to_json_text(v1))["version"], 2);
+  j["version"] = 3;
+  EXPECT_EQ(error_of(j.dump(), {}), "version: unsupported version 3 (this build reads versions 1 to 2)");
+}
+
 TEST(ModelFile, RandomDoublesRoundTripBitExact) {
   std::mt19937_64 rng(7);
   Model m = random_model(4, false, false);
@@ -182,7 +205,8 @@ TEST(ModelFile, EveryCorruptionNamesTheField) {
   const std::vector<Corruption> cases = {
       {"format", [](json& j) { j["format"] = "hydrocast.mlp"; }, "format"},
       {"no format", [](json& j) { j.erase("format"); }, "format"},
-      {"version 2", [](json& j) { j["version"] = 2; }, "version"},
+      {"version 3", [](json& j) { j["version"] = 3; }, "version"},
+      {"version 0", [](json& j) { j["version"] = 0; }, "version"},
       {"version text", [](json& j) { j["version"] = "1"; }, "version"},
       {"no horizon", [](json& j) { j.erase("horizon"); }, "horizon"},
       {"horizon NaN", [&](json& j) { j["horizon"] = nan; }, "horizon"},
