@@ -28,9 +28,9 @@ using Fused = RealtimePredictor::Fused;
 
 #define HC_INLINE inline __attribute__((always_inline))
 
-// The constants of core/nn's logistic_exp: both exponentials (the exact
-// mode's and the fast mode's) reduce and evaluate the same way; the fast one
-// fuses products with the following additions where the CPU can.
+// The constants of core/nn's logistic_exp, which the exact mode reproduces
+// lane by lane; the fast mode's 2^u (below) shares its polynomial's degree,
+// scheme and shift.
 using nn::exp_detail::kC;
 using nn::exp_detail::kExpHi;
 using nn::exp_detail::kExpLo;
@@ -41,8 +41,8 @@ using nn::exp_detail::kShift;
 
 std::size_t block_stride(const Layer& L) { return 4 + 4 * static_cast<std::size_t>(L.n_in); }
 
-// The fused chain's exponential 2^u (Fused: its logistic layers' weights carry
-// the factor -log2 e, so a unit is 1 / (1 + 2^u)): u = n + f with n the
+// The fast mode's exponential 2^u (its logistic layers' weights carry the
+// factor -log2 e, compile_net, so a unit is 1 / (1 + 2^u)): u = n + f with n the
 // nearest integer (exact: u - n needs no rounding) and |f| <= 1/2, 2^f =
 // exp(f ln 2) by the same degree-13 polynomial with the coefficients
 // (ln 2)^k / k!, times 2^n in the exponent bits. No multiply by log2 e, no
@@ -75,18 +75,6 @@ inline double estrin13(const double* c, double r) noexcept {
   return s0 + s1 * r8;
 }
 
-inline double exp_portable(double x) noexcept {
-  x = x < kExpLo ? kExpLo : x;
-  x = x > kExpHi ? kExpHi : x;
-  const double t = x * kLog2e + kShift;
-  const double n = t - kShift;
-  const double r = (x - n * kLn2Hi) - n * kLn2Lo;
-  const double p = estrin13(kC, r);
-  const std::uint64_t bits = std::bit_cast<std::uint64_t>(t);
-  const double scale = std::bit_cast<double>((bits << 52) + (std::uint64_t{1023} << 52));
-  return p * scale;
-}
-
 inline double pow2_portable(double u) noexcept {
   u = u < kPow2Lo ? kPow2Lo : u;
   u = u > kPow2Hi ? kPow2Hi : u;
@@ -102,7 +90,7 @@ inline double sigmoid_portable(double z) noexcept {
   if constexpr (M == ExpMode::Exact) {
     return nn::logistic(z);  // exactly core/nn's unit
   } else {
-    return 1.0 / (1.0 + exp_portable(-z));
+    return 1.0 / (1.0 + pow2_portable(z));  // z carries the factor -log2 e (compile_net)
   }
 }
 
@@ -203,21 +191,6 @@ HC_AVX2 HC_INLINE __m256d scale_by_2n(__m256d p, __m256d t) noexcept {
   }
 }
 
-// exp(x) on 4 lanes; PlusOne: 1 + exp(x) (the sigmoid's denominator, with the
-// last multiply fused into the addition).
-template <bool PlusOne = false>
-HC_AVX2 HC_INLINE __m256d exp4(__m256d x) noexcept {
-  // max(lo, x) and min(hi, x) return x when it is NaN (second operand).
-  x = _mm256_min_pd(_mm256_set1_pd(kExpHi), _mm256_max_pd(_mm256_set1_pd(kExpLo), x));
-  const __m256d shift = _mm256_set1_pd(kShift);
-  const __m256d t = _mm256_fmadd_pd(x, _mm256_set1_pd(kLog2e), shift);
-  const __m256d n = _mm256_sub_pd(t, shift);
-  // (x - n ln2_hi) - n ln2_lo, the second product formed alongside the first.
-  const __m256d r =
-      _mm256_sub_pd(_mm256_fnmadd_pd(n, _mm256_set1_pd(kLn2Hi), x), _mm256_mul_pd(n, _mm256_set1_pd(kLn2Lo)));
-  return scale_by_2n<PlusOne>(poly13_4(kC, r), t);
-}
-
 // 2^u on 4 lanes (pow2_portable's steps with fused multiply-adds); PlusOne:
 // 1 + 2^u.
 template <bool PlusOne = false>
@@ -281,7 +254,7 @@ HC_AVX2 HC_INLINE __m256d sigmoid4(__m256d z) noexcept {
     const __m256d neg = _mm256_xor_pd(z, _mm256_set1_pd(-0.0));
     return _mm256_div_pd(one, _mm256_add_pd(one, exp4_exact(neg)));
   } else {
-    return _mm256_div_pd(one, exp4<true>(_mm256_sub_pd(_mm256_setzero_pd(), z)));
+    return _mm256_div_pd(one, pow2_4<true>(z));  // z carries the factor -log2 e (compile_net)
   }
 }
 
@@ -545,9 +518,7 @@ struct FusedResidual {
 };
 
 // Split > 0: a fused chain's first layer (block_sum_split; NIn is L.n_in).
-// Pow2: the logistic units take u = -z log2 e (Fused) and are 1 / (1 + 2^u).
-template <ExpMode M, int NIn, int NOut, bool Hidden, bool LateLast, int Split = 0, bool Pow2 = false,
-          class Src, class Dst>
+template <ExpMode M, int NIn, int NOut, bool Hidden, bool LateLast, int Split = 0, class Src, class Dst>
 HC_AVX2 HC_INLINE void dense_fixed(const Layer& L, const double* params, Src in, Dst out,
                                    FusedResidual res = {}) noexcept {
   constexpr int blocks = (NOut + 3) / 4;
@@ -560,13 +531,7 @@ HC_AVX2 HC_INLINE void dense_fixed(const Layer& L, const double* params, Src in,
     } else {
       z = block_sum_fixed<M, NIn, LateLast>(blk, in);
     }
-    if (Hidden || L.sigmoid) {
-      if constexpr (Pow2) {
-        z = _mm256_div_pd(_mm256_set1_pd(1.0), pow2_4<true>(z));
-      } else {
-        z = sigmoid4<M>(z);
-      }
-    }
+    if (Hidden || L.sigmoid) z = sigmoid4<M>(z);
     if constexpr (!Hidden) {
       if (res.all != nullptr) z = _mm256_add_pd(z, load4_separately(res.all + 4 * ib));
       if (res.one != nullptr && ib == 0) z = _mm256_add_pd(z, _mm256_zextpd128_pd256(_mm_load_sd(res.one)));
@@ -624,28 +589,27 @@ HC_AVX2 HC_INLINE FusedResidual fused_residual(const Net& n, const double* x) no
   return {n.residual_all ? x : nullptr, n.residual >= 0 ? x + n.residual : nullptr};
 }
 
-template <ExpMode M, bool LateLast, int Split, bool Pow2, int Last, int L, int NIn, int NOut>
+template <ExpMode M, bool LateLast, int Split, int Last, int L, int NIn, int NOut>
 HC_AVX2 HC_INLINE void layer_fixed(const Net& n, const double* params, const double* x, const double* in,
                                    __m256d (&h)[2][kMaxBlocks], double* y) noexcept {
   const Layer& ly = n.layers[static_cast<std::size_t>(L)];
   constexpr bool hidden = L != Last, late = LateLast && L == 0;
   constexpr int split = L == 0 ? Split : 0;
   if constexpr (L == 0 && L == Last) {
-    dense_fixed<M, NIn, NOut, hidden, late, split, Pow2>(ly, params, MemIn{in}, MemOut{y},
-                                                         fused_residual(n, x));
+    dense_fixed<M, NIn, NOut, hidden, late, split>(ly, params, MemIn{in}, MemOut{y}, fused_residual(n, x));
   } else if constexpr (L == 0) {
-    dense_fixed<M, NIn, NOut, hidden, late, split, Pow2>(ly, params, MemIn{in}, RegOut{h[0]});
+    dense_fixed<M, NIn, NOut, hidden, late, split>(ly, params, MemIn{in}, RegOut{h[0]});
   } else if constexpr (L == Last) {
-    dense_fixed<M, NIn, NOut, hidden, late, 0, Pow2>(ly, params, RegIn{h[(L + 1) & 1]}, MemOut{y},
-                                                     fused_residual(n, x));
+    dense_fixed<M, NIn, NOut, hidden, late>(ly, params, RegIn{h[(L + 1) & 1]}, MemOut{y},
+                                            fused_residual(n, x));
   } else {
-    dense_fixed<M, NIn, NOut, hidden, late, 0, Pow2>(ly, params, RegIn{h[(L + 1) & 1]}, RegOut{h[L & 1]});
+    dense_fixed<M, NIn, NOut, hidden, late>(ly, params, RegIn{h[(L + 1) & 1]}, RegOut{h[L & 1]});
   }
 }
 
 // Fixed shape W = (inputs, hidden..., outputs), unrolled (Split > 0: the
 // first layer's input count is L.n_in, see block_sum_split).
-template <ExpMode M, bool LateLast, int Split, bool Pow2, int... W, int... L>
+template <ExpMode M, bool LateLast, int Split, int... W, int... L>
 HC_AVX2 HC_INLINE void net_fixed_layers(const Net& n, const double* params, const double* x, double* y,
                                         std::integer_sequence<int, L...>) noexcept {
   constexpr int w[] = {W...};
@@ -653,15 +617,15 @@ HC_AVX2 HC_INLINE void net_fixed_layers(const Net& n, const double* params, cons
   __m256d h[2][kMaxBlocks];
   alignas(64) double scaled[kMaxUnits + 4];
   const double* in = scale_inputs(n, x, scaled);
-  (layer_fixed<M, LateLast, Split, Pow2, last, L, w[L], w[L + 1]>(n, params, x, in, h, y), ...);
+  (layer_fixed<M, LateLast, Split, last, L, w[L], w[L + 1]>(n, params, x, in, h, y), ...);
   if (!n.out_folded) finish(n, x, y);  // else the residual is added in the output layer (fused_residual)
 }
 
 // LateLast: the last input is computed just before the call (see block_sum).
 template <ExpMode M, bool LateLast, int... W>
 HC_AVX2 HC_INLINE void net_fixed(const Net& n, const double* params, const double* x, double* y) noexcept {
-  net_fixed_layers<M, LateLast, 0, false, W...>(n, params, x, y,
-                                                std::make_integer_sequence<int, sizeof...(W) - 1>{});
+  net_fixed_layers<M, LateLast, 0, W...>(n, params, x, y,
+                                         std::make_integer_sequence<int, sizeof...(W) - 1>{});
 }
 
 // Whole-network kernels of the fast mode for hidden layers of whole blocks
@@ -723,8 +687,8 @@ NetKernel whole_kernel(int stage, const Net& n) {
 // has the table of two.
 template <int Split, int... W>
 HC_AVX2 void net_chain(const Net& n, const double* params, const double* x, double* y) noexcept {
-  net_fixed_layers<ExpMode::Fast, false, Split, true, W...>(
-      n, params, x, y, std::make_integer_sequence<int, sizeof...(W) - 1>{});
+  net_fixed_layers<ExpMode::Fast, false, Split, W...>(n, params, x, y,
+                                                      std::make_integer_sequence<int, sizeof...(W) - 1>{});
 }
 
 template <int Split, int NIn, int... Out, std::size_t... I>
@@ -824,7 +788,6 @@ HC_AVX2 void cascade_avx2(const CompiledCascade& c, const double* params, const 
   p.x1 = out3[0];
 }
 
-HC_AVX2 double exp_avx2(double x) noexcept { return _mm256_cvtsd_f64(exp4(_mm256_set1_pd(x))); }
 HC_AVX2 double pow2_avx2(double u) noexcept { return _mm256_cvtsd_f64(pow2_4(_mm256_set1_pd(u))); }
 HC_AVX2 double exact_exp_avx2(double x) noexcept { return _mm256_cvtsd_f64(exp4_exact(_mm256_set1_pd(x))); }
 
@@ -912,15 +875,6 @@ RealtimePredictor::Kernel pick_kernel(ExpMode mode, bool simd, bool standard) {
 }  // namespace
 
 bool simd_available() noexcept { return cpu_has_avx2(); }
-
-double fast_exp(double x, bool simd) noexcept {
-#ifdef HC_HAVE_AVX2_KERNEL
-  if (simd && cpu_has_avx2()) return exp_avx2(x);
-#else
-  (void)simd;
-#endif
-  return exp_portable(x);
-}
 
 double fast_pow2(double u, bool simd) noexcept {
 #ifdef HC_HAVE_AVX2_KERNEL
@@ -1046,6 +1000,12 @@ Net compile_net(const ScaledNet& s, double constant_input, bool fold, std::vecto
           bias[k] = static_cast<long double>(n.out_min[c]) + bias[k] * r;
           for (int j = 0; j < L.n_in; ++j) wt[static_cast<std::size_t>(4 * j + k)] *= r;
         }
+        if (fold && L.sigmoid) {
+          // The fast mode's logistic unit is 1 / (1 + 2^u) with u = -z log2 e
+          // (fast_pow2): the factor goes into the weights and the bias.
+          bias[k] *= kMinusLog2e;
+          for (int j = 0; j < L.n_in; ++j) wt[static_cast<std::size_t>(4 * j + k)] *= kMinusLog2e;
+        }
       }
       for (long double v : bias) params.push_back(static_cast<double>(v));
       for (long double v : wt) params.push_back(static_cast<double>(v));
@@ -1154,14 +1114,11 @@ bool fuse_cascade(CompiledCascade& c, std::vector<double>& params) {
   const LayerView Q{params, q}, O{params, o}, A2{params, a2}, A3{params, a3};
   Fused f;
   // Stage 2: z = B + sum_j<4 W_j in_j + W_4 (wq . h1 + bq).
-  // Every logistic layer of the chain takes u = -z log2 e (pow2_4).
-  const long double g = kMinusLog2e;
+  // (Every logistic layer already carries the factor -log2 e, compile_net;
+  // the folds below are linear in the layers' weights and keep it.)
   const Layer f2first = append_layer(
-      params, kChainEarly2 + n1, a2.n_out, true,
-      [&](int u) { return g * (A2.bias(u) + A2.w(u, 4) * Q.bias(0)); },
-      [&](int u, int j) {
-        return g * (j < kChainEarly2 ? A2.w(u, j) : A2.w(u, 4) * Q.w(0, j - kChainEarly2));
-      });
+      params, kChainEarly2 + n1, a2.n_out, true, [&](int u) { return A2.bias(u) + A2.w(u, 4) * Q.bias(0); },
+      [&](int u, int j) { return j < kChainEarly2 ? A2.w(u, j) : A2.w(u, 4) * Q.w(0, j - kChainEarly2); });
   // Stage 3: z = B + sum_i<5 A_i s_i + A_5 (s_0 - pn) + A_6 x, s_i = o_i (+ in_i
   // when stage 2 predicts changes over its inputs in = (pn, pr, dp, T, qs)).
   auto a3o = [&](int u, int i) { return A3.w(u, i) + (i == 0 ? A3.w(u, 5) : 0.0L); };  // o_i's coefficient
@@ -1178,9 +1135,9 @@ bool fuse_cascade(CompiledCascade& c, std::vector<double>& params) {
       [&](int u) {
         long double b = A3.bias(u);
         for (int i = 0; i < kStage2Outputs; ++i) b += a3o(u, i) * O.bias(i);
-        return g * b;
+        return b;
       },
-      [&](int u, int j) { return g * f3weight(u, j); });
+      f3weight);
   f.f1 = s1;
   f.f1.n_layers = s1.n_layers - 1;
   f.f2 = s2;
@@ -1192,17 +1149,6 @@ bool fuse_cascade(CompiledCascade& c, std::vector<double>& params) {
   f.f3.n_in = kChainEarly3 + n2;
   f.f3.layers[0] = f3first;
   f.f3.residual = s3.residual >= 0 ? kChainEarly3 - 1 : -1;
-  // The chain's other logistic layers, scaled copies.
-  const auto scaled = [&](Layer& L) {
-    const Layer src = L;
-    const LayerView V{params, src};
-    L = append_layer(
-        params, src.n_in, src.n_out, true, [&](int u) { return g * V.bias(u); },
-        [&](int u, int j) { return g * V.w(u, j); });
-  };
-  for (int l = 0; l < f.f1.n_layers; ++l) scaled(f.f1.layers[static_cast<std::size_t>(l)]);
-  for (int l = 1; l < f.f2.n_layers; ++l) scaled(f.f2.layers[static_cast<std::size_t>(l)]);
-  for (int l = 1; l < f.f3.n_layers - 1; ++l) scaled(f.f3.layers[static_cast<std::size_t>(l)]);
   f.q1 = q;
   f.o2 = o;
   f.o2_residual_all = ra;

@@ -46,12 +46,14 @@
 //    bits as the scalar function, so the outputs equal those of the training
 //    code's single-sample inference exactly. Comparisons with FANN and the
 //    exported C use this mode.
-//  - Fast: fast_exp(), the same reduction and polynomial with fused
-//    multiply-adds, 4 lanes at a time in the AVX2 kernel, and the scalers
-//    folded into the weights (above); the fused chain takes fast_pow2() on
-//    weights scaled by -log2 e, the same polynomial without the reduction's
-//    products. Relative error of fast_exp against
-//    std::exp at most kFastExpMaxRelError on [-708, 709] (tested); the
+//  - Fast: the scalers folded into the weights (above), and every logistic
+//    layer's weights and bias scaled by -log2 e, so that a unit is
+//    1 / (1 + 2^u) with fast_pow2(): the same degree-13 polynomial in
+//    Estrin's scheme with fused multiply-adds, 4 lanes at a time in the AVX2
+//    kernel, without the reduction's products (no multiply by log2 e, no
+//    split ln 2, no sign flip on the path of a unit). Relative error of
+//    fast_pow2 against std::exp2 at most kFastExpMaxRelError on
+//    [-1021, 1022] (tested); the
 //    outputs of the whole cascade are within 1e-6 relative of the exact mode
 //    (tested; measured of the order of 1e-11). The application's live
 //    predictions use this mode (latency.hpp, kAppExpMode).
@@ -67,22 +69,17 @@ namespace hydrocast::predict {
 
 enum class ExpMode { Exact, Fast };
 
-/// Bound of |fast_exp(x) / std::exp(x) - 1| for x in [-708, 709], both
+/// Bound of |fast_pow2(u) / std::exp2(u) - 1| for u in [-1021, 1022], both
 /// kernels (the polynomial's truncation is below 1e-17; the rest is rounding).
 inline constexpr double kFastExpMaxRelError = 6e-16;
 
-/// The fast mode's exponential: range reduction x = n ln2 + r, |r| <= ln2 / 2,
-/// exp(r) by its Taylor polynomial of degree 13 in Estrin's scheme, times 2^n
-/// built in the exponent bits. Inputs are clamped to [-708, 709] (NaN stays
-/// NaN). simd = true: the AVX2 + FMA lane code the predictor uses, when the
-/// CPU has it; false: the portable kernel's.
-double fast_exp(double x, bool simd = true) noexcept;
-
-/// 2^u, the exponential of the fast mode's fused chain (RealtimePredictor::
-/// Fused, whose logistic layers carry the factor -log2 e in their weights):
-/// u = n + f, |f| <= 1/2, 2^f by the degree-13 polynomial of exp(f ln 2),
-/// times 2^n; u clamped to [-1021, 1022] (NaN stays NaN). Relative error
-/// against std::exp2 at most kFastExpMaxRelError there (tested).
+/// 2^u, the fast mode's exponential (its logistic layers carry the factor
+/// -log2 e in their weights, so a unit is 1 / (1 + 2^u)): u = n + f with n the
+/// nearest integer, |f| <= 1/2, 2^f by the degree-13 Taylor polynomial of
+/// exp(f ln 2), times 2^n built in the exponent bits; u clamped to
+/// [-1021, 1022] (NaN stays NaN). Relative error against std::exp2 at most
+/// kFastExpMaxRelError there (tested). simd = true: the AVX2 + FMA lane code
+/// the predictor uses, when the CPU has it; false: the portable kernel's.
 double fast_pow2(double u, bool simd = true) noexcept;
 
 /// The exact mode's exponential: nn::logistic_exp (core/nn's), computed by the
@@ -185,9 +182,7 @@ class RealtimePredictor {
   /// stage 1's linear output layer is folded into stage 2's first layer and
   /// stage 2's into stage 3's, so that the next stage reads the previous
   /// stage's last hidden units directly; qs and the state are computed beside
-  /// the chain, off its critical path; every logistic layer of the chain
-  /// carries the factor -log2 e in its weights and bias, so that a unit is
-  /// 1 / (1 + fast_pow2(u)). Chosen when the model loads for linear outputs
+  /// the chain, off its critical path. Chosen when the model loads for linear outputs
   /// and hidden layers of 4, 8, 12 or 16 units, one in stages 1 and 3, one or
   /// two in stage 2 (the shapes training searches).
   struct Fused {

@@ -232,28 +232,6 @@ TEST(Realtime, ConstructedModelGivesTheHandComputedValue) {
   EXPECT_NEAR(p.x1, lo + 4.25 * (hi - lo) + 0.1, 1e-15 * std::abs(p.x1));
 }
 
-TEST(Realtime, FastExpBound) {
-  for (bool simd : {true, false}) {
-    std::mt19937_64 rng(5);
-    std::uniform_real_distribution<double> u(-708.0, 709.0), small(-2.0, 2.0);
-    double worst = 0;
-    for (int i = 0; i < 2'000'000; ++i) {
-      const double x = i % 2 ? u(rng) : small(rng);
-      worst = std::max(worst, std::abs(fast_exp(x, simd) / std::exp(x) - 1.0));
-    }
-    for (double x :
-         {0.0, -0.0, 1.0, -1.0, 0.5 * std::log(2.0), -0.5 * std::log(2.0), -708.0, 709.0, 1e-300}) {
-      worst = std::max(worst, std::abs(fast_exp(x, simd) / std::exp(x) - 1.0));
-    }
-    std::printf("fast_exp (%s): max relative error %.3g (bound %.3g)\n", simd ? "SIMD" : "portable", worst,
-                kFastExpMaxRelError);
-    EXPECT_LE(worst, kFastExpMaxRelError);
-    EXPECT_EQ(fast_exp(-1000.0, simd), fast_exp(-708.0, simd));  // clamped, sigmoid(+big) = 1 either way
-    EXPECT_EQ(fast_exp(1000.0, simd), fast_exp(709.0, simd));
-    EXPECT_TRUE(std::isnan(fast_exp(std::numeric_limits<double>::quiet_NaN(), simd)));
-  }
-}
-
 TEST(Realtime, FastModeWithinBoundOfExact) {
   double worst = 0;
   for (std::uint64_t seed = 30; seed < 36; ++seed) {
