@@ -678,13 +678,12 @@ NetKernel whole_kernel(int stage, const Net& n) {
                      : t.two[static_cast<std::size_t>(b[0] * kWholeWidths + b[1])];
 }
 
-// The fused chain's kernels (Fused), one per shape of hidden layers of 4, 8,
-// 12 or 16 units: Split early inputs and a runtime count of late ones in the
-// first layer (0: NIn inputs, all read at once), then the hidden layers in
-// registers; Out: the output layer's width, none when the last hidden layer is
-// the output (f1, f2). Stages 1 and 3 have one hidden layer and stage 2 one
-// or two (the shapes training searches: train.hpp's grids), so only stage 2
-// has the table of two.
+// The fused chain's kernels (Fused), one per shape of hidden layers in whole
+// blocks of 4, 8, 12 or 16 units (narrower layers padded): Split early inputs and a runtime count of late
+// ones in the first layer (0: NIn inputs, all read at once), then the hidden layers in registers; Out: the
+// output layer's width, none when the last hidden layer is the output (f1, f2). Stages 1 and 3 have one
+// hidden layer and stage 2 one or two (the shapes training searches: train.hpp's grids), so only stage 2 has
+// the table of two.
 template <int Split, int... W>
 HC_AVX2 void net_chain(const Net& n, const double* params, const double* x, double* y) noexcept {
   net_fixed_layers<ExpMode::Fast, false, Split, W...>(n, params, x, y,
@@ -838,16 +837,16 @@ void assign_sized_kernels([[maybe_unused]] ExpMode mode, std::array<CompiledCasc
     }
     Fused& u = c.fused;
     if (u.on) {
+      // by the hidden layers' widths in whole blocks (fuse_cascade pads the
+      // inputs of the layers after them to whole blocks)
       int w[2] = {4, 4};
-      const auto widths = [&w](const Net& n) {
-        for (int l = 0; l < n.n_layers - 1 && l < 2; ++l) w[l] = n.layers[static_cast<std::size_t>(l)].n_out;
+      const auto widths = [&w](const Net& n, int hidden) {
+        for (int l = 0; l < hidden; ++l) w[l] = 4 * n.layers[static_cast<std::size_t>(l)].blocks;
+        return hidden;
       };
-      widths(c.s1);
-      u.f1.run = chain_kernel(kChain1, c.s1.n_layers - 1, w);
-      widths(c.s2);
-      u.f2.run = chain_kernel(kChain2, c.s2.n_layers - 1, w);
-      widths(c.s3);
-      u.f3.run = chain_kernel(kChain3, c.s3.n_layers - 1, w);
+      u.f1.run = chain_kernel(kChain1, widths(u.f1, u.f1.n_layers), w);
+      u.f2.run = chain_kernel(kChain2, widths(u.f2, u.f2.n_layers), w);
+      u.f3.run = chain_kernel(kChain3, widths(u.f3, u.f3.n_layers - 1), w);
       u.q1.run = sized_kernel(ExpMode::Fast, u.q1);
       u.o2.run = sized_kernel(ExpMode::Fast, u.o2);
     }
@@ -1079,15 +1078,28 @@ Layer append_layer(std::vector<double>& params, int n_in, int n_out, bool sigmoi
 }
 
 // Hidden layers a fused chain has a kernel for: one (or up to max_hidden) of
-// 4, 8, 12 or 16 units.
+// at most kMaxSizedUnits units.
 bool chain_hidden(const Net& n, int max_hidden) {
   const int hidden = n.n_layers - 1;
   if (hidden < 1 || hidden > max_hidden) return false;
   for (int l = 0; l < hidden; ++l) {
-    const int w = n.layers[static_cast<std::size_t>(l)].n_out;
-    if (w % 4 != 0 || w > kMaxSizedUnits) return false;
+    if (n.layers[static_cast<std::size_t>(l)].n_out > kMaxSizedUnits) return false;
   }
   return true;
+}
+
+int whole_blocks(int n) { return (n + 3) / 4 * 4; }
+
+// A copy of layer L that reads n_in >= L.n_in inputs, the extra ones with
+// weight 0: a layer after a hidden layer whose width is not a multiple of 4
+// reads its padding units too (0.5 each, times 0), so that the chain's
+// kernels of whole blocks run it.
+Layer widened(std::vector<double>& params, const Layer& L, int n_in) {
+  const Layer src = L;
+  const LayerView V{params, src};
+  return append_layer(
+      params, n_in, src.n_out, src.sigmoid, [&](int u) { return V.bias(u); },
+      [&](int u, int j) { return j < src.n_in ? V.w(u, j) : 0.0L; });
 }
 
 // The fast mode's fused chain of a compiled cascade (Fused), its folded first
@@ -1116,9 +1128,14 @@ bool fuse_cascade(CompiledCascade& c, std::vector<double>& params) {
   // Stage 2: z = B + sum_j<4 W_j in_j + W_4 (wq . h1 + bq).
   // (Every logistic layer already carries the factor -log2 e, compile_net;
   // the folds below are linear in the layers' weights and keep it.)
+  // The late inputs (h1, h2) in whole blocks: block_sum_split reads them 4 at a time.
   const Layer f2first = append_layer(
-      params, kChainEarly2 + n1, a2.n_out, true, [&](int u) { return A2.bias(u) + A2.w(u, 4) * Q.bias(0); },
-      [&](int u, int j) { return j < kChainEarly2 ? A2.w(u, j) : A2.w(u, 4) * Q.w(0, j - kChainEarly2); });
+      params, kChainEarly2 + whole_blocks(n1), a2.n_out, true,
+      [&](int u) { return A2.bias(u) + A2.w(u, 4) * Q.bias(0); },
+      [&](int u, int j) {
+        if (j >= kChainEarly2 + n1) return 0.0L;
+        return j < kChainEarly2 ? A2.w(u, j) : A2.w(u, 4) * Q.w(0, j - kChainEarly2);
+      });
   // Stage 3: z = B + sum_i<5 A_i s_i + A_5 (s_0 - pn) + A_6 x, s_i = o_i (+ in_i
   // when stage 2 predicts changes over its inputs in = (pn, pr, dp, T, qs)).
   auto a3o = [&](int u, int i) { return A3.w(u, i) + (i == 0 ? A3.w(u, 5) : 0.0L); };  // o_i's coefficient
@@ -1127,11 +1144,12 @@ bool fuse_cascade(CompiledCascade& c, std::vector<double>& params) {
     if (j < kChainEarly3 - 1) return ra ? A3.w(u, j) : 0.0L;  // pr, dp, T, qs
     if (j == kChainEarly3 - 1) return A3.w(u, 6);             // x
     long double v = 0;                                        // h2
+    if (j >= kChainEarly3 + n2) return v;
     for (int i = 0; i < kStage2Outputs; ++i) v += a3o(u, i) * O.w(i, j - kChainEarly3);
     return v;
   };
   const Layer f3first = append_layer(
-      params, kChainEarly3 + n2, a3.n_out, true,
+      params, kChainEarly3 + whole_blocks(n2), a3.n_out, true,
       [&](int u) {
         long double b = A3.bias(u);
         for (int i = 0; i < kStage2Outputs; ++i) b += a3o(u, i) * O.bias(i);
@@ -1142,13 +1160,21 @@ bool fuse_cascade(CompiledCascade& c, std::vector<double>& params) {
   f.f1.n_layers = s1.n_layers - 1;
   f.f2 = s2;
   f.f2.n_layers = s2.n_layers - 1;
-  f.f2.n_in = kChainEarly2 + n1;
+  f.f2.n_in = f2first.n_in;
   f.f2.layers[0] = f2first;
   f.f2.residual_all = false;
   f.f3 = s3;
-  f.f3.n_in = kChainEarly3 + n2;
+  f.f3.n_in = f3first.n_in;
   f.f3.layers[0] = f3first;
   f.f3.residual = s3.residual >= 0 ? kChainEarly3 - 1 : -1;
+  // The layers after a hidden layer read whole blocks (stage 2's second hidden
+  // layer, stage 3's output layer).
+  for (Net* n : {&f.f2, &f.f3}) {
+    for (int l = 1; l < n->n_layers; ++l) {
+      Layer& L = n->layers[static_cast<std::size_t>(l)];
+      L = widened(params, L, 4 * n->layers[static_cast<std::size_t>(l - 1)].blocks);
+    }
+  }
   f.q1 = q;
   f.o2 = o;
   f.o2_residual_all = ra;

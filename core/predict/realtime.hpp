@@ -34,8 +34,8 @@
 //    and activation, picked when the model loads: Layer::run); wider layers
 //    run the kernel of runtime sizes. The fast mode runs the paper's shapes
 //    (5-12-1, 6-9-10-5, 8-8-1) fully unrolled, hidden values in registers,
-//    and the shapes training searches with hidden layers of 4, 8, 12 or 16
-//    units as one fused chain of logistic layers (Fused);
+//    and the shapes training searches (hidden layers of up to 16 units) as
+//    one fused chain of logistic layers (Fused);
 //  - a portable scalar kernel (x86-64 baseline and other CPUs), tested
 //    against the vector one.
 //
@@ -182,9 +182,11 @@ class RealtimePredictor {
   /// stage 1's linear output layer is folded into stage 2's first layer and
   /// stage 2's into stage 3's, so that the next stage reads the previous
   /// stage's last hidden units directly; qs and the state are computed beside
-  /// the chain, off its critical path. Chosen when the model loads for linear outputs
-  /// and hidden layers of 4, 8, 12 or 16 units, one in stages 1 and 3, one or
-  /// two in stage 2 (the shapes training searches).
+  /// the chain, off its critical path. Chosen when the model loads for linear
+  /// outputs and hidden layers of at most kMaxSizedUnits units, one in stages
+  /// 1 and 3, one or two in stage 2 (the shapes training searches); a layer
+  /// after a hidden layer whose width is not a multiple of 4 reads the padding
+  /// units too, with weight 0.
   struct Fused {
     bool on = false;
     /// f1: stage 1's hidden layers over (pn, T, dp, dx), its output h1.

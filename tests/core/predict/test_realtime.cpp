@@ -277,11 +277,12 @@ TEST(Realtime, FastPow2Bound) {
   }
 }
 
-// The fast mode's fused chain (RealtimePredictor::Fused) on every shape it
-// has a kernel for (stages 1 and 3: one hidden layer of 4, 8, 12 or 16 units;
-// stage 2: one or two), with and without stage 2's change outputs, stage 3's
-// x0 residual and the kinematic gain: against core/nn, NaN from any reading
-// the stages read, and no chain for the shapes it has none for.
+// The fast mode's fused chain (RealtimePredictor::Fused) on every kernel it
+// has (stages 1 and 3: one hidden layer of 4, 8, 12 or 16 units; stage 2:
+// one or two) and on every width from 1 to 16 (padded to whole blocks), with
+// and without stage 2's change outputs, stage 3's x0 residual and the
+// kinematic gain: against core/nn, NaN from any reading the stages read, and
+// no chain for the shapes it has none for.
 TEST(Realtime, FusedChainWithinBoundOfCoreNn) {
   if (!simd_available()) GTEST_SKIP() << "no AVX2 + FMA on this CPU";
   std::vector<std::vector<int>> one, stage2;
@@ -290,48 +291,58 @@ TEST(Realtime, FusedChainWithinBoundOfCoreNn) {
     stage2.push_back({a});
     for (int b = 4; b <= kMaxSizedUnits; b += 4) stage2.push_back({a, b});
   }
+  // Every width, each in every position once: (h1, h2, h3) = ({a}, {b}, {c}),
+  // ({a}, {b, c}, {c}) and ({c}, {a, b}, {b}) with b = 17 - a, c = a % 16 + 1.
+  std::vector<std::array<std::vector<int>, 3>> shapes;
+  for (const auto& h1 : one) {
+    for (const auto& h2 : stage2) {
+      for (const auto& h3 : one) shapes.push_back({h1, h2, h3});
+    }
+  }
+  for (int a = 1; a <= kMaxSizedUnits; ++a) {
+    const int b = kMaxSizedUnits + 1 - a, c = a % kMaxSizedUnits + 1;
+    shapes.push_back({std::vector<int>{a}, std::vector<int>{b}, std::vector<int>{c}});
+    shapes.push_back({std::vector<int>{a}, std::vector<int>{b, c}, std::vector<int>{c}});
+    shapes.push_back({std::vector<int>{c}, std::vector<int>{a, b}, std::vector<int>{b}});
+  }
   double worst = 0;
   int models = 0;
   std::mt19937_64 rng(50);
-  for (const auto& h1 : one) {
-    for (const auto& h2 : stage2) {
-      for (const auto& h3 : one) {
-        const int k = models++;
-        const auto cascade = [&](int stage3_residual, bool change) {
-          Cascade c = random_cascade(rng, 0.1, 0.05, h1, h2, h3,
-                                     k % 3 ? nn::InitScheme::Xavier : nn::InitScheme::Uniform01);
-          c.stage3.residual_input = stage3_residual;
-          c.stage2.residual_all = change;
-          return c;
-        };
-        Model m = random_model(static_cast<std::uint64_t>(k), k % 5 == 0, false);
-        m.cascade = cascade(k % 3 == 0 ? -1 : 6, k % 2 == 1);
-        m.cascade.stage3_dx_gain = k % 4 == 1 ? m.horizon / m.window : 0.0;
-        if (m.has_ensemble) {
-          for (std::size_t r = 0; r < 3; ++r) m.ensemble.members[r] = cascade(r == 1 ? -1 : 6, r != 0);
-        }
-        const RealtimePredictor fast(m, ExpMode::Fast);
-        ASSERT_EQ(fast.fused_cascade_count(), m.has_ensemble ? 3 : 1) << "model " << k;
-        EXPECT_EQ(RealtimePredictor(m, ExpMode::Exact).fused_cascade_count(), 0);
-        EXPECT_EQ(RealtimePredictor(m, ExpMode::Fast, false).fused_cascade_count(), 0);
-        worst = std::max(worst, max_rel_vs_reference(m, ExpMode::Fast, 100, static_cast<std::uint64_t>(k)));
-        for (double Features::*field :
-             {&Features::pn, &Features::pr, &Features::temp, &Features::x, &Features::dx}) {
-          Features f = random_features(rng);
-          f.*field = std::numeric_limits<double>::quiet_NaN();
-          EXPECT_TRUE(std::isnan(fast.predict(f).x1)) << "model " << k;
-        }
-      }
+  for (const auto& [h1, h2, h3] : shapes) {
+    const int k = models++;
+    const auto cascade = [&](int stage3_residual, bool change) {
+      Cascade c = random_cascade(rng, 0.1, 0.05, h1, h2, h3,
+                                 k % 3 ? nn::InitScheme::Xavier : nn::InitScheme::Uniform01);
+      c.stage3.residual_input = stage3_residual;
+      c.stage2.residual_all = change;
+      return c;
+    };
+    Model m = random_model(static_cast<std::uint64_t>(k), k % 5 == 0, false);
+    m.cascade = cascade(k % 3 == 0 ? -1 : 6, k % 2 == 1);
+    m.cascade.stage3_dx_gain = k % 4 == 1 ? m.horizon / m.window : 0.0;
+    if (m.has_ensemble) {
+      for (std::size_t r = 0; r < 3; ++r) m.ensemble.members[r] = cascade(r == 1 ? -1 : 6, r != 0);
+    }
+    const RealtimePredictor fast(m, ExpMode::Fast);
+    ASSERT_EQ(fast.fused_cascade_count(), m.has_ensemble ? 3 : 1) << "model " << k;
+    EXPECT_EQ(RealtimePredictor(m, ExpMode::Exact).fused_cascade_count(), 0);
+    EXPECT_EQ(RealtimePredictor(m, ExpMode::Fast, false).fused_cascade_count(), 0);
+    worst = std::max(worst, max_rel_vs_reference(m, ExpMode::Fast, 100, static_cast<std::uint64_t>(k)));
+    for (double Features::*field :
+         {&Features::pn, &Features::pr, &Features::temp, &Features::x, &Features::dx}) {
+      Features f = random_features(rng);
+      f.*field = std::numeric_limits<double>::quiet_NaN();
+      EXPECT_TRUE(std::isnan(fast.predict(f).x1)) << "model " << k;
     }
   }
   std::printf("fused chain: %d models, max relative difference to core/nn %.3g (bound 1e-6)\n", models,
               worst);
   EXPECT_LE(worst, 1e-6);
-  // No chain: a width not a multiple of 4, two hidden layers in stage 1 or 3,
-  // a logistic output.
+  // No chain: a width above 16, two hidden layers in stage 1 or 3, a logistic
+  // output.
   Model m = random_model(7, false, false);
   std::mt19937_64 r2(7);
-  m.cascade = random_cascade(r2, 0.1, 0.05, {4}, {5, 4}, {8});
+  m.cascade = random_cascade(r2, 0.1, 0.05, {4}, {17, 4}, {8});
   EXPECT_EQ(RealtimePredictor(m, ExpMode::Fast).fused_cascade_count(), 0);
   m.cascade = random_cascade(r2, 0.1, 0.05, {4, 4}, {4, 4}, {8});
   EXPECT_EQ(RealtimePredictor(m, ExpMode::Fast).fused_cascade_count(), 0);
