@@ -132,11 +132,11 @@ struct RigIdentity {
 };
 
 struct Model {
-  int format_version =
-      2;                 ///< the file's version when loaded (model_file.hpp); files are written at the newest
-  double horizon = 0.1;  ///< t1 - t0 [s]
-  double window = 0.05;  ///< dx feature window [s]
-  double stride = 0.01;  ///< rows of the stage datasets every stride [s]
+  /// The file's version when loaded (model_file.hpp); files are written at the newest.
+  int format_version = 2;
+  double horizon = 0.1;         ///< t1 - t0 [s]
+  double window = 0.05;         ///< dx feature window [s]
+  double stride = 0.01;         ///< rows of the stage datasets every stride [s]
   double sample_period = 0.01;  ///< of the campaign it was trained on [s]
   double slope_span = 0.0;      ///< dx by a least-squares slope over this span [s]; 0: two-point (dx_feature)
   RigIdentity rig;
