@@ -629,37 +629,55 @@ HC_AVX2 HC_INLINE void net_fixed(const Net& n, const double* params, const doubl
 }
 
 // Whole-network kernels of the fast mode for hidden layers of whole blocks
-// (4, 8, 12 or 16 units; the quick search's and the trained default model's
-// widths): one table per stage, by the stage's inputs (the constant folded),
-// outputs and whether its last input arrives late (stage 2's flow).
+// (4, 8, 12 or 16 units): hidden values in registers. Tables by the network's
+// inputs (NIn, the constant folded; 0 with Split), whether its last input
+// arrives late (LateLast: stage 2's flow), Split (a fused chain's first layer
+// of Split early inputs and a runtime count of late ones, block_sum_split) and
+// its output width (Out; none when the last hidden layer is the output: the
+// chain's f1 and f2).
 using NetKernel = RealtimePredictor::NetKernel;
 
-template <bool LateLast, int... W>
+template <bool LateLast, int Split, int... W>
 HC_AVX2 void net_whole(const Net& n, const double* params, const double* x, double* y) noexcept {
-  net_fixed<ExpMode::Fast, LateLast, W...>(n, params, x, y);
+  net_fixed_layers<ExpMode::Fast, LateLast, Split, W...>(n, params, x, y,
+                                                         std::make_integer_sequence<int, sizeof...(W) - 1>{});
 }
 
 constexpr int kWholeWidths = kMaxSizedUnits / 4;  // widths 4, 8, 12, 16
 
-template <bool LateLast, int NIn, int NOut, std::size_t... I>
+template <bool LateLast, int Split, int NIn, int... Out, std::size_t... I>
 constexpr std::array<NetKernel, sizeof...(I)> whole_one(std::index_sequence<I...>) {
-  return {&net_whole<LateLast, NIn, 4 * (static_cast<int>(I) + 1), NOut>...};
+  return {&net_whole<LateLast, Split, NIn, 4 * (static_cast<int>(I) + 1), Out...>...};
 }
-template <bool LateLast, int NIn, int NOut, std::size_t... I>
+template <bool LateLast, int Split, int NIn, int... Out, std::size_t... I>
 constexpr std::array<NetKernel, sizeof...(I)> whole_two(std::index_sequence<I...>) {
-  return {&net_whole<LateLast, NIn, 4 * (static_cast<int>(I) / kWholeWidths + 1),
-                     4 * (static_cast<int>(I) % kWholeWidths + 1), NOut>...};
+  return {&net_whole<LateLast, Split, NIn, 4 * (static_cast<int>(I) / kWholeWidths + 1),
+                     4 * (static_cast<int>(I) % kWholeWidths + 1), Out...>...};
 }
 
 struct WholeTables {
   std::array<NetKernel, kWholeWidths> one;
-  std::array<NetKernel, kWholeWidths * kWholeWidths> two;
+  std::array<NetKernel, kWholeWidths * kWholeWidths> two;  ///< all null when not Two
 };
 
+template <bool Two, bool LateLast, int Split, int NIn, int... Out>
+constexpr WholeTables whole_tables() {
+  WholeTables t{whole_one<LateLast, Split, NIn, Out...>(std::make_index_sequence<kWholeWidths>{}), {}};
+  if constexpr (Two)
+    t.two = whole_two<LateLast, Split, NIn, Out...>(std::make_index_sequence<kWholeWidths * kWholeWidths>{});
+  return t;
+}
+
+// The kernel of `hidden` (1 or 2) hidden layers of widths w[] (multiples of 4
+// up to kMaxSizedUnits, checked by the caller) in table t.
+NetKernel table_kernel(const WholeTables& t, int hidden, const int* w) {
+  const auto b0 = static_cast<std::size_t>(w[0] / 4 - 1);
+  return hidden == 1 ? t.one[b0] : t.two[b0 * kWholeWidths + static_cast<std::size_t>(w[1] / 4 - 1)];
+}
+
+// The per-stage tables: one or two hidden layers.
 template <bool LateLast, int NIn, int NOut>
-constexpr WholeTables kWhole{
-    whole_one<LateLast, NIn, NOut>(std::make_index_sequence<kWholeWidths>{}),
-    whole_two<LateLast, NIn, NOut>(std::make_index_sequence<kWholeWidths * kWholeWidths>{})};
+constexpr WholeTables kWhole = whole_tables<true, LateLast, 0, NIn, NOut>();
 
 // The fast mode's whole-network kernel for stage `stage` (1, 2, 3), or null.
 NetKernel whole_kernel(int stage, const Net& n) {
@@ -668,55 +686,20 @@ NetKernel whole_kernel(int stage, const Net& n) {
                                       : kWhole<false, kStage3Inputs - 1, kStage3Outputs>;
   const int hidden = n.n_layers - 1;
   if (hidden < 1 || hidden > 2 || !n.in_folded) return nullptr;
-  int b[2] = {0, 0};
+  int w[2] = {4, 4};
   for (int l = 0; l < hidden; ++l) {
-    const int w = n.layers[static_cast<std::size_t>(l)].n_out;
-    if (w % 4 != 0 || w > kMaxSizedUnits) return nullptr;
-    b[l] = w / 4 - 1;
+    w[l] = n.layers[static_cast<std::size_t>(l)].n_out;
+    if (w[l] % 4 != 0 || w[l] > kMaxSizedUnits) return nullptr;
   }
-  return hidden == 1 ? t.one[static_cast<std::size_t>(b[0])]
-                     : t.two[static_cast<std::size_t>(b[0] * kWholeWidths + b[1])];
+  return table_kernel(t, hidden, w);
 }
 
-// The fused chain's kernels (Fused), one per shape of hidden layers in whole
-// blocks of 4, 8, 12 or 16 units (narrower layers padded): Split early inputs and a runtime count of late
-// ones in the first layer (0: NIn inputs, all read at once), then the hidden layers in registers; Out: the
-// output layer's width, none when the last hidden layer is the output (f1, f2). Stages 1 and 3 have one
-// hidden layer and stage 2 one or two (the shapes training searches: train.hpp's grids), so only stage 2 has
-// the table of two.
-template <int Split, int... W>
-HC_AVX2 void net_chain(const Net& n, const double* params, const double* x, double* y) noexcept {
-  net_fixed_layers<ExpMode::Fast, false, Split, W...>(n, params, x, y,
-                                                      std::make_integer_sequence<int, sizeof...(W) - 1>{});
-}
-
-template <int Split, int NIn, int... Out, std::size_t... I>
-constexpr std::array<NetKernel, sizeof...(I)> chain_one(std::index_sequence<I...>) {
-  return {&net_chain<Split, NIn, 4 * (static_cast<int>(I) + 1), Out...>...};
-}
-template <int Split, int NIn, int... Out, std::size_t... I>
-constexpr std::array<NetKernel, sizeof...(I)> chain_two(std::index_sequence<I...>) {
-  return {&net_chain<Split, NIn, 4 * (static_cast<int>(I) / kWholeWidths + 1),
-                     4 * (static_cast<int>(I) % kWholeWidths + 1), Out...>...};
-}
-
-template <bool Two, int Split, int NIn, int... Out>
-constexpr WholeTables chain_tables() {
-  WholeTables t{chain_one<Split, NIn, Out...>(std::make_index_sequence<kWholeWidths>{}), {}};
-  if constexpr (Two)
-    t.two = chain_two<Split, NIn, Out...>(std::make_index_sequence<kWholeWidths * kWholeWidths>{});
-  return t;
-}
-constexpr WholeTables kChain1 = chain_tables<false, 0, kStage1Inputs - 1>();
-constexpr WholeTables kChain2 = chain_tables<true, kChainEarly2, 0>();
-constexpr WholeTables kChain3 = chain_tables<false, kChainEarly3, 0, kStage3Outputs>();
-
-// The kernel of `hidden` (1 or 2) hidden layers of widths w[] (multiples of 4
-// up to kMaxSizedUnits, checked by the caller) in table t.
-NetKernel chain_kernel(const WholeTables& t, int hidden, const int* w) {
-  const auto b0 = static_cast<std::size_t>(w[0] / 4 - 1);
-  return hidden == 1 ? t.one[b0] : t.two[b0 * kWholeWidths + static_cast<std::size_t>(w[1] / 4 - 1)];
-}
+// The fused chain's tables (Fused). Stages 1 and 3 have one hidden layer and
+// stage 2 one or two (the shapes training searches: train.hpp's grids), so
+// only stage 2 has the table of two.
+constexpr WholeTables kChain1 = whole_tables<false, false, 0, kStage1Inputs - 1>();
+constexpr WholeTables kChain2 = whole_tables<true, false, kChainEarly2, 0>();
+constexpr WholeTables kChain3 = whole_tables<false, false, kChainEarly3, 0, kStage3Outputs>();
 
 // The fast mode's fused cascade (Fused): h1, then h2 from the sensors and h1,
 // then x1 from the sensors, qs and h2; qs and the state beside the chain.
@@ -844,9 +827,9 @@ void assign_sized_kernels([[maybe_unused]] ExpMode mode, std::array<CompiledCasc
         for (int l = 0; l < hidden; ++l) w[l] = 4 * n.layers[static_cast<std::size_t>(l)].blocks;
         return hidden;
       };
-      u.f1.run = chain_kernel(kChain1, widths(u.f1, u.f1.n_layers), w);
-      u.f2.run = chain_kernel(kChain2, widths(u.f2, u.f2.n_layers), w);
-      u.f3.run = chain_kernel(kChain3, widths(u.f3, u.f3.n_layers - 1), w);
+      u.f1.run = table_kernel(kChain1, widths(u.f1, u.f1.n_layers), w);
+      u.f2.run = table_kernel(kChain2, widths(u.f2, u.f2.n_layers), w);
+      u.f3.run = table_kernel(kChain3, widths(u.f3, u.f3.n_layers - 1), w);
       u.q1.run = sized_kernel(ExpMode::Fast, u.q1);
       u.o2.run = sized_kernel(ExpMode::Fast, u.o2);
     }
